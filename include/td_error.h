@@ -1,0 +1,38 @@
+/* Error reports shared by the library and its clients. */
+#ifndef TD_ERROR_H
+#define TD_ERROR_H
+
+#include <stddef.h>
+
+/* Exit codes, as in <sysexits.h>; spelled out so the library does not
+ * depend on a BSD header and the man page can cite them. */
+enum td_exit {
+	TD_EX_OK = 0,
+	TD_EX_FAIL = 1,       /* a check or a goal failed, not an error */
+	TD_EX_USAGE = 64,     /* bad command line */
+	TD_EX_DATAERR = 65,   /* bad preset, bad value, bad CSV row */
+	TD_EX_NOINPUT = 66,   /* input file missing or unreadable */
+	TD_EX_SOFTWARE = 70,  /* internal error */
+	TD_EX_CANTCREAT = 73, /* cannot create the output file */
+	TD_EX_IOERR = 74      /* error while writing */
+};
+
+#define TD_ERR_MSG_MAX 4096
+
+/* One or more messages, one per line, plus the exit code that fits the
+ * first of them.  Messages are appended so that a reader can report every
+ * problem in a file at once. */
+struct td_error {
+	int code;
+	int count;
+	size_t len;
+	char msg[TD_ERR_MSG_MAX];
+};
+
+void td_error_clear(struct td_error *err);
+/* Appends one line; keeps the first code set.  Output that does not fit is
+ * cut with a note, never overflows. */
+void td_error_add(struct td_error *err, int code, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+
+#endif

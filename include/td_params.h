@@ -1,0 +1,94 @@
+/* The 18 design inputs of the thesis, declared once.
+ *
+ * Everything that names an input (preset keys, screen rows, --set names,
+ * CSV and JSON columns, validation messages) comes from TD_PARAMS.  Adding
+ * an input is one line here. */
+#ifndef TD_PARAMS_H
+#define TD_PARAMS_H
+
+#include <stddef.h>
+
+/* Lower bound kinds. */
+#define TD_GT0 0 /* value > 0 */
+#define TD_GE0 1 /* value >= 0 */
+#define TD_INT 2 /* integer in [min, max] */
+
+/* X(id, item, key, label, symbol, unit, default, lower kind, min, max)
+ * Units are the thesis's; ranges keep the model finite (see truckdyn-preset(5)). */
+#define TD_PARAMS(X) \
+	X(CAR_WEIGHT, 1, "car_weight", "Total car weight", "Wc", "lb", 71820, TD_GT0, 0, 1e12) \
+	X(TRUCK_WEIGHT, 2, "truck_weight", "Total truck weight", "Wt", "lb/truck", 12000, TD_GT0, 0, 1e12) \
+	X(UNSPRUNG_WEIGHT, 3, "unsprung_weight", "Truck unsprung weight", "Wu", "lb/truck", 4000, TD_GT0, 0, 1e12) \
+	X(CAR_ROLL_RADIUS, 4, "car_roll_radius", "Car roll radius of gyration", "rho_c", "in", 50, TD_GT0, 0, 1e9) \
+	X(TRUCK_YAW_RADIUS, 5, "truck_yaw_radius", "Truck yaw radius of gyration", "rho_t", "in", 30, TD_GT0, 0, 1e9) \
+	X(VERTICAL_SPRING_SPACING, 6, "vertical_spring_spacing", "Vertical spring spacing", "2Ls", "in", 71, TD_GT0, 0, 1e9) \
+	X(CG_TO_LATERAL_SPRING, 7, "cg_to_lateral_spring", "Car C.G. to lateral spring", "h", "in", 29, TD_GT0, 0, 1e9) \
+	X(WHEEL_DIAMETER, 8, "wheel_diameter", "Wheel diameter", "d", "in", 28, TD_GT0, 0, 1e9) \
+	X(TRACK_GAUGE, 9, "track_gauge", "Track gauge", "2a", "in", 59, TD_GT0, 0, 1e9) \
+	X(WHEEL_BASE, 10, "wheel_base", "Truck wheel base", "2b", "in", 82, TD_GT0, 0, 1e9) \
+	X(CONING_RATIO, 11, "coning_ratio", "Wheel coning ratio", "lambda", "in/in", 0.05, TD_GE0, 0, 1e5) \
+	X(LEVEL_VALVES, 12, "level_valves", "Level valves per car", "n", "count", 3, TD_INT, 2, 4) \
+	X(VERTICAL_SPRING_RATE, 13, "vertical_spring_rate", "Vertical spring rate", "Kv", "lb/in/spring", 2550, TD_GT0, 0, 1e12) \
+	X(ROLL_SPRING_RATE, 14, "roll_spring_rate", "Roll vertical spring rate", "Kr", "lb/in/spring", 1693.9, TD_GT0, 0, 1e12) \
+	X(LATERAL_SPRING_RATE, 15, "lateral_spring_rate", "Lateral spring rate", "Ky", "lb/in/truck", 2066, TD_GT0, 0, 1e12) \
+	X(YAW_SPRING_RATE, 16, "yaw_spring_rate", "Yaw spring rate", "Ktheta", "in-lb/rad/truck", 529000, TD_GE0, 0, 1e18) \
+	X(LATERAL_DAMPING, 17, "lateral_damping", "Lateral damper constant", "Dy", "lb-sec/in/truck", 413, TD_GE0, 0, 1e12) \
+	X(YAW_DAMPING, 18, "yaw_damping", "Yaw damper constant", "Dtheta", "in-lb-sec/rad/truck", 761000, TD_GE0, 0, 1e18)
+
+enum td_param_id {
+#define TD_X_ENUM(id, item, key, label, sym, unit, def, kind, lo, hi) TD_P_##id,
+	TD_PARAMS(TD_X_ENUM)
+#undef TD_X_ENUM
+	TD_NPARAM
+};
+
+struct td_param {
+	const char *key;
+	const char *label;
+	const char *symbol;
+	const char *unit;
+	int item;       /* thesis item number, 1..18 */
+	int kind;       /* TD_GT0, TD_GE0 or TD_INT */
+	double def;     /* Table 1 value */
+	double min;
+	double max;
+};
+
+extern const struct td_param td_params[TD_NPARAM];
+
+#define TD_NAME_MAX 256
+#define TD_DESC_MAX 1024
+
+/* A truck design: the 18 inputs and its optional name and description
+ * (UTF-8, one line each, no control characters). */
+struct td_design {
+	double v[TD_NPARAM];
+	char name[TD_NAME_MAX];
+	char description[TD_DESC_MAX];
+};
+
+/* The built-in design: the thesis's Table 1 truck. */
+void td_design_default(struct td_design *d);
+
+/* Index of a key, or -1. */
+int td_param_find(const char *key);
+/* Like td_param_find, for a key that is not NUL-terminated. */
+int td_param_findn(const char *key, size_t len);
+/* The known key closest to an unknown one (edit distance), or NULL when
+ * nothing is close. */
+const char *td_param_suggest(const char *key);
+
+/* Checks one value against the declaration.  Returns 0 when valid; else
+ * writes "KEY = VALUE is ...; allowed: RANGE" into msg and returns -1. */
+int td_param_check(int id, double value, char *msg, size_t size);
+/* Parses text[0..len) as the value of input id and checks it.  Returns 0
+ * and *out, or -1 with "KEY = 'TEXT': reason; allowed: RANGE" in msg. */
+int td_param_parse(int id, const char *text, size_t len, double *out,
+    char *msg, size_t size);
+/* The allowed range in words, for messages and the help screen. */
+void td_param_range(int id, char *buf, size_t size);
+/* Checks the rules that join inputs (the unsprung weight must be less
+ * than the truck weight).  Same contract as td_param_check. */
+int td_design_check(const struct td_design *d, char *msg, size_t size);
+
+#endif

@@ -1,0 +1,87 @@
+/* The thesis's three calculations: vertical bounce, roll and hunting.
+ *
+ * Units are the thesis's (lb, in, s); g = 386 in/s^2.  The hunting speed is
+ * the linear (Hopf) critical speed of the uncoupled 2-DOF truck model of
+ * Eq. 19-20: the smallest positive root of the Routh-Hurwitz quartic P(V). */
+#ifndef TD_PHYSICS_H
+#define TD_PHYSICS_H
+
+#include <complex.h>
+
+#include "td_params.h"
+
+#define TD_PI 3.14159265358979323846
+#define TD_G 386.0                       /* in/s^2, as in the listing */
+#define TD_MPH_PER_INS (60.0 / (88.0 * 12.0)) /* in/s to mph */
+
+/* The design practice bands quoted by the thesis. */
+#define TD_VERTICAL_HZ_MIN 1.0
+#define TD_VERTICAL_HZ_MAX 1.2
+#define TD_ROLL_HZ_MIN 0.45
+#define TD_ROLL_HZ_MAX 0.65
+
+enum td_roll_status { TD_ROLL_OK, TD_ROLL_UNSTABLE };
+enum td_hunt_status { TD_HUNT_CRITICAL, TD_HUNT_STABLE };
+enum td_band { TD_BAND_OK, TD_BAND_LOW, TD_BAND_HIGH, TD_BAND_UNSTABLE };
+
+struct td_results {
+	double vertical_hz;
+	enum td_band vertical_band;
+
+	enum td_roll_status roll_status;
+	double roll_hz;          /* valid only when roll_status is OK */
+	double roll_center_in;   /* car C.G. to roll centre, R */
+	enum td_band roll_band;
+
+	enum td_hunt_status hunting_status;
+	double hunting_ins;      /* critical speed, in/s; valid when CRITICAL */
+	double hunting_mph;
+	int has_restabilize;     /* P(V) has a second positive root */
+	double restabilize_mph;  /* upper edge of the unstable band */
+};
+
+/* Computes everything.  The design must pass td_design_check(). */
+void td_compute(const struct td_design *d, struct td_results *r);
+
+double td_vertical_hz(const struct td_design *d);
+/* Returns TD_ROLL_OK or TD_ROLL_UNSTABLE; *hz is set only when OK. */
+enum td_roll_status td_roll(const struct td_design *d, double *hz,
+    double *center_in);
+
+/* The truck terms of Eq. 16-20 shared by every hunting calculation. */
+struct td_truck {
+	double f;      /* creep coefficient F = 3500 sqrt(d W_a), Eq. 16 */
+	double mt, it; /* truck mass and yaw moment of inertia */
+	double a, b, r;/* half gauge, half wheel base, wheel radius */
+	double kappa;  /* a lambda / r */
+};
+void td_truck_terms(const struct td_design *d, struct td_truck *t);
+
+/* P(V) = V^2 D(V) - N(V), divided by (M_t I_t)^3 and with V scaled by
+ * *vscale (in/s), so that c[0..4] are of moderate size: the truck is
+ * stable at V exactly when P(V) < 0. */
+void td_hunting_poly(const struct td_design *d, double c[5], double *vscale);
+/* Positive roots of P in in/s, increasing; returns how many (0 to 4). */
+int td_hunting_roots(const struct td_design *d, double roots_ins[4]);
+
+/* The thesis's Newton iteration (Eq. 27-30 and its listing), written
+ * faithfully, the carry of the new V into the next step restored: from
+ * 1200 in/s, central-difference slope, stop at a step <= 0.01 in/s, give up
+ * after 50 steps.  Returns 0 and the speed in in/s when it stopped on a
+ * small step, -1 when it gave up.  The result can be negative or
+ * meaningless; it is kept for comparison only. */
+int td_thesis_newton(const struct td_design *d, double *v_ins);
+
+/* Eq. 19-20 as x' = A x, x = (y, theta, y', theta'), at speed V > 0 in/s. */
+void td_state_matrix(const struct td_design *d, double v_ins, double a[4][4]);
+/* Eigenvalues of that matrix (1/s), sorted by imaginary part, then real.
+ * Returns 0, or -1 when the eigen solver failed. */
+int td_eigenvalues(const struct td_design *d, double v_ins,
+    double complex ev[4]);
+
+enum td_band td_band_of(double value, double lo, double hi);
+const char *td_band_name(enum td_band b);
+const char *td_roll_status_name(enum td_roll_status s);
+const char *td_hunt_status_name(enum td_hunt_status s);
+
+#endif

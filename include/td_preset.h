@@ -1,0 +1,38 @@
+/* Preset files (.truck): one "key = value" per line; see truckdyn-preset(5). */
+#ifndef TD_PRESET_H
+#define TD_PRESET_H
+
+#include <stddef.h>
+
+#include "td_error.h"
+#include "td_params.h"
+
+#define TD_PRESET_MAX_BYTES (1024 * 1024)
+#define TD_PRESET_MAX_LINE 4096
+
+/* Parses a whole preset held in memory.  fname is used in messages only.
+ * Every problem is reported ("FILE:LINE: what"), code TD_EX_DATAERR.
+ * Returns 0, or -1 with err filled and *d unspecified. */
+int td_preset_parse(const char *buf, size_t len, const char *fname,
+    struct td_design *d, struct td_error *err);
+/* Reads a file: TD_EX_NOINPUT when it is missing, unreadable or a
+ * directory, else as td_preset_parse. */
+int td_preset_load(const char *path, struct td_design *d,
+    struct td_error *err);
+
+/* Writes the preset text, keys in thesis order with their labels and
+ * units, numbers that read back bit-identical.  Returns the length, or
+ * -1 when size is too small. */
+int td_preset_format(const struct td_design *d, char *buf, size_t size);
+/* Saves atomically: a temporary file in the same directory, fsync,
+ * rename, then fsync of the directory.  On failure the old file is
+ * untouched, no temporary file is left, and err says why with
+ * TD_EX_CANTCREAT or TD_EX_IOERR. */
+int td_preset_save(const char *path, const struct td_design *d,
+    struct td_error *err);
+
+/* Checks a name or description value: UTF-8, no control characters,
+ * within the length limit.  Returns NULL when fine, else the reason. */
+const char *td_text_check(const char *s, size_t len, size_t max);
+
+#endif

@@ -1,0 +1,87 @@
+/* The 4x4 state matrix of Eq. 19-20 and its eigenvalues (GSL), an
+ * independent check on the Routh-Hurwitz critical speed. */
+#include <stdlib.h>
+
+#include <gsl/gsl_eigen.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_matrix.h>
+#include <gsl/gsl_vector.h>
+
+#include "td_physics.h"
+
+#define V(d, p) ((d)->v[TD_P_##p])
+
+void
+td_state_matrix(const struct td_design *d, double v, double m[4][4])
+{
+	struct td_truck t;
+	double bigA, bigB;
+
+	td_truck_terms(d, &t);
+	bigA = 4 * t.f + v * V(d, LATERAL_DAMPING);
+	bigB = 4 * t.f * (t.a * t.a + t.b * t.b) + v * V(d, YAW_DAMPING);
+
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++)
+			m[i][j] = 0;
+	m[0][2] = 1;
+	m[1][3] = 1;
+	/* M_t y'' = -(A/V) y' - K_Y y + 4F theta */
+	m[2][0] = -V(d, LATERAL_SPRING_RATE) / t.mt;
+	m[2][1] = 4 * t.f / t.mt;
+	m[2][2] = -bigA / (v * t.mt);
+	/* I_t theta'' = -(B/V) theta' - K_theta theta - 4F (a lambda / r) y */
+	m[3][0] = -4 * t.f * t.kappa / t.it;
+	m[3][1] = -V(d, YAW_SPRING_RATE) / t.it;
+	m[3][3] = -bigB / (v * t.it);
+}
+
+static int
+cmp_ev(const void *pa, const void *pb)
+{
+	const double complex *x = pa, *y = pb;
+	if (cimag(*x) != cimag(*y))
+		return cimag(*x) < cimag(*y) ? -1 : 1;
+	if (creal(*x) != creal(*y))
+		return creal(*x) < creal(*y) ? -1 : 1;
+	return 0;
+}
+
+int
+td_eigenvalues(const struct td_design *d, double v, double complex ev[4])
+{
+	double m[4][4];
+	gsl_matrix_view mv;
+	gsl_vector_complex *eval;
+	gsl_eigen_nonsymm_workspace *w;
+	gsl_error_handler_t *old;
+	int rc;
+
+	if (!(v > 0))
+		return -1;
+	td_state_matrix(d, v, m);
+	mv = gsl_matrix_view_array(&m[0][0], 4, 4);
+	eval = gsl_vector_complex_alloc(4);
+	w = gsl_eigen_nonsymm_alloc(4);
+	if (!eval || !w) {
+		gsl_vector_complex_free(eval);
+		gsl_eigen_nonsymm_free(w);
+		return -1;
+	}
+	/* Balance the matrix: its rows differ by many orders of magnitude. */
+	gsl_eigen_nonsymm_params(0, 1, w);
+	old = gsl_set_error_handler_off();
+	rc = gsl_eigen_nonsymm(&mv.matrix, eval, w);
+	gsl_set_error_handler(old);
+	if (rc == 0)
+		for (int i = 0; i < 4; i++) {
+			gsl_complex z = gsl_vector_complex_get(eval, i);
+			ev[i] = GSL_REAL(z) + I * GSL_IMAG(z);
+		}
+	gsl_vector_complex_free(eval);
+	gsl_eigen_nonsymm_free(w);
+	if (rc != 0)
+		return -1;
+	qsort(ev, 4, sizeof(ev[0]), cmp_ev);
+	return 0;
+}

@@ -1,0 +1,602 @@
+/* The command line: option parsing and the headless modes (batch report,
+ * --table, --sweep, --self-test).  The editor is started from here too. */
+#include <errno.h>
+#include <getopt.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "td_cli.h"
+#include "td_csv.h"
+#include "td_error.h"
+#include "td_num.h"
+#include "td_paths.h"
+#include "td_preset.h"
+#include "td_report.h"
+#include "td_tui.h"
+
+enum mode { MODE_EDITOR, MODE_BATCH, MODE_TABLE, MODE_SWEEP, MODE_SELFTEST };
+enum format { FMT_TEXT, FMT_CSV, FMT_JSON };
+
+#define MAX_SETS 256
+
+struct options {
+	enum mode mode;
+	int mode_set;
+	enum format format;
+	int format_set;
+	const char *write;
+	const char *table;
+	const char *sweep;
+	const char *preset;
+	const char *sets[MAX_SETS];
+	int nsets;
+	int no_color, no_mouse;
+};
+
+static const char *progname = "truckdyn";
+
+static void usage_error(const char *fmt, ...)
+	__attribute__((format(printf, 1, 2), noreturn));
+
+static void
+usage_error(const char *fmt, ...)
+{
+	va_list ap;
+
+	fprintf(stderr, "%s: ", progname);
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	fprintf(stderr, "\nTry '%s --help' for more information.\n", progname);
+	exit(TD_EX_USAGE);
+}
+
+static void
+print_help(void)
+{
+	printf("Usage: truckdyn [OPTIONS] [PRESET]\n"
+	    "Dynamic and stability characteristics of a rail transit truck:\n"
+	    "vertical and roll frequencies and the hunting critical speed.\n"
+	    "\n"
+	    "  truckdyn [PRESET]             full-screen editor (built-in Table 1 truck\n"
+	    "                                when no PRESET)\n"
+	    "  truckdyn --batch [PRESET]     print the report and exit\n"
+	    "  truckdyn --table FILE|- [PRESET]\n"
+	    "                                many designs: CSV in, CSV out\n"
+	    "  truckdyn --sweep KEY=FROM:TO:N [PRESET]\n"
+	    "                                N designs with KEY from FROM to TO, as CSV\n"
+	    "  truckdyn --self-test          built-in reference checks\n"
+	    "\n"
+	    "Options:\n"
+	    "  -s, --set KEY=VALUE     override one input (repeatable)\n"
+	    "  -f, --format FMT        text (default), csv or json (--batch)\n"
+	    "  -w, --write FILE        also save the design as a preset (--batch)\n"
+	    "      --no-color          editor: no colours (also NO_COLOR)\n"
+	    "  -M, --no-mouse          editor: do not use the mouse\n"
+	    "  -h, --help              show this help\n"
+	    "  -V, --version           show the version\n"
+	    "\n"
+	    "PRESET is a path, or a name looked up in ./presets, the user's preset\n"
+	    "folder and %s.\n"
+	    "Exit status: 0 ok, 1 self-test failure, 64 usage, 65 bad data,\n"
+	    "66 missing input, 73 cannot create output, 74 I/O error.\n"
+	    "See truckdyn(1) and truckdyn-preset(5).\n", td_system_preset_dir());
+}
+
+static void
+set_mode(struct options *o, enum mode m, const char *name)
+{
+	if (o->mode_set && o->mode != m)
+		usage_error("%s cannot be combined with another mode "
+		    "(--batch, --table, --sweep, --self-test)", name);
+	o->mode = m;
+	o->mode_set = 1;
+}
+
+static void
+parse_options(int argc, char **argv, struct options *o)
+{
+	enum { OPT_SELFTEST = 1000, OPT_NOCOLOR, OPT_TABLE, OPT_SWEEP };
+	static const struct option longopts[] = {
+		{ "batch", no_argument, NULL, 'b' },
+		{ "set", required_argument, NULL, 's' },
+		{ "format", required_argument, NULL, 'f' },
+		{ "write", required_argument, NULL, 'w' },
+		{ "table", required_argument, NULL, OPT_TABLE },
+		{ "sweep", required_argument, NULL, OPT_SWEEP },
+		{ "self-test", no_argument, NULL, OPT_SELFTEST },
+		{ "no-color", no_argument, NULL, OPT_NOCOLOR },
+		{ "no-colour", no_argument, NULL, OPT_NOCOLOR },
+		{ "no-mouse", no_argument, NULL, 'M' },
+		{ "help", no_argument, NULL, 'h' },
+		{ "version", no_argument, NULL, 'V' },
+		{ NULL, 0, NULL, 0 }
+	};
+	int c;
+
+	memset(o, 0, sizeof(*o));
+	opterr = 0;
+	while ((c = getopt_long(argc, argv, ":bs:f:w:MhV", longopts, NULL)) != -1) {
+		switch (c) {
+		case 'b':
+			set_mode(o, MODE_BATCH, "--batch");
+			break;
+		case 's':
+			if (o->nsets == MAX_SETS)
+				usage_error("too many --set options (at most %s)", "256");
+			o->sets[o->nsets++] = optarg;
+			break;
+		case 'f':
+			if (strcmp(optarg, "text") == 0)
+				o->format = FMT_TEXT;
+			else if (strcmp(optarg, "csv") == 0)
+				o->format = FMT_CSV;
+			else if (strcmp(optarg, "json") == 0)
+				o->format = FMT_JSON;
+			else
+				usage_error("unknown format '%s' (use text, csv or json)",
+				    optarg);
+			o->format_set = 1;
+			break;
+		case 'w':
+			o->write = optarg;
+			break;
+		case OPT_TABLE:
+			set_mode(o, MODE_TABLE, "--table");
+			o->table = optarg;
+			break;
+		case OPT_SWEEP:
+			set_mode(o, MODE_SWEEP, "--sweep");
+			o->sweep = optarg;
+			break;
+		case OPT_SELFTEST:
+			set_mode(o, MODE_SELFTEST, "--self-test");
+			break;
+		case OPT_NOCOLOR:
+			o->no_color = 1;
+			break;
+		case 'M':
+			o->no_mouse = 1;
+			break;
+		case 'h':
+			print_help();
+			exit(fflush(stdout) == 0 ? 0 : TD_EX_IOERR);
+		case 'V':
+			printf("truckdyn %s\n", TD_VERSION);
+			exit(fflush(stdout) == 0 ? 0 : TD_EX_IOERR);
+		case ':':
+			usage_error("option '%s' needs an argument", argv[optind - 1]);
+			break;
+		default:
+			usage_error("unknown option '%s'", argv[optind - 1]);
+		}
+	}
+	if (optind < argc)
+		o->preset = argv[optind++];
+	if (optind < argc)
+		usage_error("unexpected argument '%s' (only one PRESET)", argv[optind]);
+
+	if (o->mode == MODE_SELFTEST && (o->preset || o->nsets || o->write))
+		usage_error("%s takes no PRESET, --set or --write", "--self-test");
+	if ((o->mode == MODE_TABLE || o->mode == MODE_SWEEP) && o->format_set &&
+	    o->format != FMT_CSV)
+		usage_error("%s writes CSV only", o->mode == MODE_TABLE ?
+		    "--table" : "--sweep");
+	if (o->write && o->mode != MODE_BATCH)
+		usage_error("%s goes with --batch", "--write");
+	if (o->format_set && o->mode == MODE_EDITOR)
+		usage_error("%s goes with --batch", "--format");
+}
+
+/* Reads the base design: PRESET or the built-in truck, then --set. */
+static void
+load_design(const struct options *o, struct td_design *d, char *source,
+    size_t size)
+{
+	struct td_error err;
+	char msg[512];
+
+	if (o->preset) {
+		char why[TD_PATH_MAX + 256];
+		if (td_preset_resolve(o->preset, source, size, why,
+		    sizeof(why)) != 0) {
+			fprintf(stderr, "%s: %s: %s\n", progname, o->preset, why);
+			exit(TD_EX_NOINPUT);
+		}
+		if (td_preset_load(source, d, &err) != 0) {
+			fprintf(stderr, "%s", err.msg);
+			exit(err.code);
+		}
+	} else {
+		td_design_default(d);
+		snprintf(source, size, "built-in");
+	}
+
+	for (int i = 0; i < o->nsets; i++) {
+		const char *s = o->sets[i], *eq = strchr(s, '=');
+		int id;
+		double v;
+		if (!eq || eq == s)
+			usage_error("--set expects KEY=VALUE, got '%s'", s);
+		id = td_param_findn(s, (size_t)(eq - s));
+		if (id < 0) {
+			char key[64];
+			const char *hint;
+			snprintf(key, sizeof(key), "%.*s", (int)(eq - s), s);
+			hint = td_param_suggest(key);
+			fprintf(stderr, "%s: --set: unknown key '%s'%s%s%s\n",
+			    progname, key, hint ? "; did you mean '" : "",
+			    hint ? hint : "", hint ? "'?" : "");
+			fprintf(stderr, "Try '%s --help' for more information.\n",
+			    progname);
+			exit(TD_EX_USAGE);
+		}
+		if (td_param_parse(id, eq + 1, strlen(eq + 1), &v, msg,
+		    sizeof(msg)) != 0) {
+			fprintf(stderr, "%s: --set %s\n", progname, msg);
+			exit(TD_EX_DATAERR);
+		}
+		d->v[id] = v;
+	}
+	if (td_design_check(d, msg, sizeof(msg)) != 0) {
+		fprintf(stderr, "%s: %s: %s\n", progname, source, msg);
+		exit(TD_EX_DATAERR);
+	}
+}
+
+/* Output that cannot be written ends the run: quietly on a closed pipe. */
+static int
+finish_output(void)
+{
+	if (fflush(stdout) == 0 && !ferror(stdout))
+		return 0;
+	if (errno != EPIPE)
+		fprintf(stderr, "%s: cannot write output: %s\n", progname,
+		    strerror(errno));
+	return TD_EX_IOERR;
+}
+
+static int
+run_batch(const struct options *o)
+{
+	struct td_design d;
+	struct td_results r;
+	char source[TD_PATH_MAX];
+	char row[TD_CSV_ROW_MAX];
+	int rc;
+
+	load_design(o, &d, source, sizeof(source));
+	td_compute(&d, &r);
+	switch (o->format) {
+	case FMT_JSON:
+		td_report_json(stdout, &d, &r);
+		break;
+	case FMT_CSV:
+		td_csv_header(stdout);
+		fwrite(row, 1, td_csv_row(row, &d, &r, NULL), stdout);
+		break;
+	default:
+		td_report_text(stdout, &d, &r, source);
+		break;
+	}
+	rc = finish_output();
+	if (rc == 0 && o->write) {
+		struct td_error err;
+		if (td_preset_save(o->write, &d, &err) != 0) {
+			fprintf(stderr, "%s: %s", progname, err.msg);
+			return err.code;
+		}
+	}
+	return rc;
+}
+
+static int
+write_row(const struct td_design *d, const struct td_results *r,
+    const unsigned char *have)
+{
+	char row[TD_CSV_ROW_MAX];
+	size_t n = td_csv_row(row, d, r, have);
+	return fwrite(row, 1, n, stdout) == n ? 0 : -1;
+}
+
+/* One data row of --table.  Returns 0 when valid. */
+static int
+table_row(const struct td_design *base, const int *col_id, int ncol,
+    char *line, size_t len, const char *fname, long lineno)
+{
+	struct td_cell cells[TD_CSV_MAX_CELLS];
+	struct td_design d = *base;
+	struct td_results r;
+	unsigned char have[TD_NPARAM];
+	char msg[512];
+	int n = td_csv_split(line, len, cells, TD_CSV_MAX_CELLS);
+	int bad = 0;
+
+	memset(have, 1, sizeof(have));
+	if (n < 0 || n != ncol) {
+		if (n < 0)
+			fprintf(stderr, "%s:%ld: unbalanced quote in CSV row\n",
+			    fname, lineno);
+		else
+			fprintf(stderr, "%s:%ld: expected %d cells, found %s%d\n",
+			    fname, lineno, ncol, n > TD_CSV_MAX_CELLS ? "more than " : "",
+			    n > TD_CSV_MAX_CELLS ? TD_CSV_MAX_CELLS : n);
+		for (int c = 0; c < ncol; c++)
+			if (col_id[c] >= 0)
+				have[col_id[c]] = 0;
+		write_row(&d, NULL, have);
+		return -1;
+	}
+	for (int c = 0; c < ncol; c++) {
+		int id = col_id[c];
+		double v;
+		if (id < 0)
+			continue;
+		if (td_param_parse(id, cells[c].p, cells[c].len, &v, msg,
+		    sizeof(msg)) != 0) {
+			fprintf(stderr, "%s:%ld: %s\n", fname, lineno, msg);
+			have[id] = 0;
+			bad = 1;
+			continue;
+		}
+		d.v[id] = v;
+	}
+	if (!bad && td_design_check(&d, msg, sizeof(msg)) != 0) {
+		fprintf(stderr, "%s:%ld: %s\n", fname, lineno, msg);
+		bad = 1;
+	}
+	if (bad) {
+		write_row(&d, NULL, have);
+		return -1;
+	}
+	td_compute(&d, &r);
+	write_row(&d, &r, NULL);
+	return 0;
+}
+
+static void
+strip_eol(char *line, ssize_t *len)
+{
+	while (*len > 0 && (line[*len - 1] == '\n' || line[*len - 1] == '\r'))
+		line[--*len] = '\0';
+}
+
+static int
+run_table(const struct options *o)
+{
+	struct td_design base;
+	char source[TD_PATH_MAX];
+	struct td_cell cells[TD_CSV_MAX_CELLS];
+	int col_id[TD_CSV_MAX_CELLS];
+	const char *fname = strcmp(o->table, "-") == 0 ? "<stdin>" : o->table;
+	FILE *in;
+	char *line = NULL;
+	size_t cap = 0;
+	ssize_t len;
+	long lineno = 0;
+	int ncol, errors = 0, rc;
+
+	load_design(o, &base, source, sizeof(source));
+	if (strcmp(o->table, "-") == 0) {
+		in = stdin;
+	} else {
+		struct stat st;
+		in = fopen(o->table, "r");
+		if (!in) {
+			fprintf(stderr, "%s: %s: cannot open: %s\n", progname,
+			    o->table, strerror(errno));
+			return TD_EX_NOINPUT;
+		}
+		if (fstat(fileno(in), &st) == 0 && S_ISDIR(st.st_mode)) {
+			fprintf(stderr, "%s: %s: is a directory, not a CSV file\n",
+			    progname, o->table);
+			fclose(in);
+			return TD_EX_NOINPUT;
+		}
+	}
+
+	/* The header: input keys in any order; result columns are ignored so
+	 * that output can be fed back in. */
+	do {
+		len = getline(&line, &cap, in);
+		lineno++;
+		if (len >= 0)
+			strip_eol(line, &len);
+	} while (len == 0);
+	if (len < 0) {
+		fprintf(stderr, "%s: %s: empty: expected a header line of input keys\n",
+		    progname, fname);
+		free(line);
+		if (in != stdin)
+			fclose(in);
+		return TD_EX_DATAERR;
+	}
+	{
+		char *h = line;
+		ssize_t hl = len;
+		int seen[TD_NPARAM] = { 0 };
+		if (hl >= 3 && memcmp(h, "\xef\xbb\xbf", 3) == 0)
+			h += 3, hl -= 3;
+		ncol = td_csv_split(h, (size_t)hl, cells, TD_CSV_MAX_CELLS);
+		if (ncol < 0 || ncol > TD_CSV_MAX_CELLS) {
+			fprintf(stderr, "%s:%ld: bad header: %s\n", fname, lineno,
+			    ncol < 0 ? "unbalanced quote" : "too many columns");
+			free(line);
+			if (in != stdin)
+				fclose(in);
+			return TD_EX_DATAERR;
+		}
+		for (int c = 0; c < ncol; c++) {
+			const char *p = cells[c].p;
+			size_t l = cells[c].len;
+			while (l && (*p == ' ' || *p == '\t'))
+				p++, l--;
+			while (l && (p[l - 1] == ' ' || p[l - 1] == '\t'))
+				l--;
+			col_id[c] = td_param_findn(p, l);
+			if (col_id[c] >= 0 && !seen[col_id[c]]) {
+				seen[col_id[c]] = c + 1;
+				continue;
+			}
+			if (col_id[c] < 0 && td_is_result_column(p, l))
+				continue;
+			{
+				char key[64];
+				const char *hint;
+				snprintf(key, sizeof(key), "%.*s", (int)(l < 60 ? l : 60), p);
+				hint = col_id[c] >= 0 ? NULL : td_param_suggest(key);
+				fprintf(stderr, "%s:%ld: %s column '%s'%s%s%s\n", fname,
+				    lineno, col_id[c] >= 0 ? "duplicate" : "unknown",
+				    key, hint ? "; did you mean '" : "",
+				    hint ? hint : "", hint ? "'?" : "");
+			}
+			free(line);
+			if (in != stdin)
+				fclose(in);
+			return TD_EX_DATAERR;
+		}
+	}
+
+	td_csv_header(stdout);
+	while ((len = getline(&line, &cap, in)) >= 0) {
+		lineno++;
+		strip_eol(line, &len);
+		if (len == 0)
+			continue;
+		if (table_row(&base, col_id, ncol, line, (size_t)len, fname,
+		    lineno) != 0)
+			errors++;
+		if (ferror(stdout))
+			break;
+	}
+	if (ferror(in) && !ferror(stdout)) {
+		fprintf(stderr, "%s: %s: read error: %s\n", progname, fname,
+		    strerror(errno));
+		errors++;
+	}
+	free(line);
+	if (in != stdin)
+		fclose(in);
+	rc = finish_output();
+	if (rc)
+		return rc;
+	return errors ? TD_EX_DATAERR : 0;
+}
+
+/* KEY=FROM:TO:N */
+static int
+run_sweep(const struct options *o)
+{
+	struct td_design base, d;
+	struct td_results r;
+	char source[TD_PATH_MAX], msg[512];
+	const char *spec = o->sweep, *eq = strchr(spec, '='), *c1, *c2;
+	double from, to;
+	unsigned long long n;
+	char *end;
+	int id, errors = 0, rc;
+
+	if (!eq || !(c1 = strchr(eq + 1, ':')) || !(c2 = strchr(c1 + 1, ':')))
+		usage_error("--sweep expects KEY=FROM:TO:N, got '%s'", spec);
+	id = td_param_findn(spec, (size_t)(eq - spec));
+	if (id < 0) {
+		char key[64];
+		const char *hint;
+		snprintf(key, sizeof(key), "%.*s", (int)(eq - spec), spec);
+		hint = td_param_suggest(key);
+		fprintf(stderr, "%s: --sweep: unknown key '%s'%s%s%s\n", progname,
+		    key, hint ? "; did you mean '" : "", hint ? hint : "",
+		    hint ? "'?" : "");
+		fprintf(stderr, "Try '%s --help' for more information.\n", progname);
+		return TD_EX_USAGE;
+	}
+	if (td_num_parse(eq + 1, (size_t)(c1 - eq - 1), &from) != TD_NUM_OK)
+		usage_error("--sweep: FROM is not a number in '%s'", spec);
+	if (td_num_parse(c1 + 1, (size_t)(c2 - c1 - 1), &to) != TD_NUM_OK)
+		usage_error("--sweep: TO is not a number in '%s'", spec);
+	errno = 0;
+	n = strtoull(c2 + 1, &end, 10);
+	if (c2[1] < '0' || c2[1] > '9' || *end || errno || n < 1 || n > 1000000000000ULL)
+		usage_error("--sweep: N must be a whole number from 1 to "
+		    "1000000000000 in '%s'", spec);
+	if (n == 1 && from != to)
+		usage_error("--sweep: N = 1 needs FROM equal to TO in '%s'", spec);
+
+	load_design(o, &base, source, sizeof(source));
+	td_csv_header(stdout);
+	for (unsigned long long i = 0; i < n; i++) {
+		double v = n == 1 ? from : (i + 1 == n ? to :
+		    from + (to - from) * ((double)i / (double)(n - 1)));
+		d = base;
+		d.v[id] = v;
+		if (td_param_check(id, v, msg, sizeof(msg)) != 0 ||
+		    td_design_check(&d, msg, sizeof(msg)) != 0) {
+			unsigned char have[TD_NPARAM];
+			memset(have, 1, sizeof(have));
+			if (td_param_check(id, v, msg, sizeof(msg)) != 0)
+				have[id] = 0;
+			fprintf(stderr, "%s: --sweep row %llu: %s\n", progname,
+			    i + 1, msg);
+			write_row(&d, NULL, have);
+			errors++;
+		} else {
+			td_compute(&d, &r);
+			write_row(&d, &r, NULL);
+		}
+		if (ferror(stdout))
+			break;
+	}
+	rc = finish_output();
+	if (rc)
+		return rc;
+	return errors ? TD_EX_DATAERR : 0;
+}
+
+int
+main(int argc, char **argv)
+{
+	static char outbuf[1 << 16];
+	struct options o;
+
+	parse_options(argc, argv, &o);
+	if (o.mode != MODE_EDITOR) {
+		/* A closed pipe shows as EPIPE and ends the run quietly. */
+		signal(SIGPIPE, SIG_IGN);
+		setvbuf(stdout, outbuf, _IOFBF, sizeof(outbuf));
+	}
+	switch (o.mode) {
+	case MODE_BATCH:
+		return run_batch(&o);
+	case MODE_TABLE:
+		return run_table(&o);
+	case MODE_SWEEP:
+		return run_sweep(&o);
+	case MODE_SELFTEST: {
+		int fails = td_self_test(stdout);
+		int rc = finish_output();
+		return rc ? rc : (fails ? TD_EX_FAIL : 0);
+	}
+	default: {
+		struct td_design d;
+		char source[TD_PATH_MAX];
+		struct td_tui_options to = { 0 };
+		if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO)) {
+			fprintf(stderr, "%s: the editor needs a terminal on standard "
+			    "input and output;\nuse '%s --batch' for a report "
+			    "without one.\n", progname, progname);
+			return TD_EX_USAGE;
+		}
+		load_design(&o, &d, source, sizeof(source));
+		to.path = o.preset ? source : NULL;
+		to.no_color = o.no_color;
+		to.no_mouse = o.no_mouse;
+		to.modified = o.nsets > 0;
+		return td_tui_run(&d, &to);
+	}
+	}
+}

@@ -1,0 +1,186 @@
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "td_num.h"
+#include "td_params.h"
+
+const struct td_param td_params[TD_NPARAM] = {
+#define TD_X_ROW(id, item_, key_, label_, sym, unit_, def_, kind_, lo, hi) \
+	[TD_P_##id] = { .key = key_, .label = label_, .symbol = sym, .unit = unit_, \
+	    .item = item_, .kind = kind_, .def = def_, .min = lo, .max = hi },
+	TD_PARAMS(TD_X_ROW)
+#undef TD_X_ROW
+};
+
+void
+td_design_default(struct td_design *d)
+{
+	memset(d, 0, sizeof(*d));
+	for (int i = 0; i < TD_NPARAM; i++)
+		d->v[i] = td_params[i].def;
+	snprintf(d->name, sizeof(d->name), "Table 1 lightweight truck");
+	snprintf(d->description, sizeof(d->description),
+	    "Typical lightweight transit truck: Table 1 of Platner (1976), the thesis's reference design");
+}
+
+int
+td_param_findn(const char *key, size_t len)
+{
+	for (int i = 0; i < TD_NPARAM; i++)
+		if (strlen(td_params[i].key) == len &&
+		    memcmp(td_params[i].key, key, len) == 0)
+			return i;
+	return -1;
+}
+
+int
+td_param_find(const char *key)
+{
+	return td_param_findn(key, strlen(key));
+}
+
+/* Levenshtein distance, capped: keys are short. */
+static size_t
+edit_distance(const char *a, const char *b)
+{
+	size_t la = strlen(a), lb = strlen(b);
+	size_t row[64];
+
+	if (la > 63 || lb > 63)
+		return (size_t)-1;
+	for (size_t j = 0; j <= lb; j++)
+		row[j] = j;
+	for (size_t i = 1; i <= la; i++) {
+		size_t diag = row[0];
+		row[0] = i;
+		for (size_t j = 1; j <= lb; j++) {
+			size_t up = row[j];
+			size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+			size_t best = diag + cost;
+			if (row[j] + 1 < best)
+				best = row[j] + 1;
+			if (row[j - 1] + 1 < best)
+				best = row[j - 1] + 1;
+			row[j] = best;
+			diag = up;
+		}
+	}
+	return row[lb];
+}
+
+const char *
+td_param_suggest(const char *key)
+{
+	const char *best = NULL;
+	size_t best_d = (size_t)-1;
+	size_t len = strlen(key);
+
+	for (int i = 0; i < TD_NPARAM; i++) {
+		const char *k = td_params[i].key;
+		size_t d = edit_distance(key, k);
+		/* A prefix of a key ("lateral_spring") is a good guess too. */
+		if (len >= 3 && strncmp(k, key, len) == 0)
+			d = d < 2 ? d : 2;
+		if (d < best_d) {
+			best_d = d;
+			best = k;
+		}
+	}
+	/* Suggest only when at most about a third of the key differs. */
+	if (best && best_d <= 2 + len / 3)
+		return best;
+	return NULL;
+}
+
+void
+td_param_range(int id, char *buf, size_t size)
+{
+	const struct td_param *p = &td_params[id];
+	char hi[TD_NUM_BUF];
+
+	td_num_format(p->max, hi);
+	switch (p->kind) {
+	case TD_INT:
+		snprintf(buf, size, "%g, %g or %g", p->min, p->min + 1, p->max);
+		break;
+	case TD_GE0:
+		snprintf(buf, size, "0 to %s %s", hi, p->unit);
+		break;
+	default:
+		snprintf(buf, size, "greater than 0, up to %s %s", hi, p->unit);
+		break;
+	}
+}
+
+int
+td_param_check(int id, double value, char *msg, size_t size)
+{
+	const struct td_param *p = &td_params[id];
+	char range[128], given[TD_NUM_BUF];
+	int ok;
+
+	if (!isfinite(value)) {
+		ok = 0;
+	} else {
+		switch (p->kind) {
+		case TD_INT:
+			ok = value >= p->min && value <= p->max &&
+			    value == floor(value);
+			break;
+		case TD_GE0:
+			ok = value >= 0 && value <= p->max;
+			break;
+		default:
+			ok = value > 0 && value <= p->max;
+			break;
+		}
+	}
+	if (ok)
+		return 0;
+	td_num_format(value, given);
+	td_param_range(id, range, sizeof(range));
+	snprintf(msg, size, "%s = %s is out of range; allowed: %s",
+	    p->key, given, range);
+	return -1;
+}
+
+int
+td_design_check(const struct td_design *d, char *msg, size_t size)
+{
+	for (int i = 0; i < TD_NPARAM; i++)
+		if (td_param_check(i, d->v[i], msg, size) != 0)
+			return -1;
+	if (!(d->v[TD_P_UNSPRUNG_WEIGHT] < d->v[TD_P_TRUCK_WEIGHT])) {
+		char u[TD_NUM_BUF], t[TD_NUM_BUF];
+		td_num_format(d->v[TD_P_UNSPRUNG_WEIGHT], u);
+		td_num_format(d->v[TD_P_TRUCK_WEIGHT], t);
+		snprintf(msg, size,
+		    "unsprung_weight = %s must be less than truck_weight = %s",
+		    u, t);
+		return -1;
+	}
+	return 0;
+}
+
+int
+td_param_parse(int id, const char *text, size_t len, double *out, char *msg,
+    size_t size)
+{
+	enum td_num_status st = td_num_parse(text, len, out);
+
+	if (st != TD_NUM_OK) {
+		char range[128], shown[44];
+		size_t n = len < 40 ? len : 40;
+		for (size_t i = 0; i < n; i++) {
+			unsigned char c = (unsigned char)text[i];
+			shown[i] = (c >= 0x20 && c < 0x7f) ? (char)c : '?';
+		}
+		strcpy(shown + n, len > n ? "..." : "");
+		td_param_range(id, range, sizeof(range));
+		snprintf(msg, size, "%s = '%s': %s; allowed: %s",
+		    td_params[id].key, shown, td_num_strerror(st), range);
+		return -1;
+	}
+	return td_param_check(id, *out, msg, size);
+}

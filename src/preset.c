@@ -1,0 +1,456 @@
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "td_num.h"
+#include "td_preset.h"
+
+static int
+is_space(char c)
+{
+	return c == ' ' || c == '\t';
+}
+
+static void
+trim(const char **b, const char **e)
+{
+	while (*b < *e && is_space(**b))
+		(*b)++;
+	while (*e > *b && is_space((*e)[-1]))
+		(*e)--;
+}
+
+/* Length of the UTF-8 sequence at s (at most n bytes), or 0 if invalid. */
+static size_t
+utf8_len(const unsigned char *s, size_t n)
+{
+	size_t len;
+	unsigned cp;
+
+	if (s[0] < 0x80)
+		return 1;
+	if (s[0] >= 0xc2 && s[0] <= 0xdf)
+		len = 2, cp = s[0] & 0x1f;
+	else if (s[0] >= 0xe0 && s[0] <= 0xef)
+		len = 3, cp = s[0] & 0x0f;
+	else if (s[0] >= 0xf0 && s[0] <= 0xf4)
+		len = 4, cp = s[0] & 0x07;
+	else
+		return 0;
+	if (len > n)
+		return 0;
+	for (size_t i = 1; i < len; i++) {
+		if ((s[i] & 0xc0) != 0x80)
+			return 0;
+		cp = (cp << 6) | (s[i] & 0x3f);
+	}
+	if ((len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) ||
+	    cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff))
+		return 0;
+	return len;
+}
+
+const char *
+td_text_check(const char *s, size_t len, size_t max)
+{
+	const unsigned char *u = (const unsigned char *)s;
+
+	if (len >= max)
+		return "text too long";
+	for (size_t i = 0; i < len;) {
+		size_t n = utf8_len(u + i, len - i);
+		if (n == 0)
+			return "not valid UTF-8";
+		if (n == 1 && (u[i] < 0x20 || u[i] == 0x7f) && u[i] != '\t')
+			return "control character in text";
+		i += n;
+	}
+	return NULL;
+}
+
+/* A short, printable echo of what was found, for messages. */
+static void
+echo(char *out, size_t size, const char *b, const char *e)
+{
+	size_t n = 0;
+	for (; b < e && n + 4 < size; b++) {
+		unsigned char c = (unsigned char)*b;
+		out[n++] = (c >= 0x20 && c < 0x7f) ? (char)c : '?';
+	}
+	if (b < e && n + 4 <= size) {
+		memcpy(out + n, "...", 3);
+		n += 3;
+	}
+	out[n] = '\0';
+}
+
+int
+td_preset_parse(const char *buf, size_t len, const char *fname,
+    struct td_design *d, struct td_error *err)
+{
+	int seen[TD_NPARAM] = { 0 };
+	int name_line = 0, desc_line = 0, nkeys = 0, unsprung_line = 0;
+	const char *p = buf, *end = buf + len;
+	int line = 0;
+	char msg[512];
+
+	td_error_clear(err);
+	memset(d, 0, sizeof(*d));
+	if (len >= 3 && memcmp(buf, "\xef\xbb\xbf", 3) == 0)
+		p += 3;
+	if (memchr(buf, '\0', len)) {
+		td_error_add(err, TD_EX_DATAERR,
+		    "%s: contains NUL bytes; not a text preset file", fname);
+		return -1;
+	}
+
+	while (p < end) {
+		const char *eol = memchr(p, '\n', (size_t)(end - p));
+		const char *b = p, *e = eol ? eol : end, *eq, *kb, *ke, *vb, *ve;
+		char shown[48];
+		int id;
+
+		p = eol ? eol + 1 : end;
+		line++;
+		if (e > b && e[-1] == '\r')
+			e--;
+		if ((size_t)(e - b) > TD_PRESET_MAX_LINE) {
+			td_error_add(err, TD_EX_DATAERR,
+			    "%s:%d: line longer than %d characters",
+			    fname, line, TD_PRESET_MAX_LINE);
+			continue;
+		}
+		trim(&b, &e);
+		if (b == e || *b == '#')
+			continue;
+		if (*b == '[') {
+			echo(shown, sizeof(shown), b, e);
+			td_error_add(err, TD_EX_DATAERR,
+			    "%s:%d: unknown section '%s'", fname, line, shown);
+			continue;
+		}
+		eq = memchr(b, '=', (size_t)(e - b));
+		if (!eq) {
+			echo(shown, sizeof(shown), b, e);
+			td_error_add(err, TD_EX_DATAERR,
+			    "%s:%d: expected 'key = value', found '%s'",
+			    fname, line, shown);
+			continue;
+		}
+		kb = b, ke = eq, vb = eq + 1, ve = e;
+		trim(&kb, &ke);
+		trim(&vb, &ve);
+		if (kb == ke) {
+			td_error_add(err, TD_EX_DATAERR,
+			    "%s:%d: missing key before '='", fname, line);
+			continue;
+		}
+
+		if ((ke - kb == 4 && memcmp(kb, "name", 4) == 0) ||
+		    (ke - kb == 11 && memcmp(kb, "description", 11) == 0)) {
+			int is_name = ke - kb == 4;
+			int *where = is_name ? &name_line : &desc_line;
+			char *dst = is_name ? d->name : d->description;
+			size_t max = is_name ? TD_NAME_MAX : TD_DESC_MAX;
+			const char *why = td_text_check(vb, (size_t)(ve - vb), max);
+			if (*where) {
+				td_error_add(err, TD_EX_DATAERR,
+				    "%s:%d: duplicate key '%s' (first set on line %d)",
+				    fname, line, is_name ? "name" : "description",
+				    *where);
+				continue;
+			}
+			*where = line;
+			if (why) {
+				td_error_add(err, TD_EX_DATAERR,
+				    "%s:%d: %s: %s (at most %zu bytes of UTF-8)",
+				    fname, line, is_name ? "name" : "description",
+				    why, max - 1);
+				continue;
+			}
+			memcpy(dst, vb, (size_t)(ve - vb));
+			dst[ve - vb] = '\0';
+			continue;
+		}
+
+		id = td_param_findn(kb, (size_t)(ke - kb));
+		if (id < 0) {
+			char key[64];
+			const char *hint;
+			echo(key, sizeof(key), kb, ke);
+			hint = td_param_suggest(key);
+			if (hint)
+				td_error_add(err, TD_EX_DATAERR,
+				    "%s:%d: unknown key '%s'; did you mean '%s'?",
+				    fname, line, key, hint);
+			else
+				td_error_add(err, TD_EX_DATAERR,
+				    "%s:%d: unknown key '%s'", fname, line, key);
+			continue;
+		}
+		if (seen[id]) {
+			td_error_add(err, TD_EX_DATAERR,
+			    "%s:%d: duplicate key '%s' (first set on line %d)",
+			    fname, line, td_params[id].key, seen[id]);
+			continue;
+		}
+		seen[id] = line;
+		nkeys++;
+		{
+			double v = 0;
+			if (td_param_parse(id, vb, (size_t)(ve - vb), &v, msg,
+			    sizeof(msg)) != 0) {
+				td_error_add(err, TD_EX_DATAERR, "%s:%d: %s",
+				    fname, line, msg);
+				continue;
+			}
+			d->v[id] = v;
+			if (id == TD_P_UNSPRUNG_WEIGHT)
+				unsprung_line = line;
+		}
+	}
+
+	if (nkeys < TD_NPARAM) {
+		char list[1024];
+		size_t n = 0;
+		int missing = 0;
+		list[0] = '\0';
+		for (int i = 0; i < TD_NPARAM; i++) {
+			if (seen[i])
+				continue;
+			missing++;
+			n += (size_t)snprintf(list + n, sizeof(list) - n, "%s%s",
+			    n ? ", " : "", td_params[i].key);
+		}
+		if (nkeys == 0 && err->count == 0)
+			td_error_add(err, TD_EX_DATAERR,
+			    "%s: no keys found: a preset needs all %d inputs",
+			    fname, TD_NPARAM);
+		else
+			td_error_add(err, TD_EX_DATAERR,
+			    "%s: missing %d key%s: %s", fname, missing,
+			    missing == 1 ? "" : "s", list);
+	}
+	if (err->count)
+		return -1;
+	if (td_design_check(d, msg, sizeof(msg)) != 0) {
+		td_error_add(err, TD_EX_DATAERR, "%s:%d: %s", fname,
+		    unsprung_line, msg);
+		return -1;
+	}
+	return 0;
+}
+
+int
+td_preset_load(const char *path, struct td_design *d, struct td_error *err)
+{
+	struct stat st;
+	char *buf;
+	size_t got = 0;
+	int fd, rc;
+
+	td_error_clear(err);
+	fd = open(path, O_RDONLY | O_CLOEXEC);
+	if (fd < 0) {
+		td_error_add(err, TD_EX_NOINPUT, "%s: cannot open: %s", path,
+		    strerror(errno));
+		return -1;
+	}
+	if (fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
+		td_error_add(err, TD_EX_NOINPUT, "%s: %s", path,
+		    S_ISDIR(st.st_mode) ? "is a directory, not a preset file" :
+		    strerror(errno));
+		close(fd);
+		return -1;
+	}
+	buf = malloc(TD_PRESET_MAX_BYTES + 1);
+	if (!buf) {
+		close(fd);
+		td_error_add(err, TD_EX_SOFTWARE, "%s: out of memory", path);
+		return -1;
+	}
+	for (;;) {
+		ssize_t n = read(fd, buf + got, TD_PRESET_MAX_BYTES + 1 - got);
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n < 0) {
+			td_error_add(err, TD_EX_NOINPUT, "%s: cannot read: %s",
+			    path, strerror(errno));
+			free(buf);
+			close(fd);
+			return -1;
+		}
+		if (n == 0)
+			break;
+		got += (size_t)n;
+		if (got > TD_PRESET_MAX_BYTES) {
+			td_error_add(err, TD_EX_DATAERR,
+			    "%s: file too large: a preset is at most %d bytes",
+			    path, TD_PRESET_MAX_BYTES);
+			free(buf);
+			close(fd);
+			return -1;
+		}
+	}
+	close(fd);
+	rc = td_preset_parse(buf, got, path, d, err);
+	free(buf);
+	return rc;
+}
+
+int
+td_preset_format(const struct td_design *d, char *buf, size_t size)
+{
+	size_t n = 0;
+	int w;
+
+#define PUT(...) do { \
+	w = snprintf(buf + n, size - n, __VA_ARGS__); \
+	if (w < 0 || (size_t)w >= size - n) \
+		return -1; \
+	n += (size_t)w; \
+} while (0)
+
+	PUT("# truckdyn preset; the format is described in truckdyn-preset(5).\n");
+	PUT("# Units are the thesis's: lb, in, s.\n");
+	if (d->name[0])
+		PUT("name = %s\n", d->name);
+	if (d->description[0])
+		PUT("description = %s\n", d->description);
+	for (int i = 0; i < TD_NPARAM; i++) {
+		const struct td_param *p = &td_params[i];
+		char num[TD_NUM_BUF];
+		td_num_format(d->v[i], num);
+		PUT("\n# %d. %s, %s (%s)\n%s = %s\n", p->item, p->label,
+		    p->symbol, p->unit, p->key, num);
+	}
+#undef PUT
+	return (int)n;
+}
+
+/* errno to exit code: could not create the file vs. failed while writing. */
+static int
+save_code(int e)
+{
+	return (e == ENOSPC || e == EIO || e == EDQUOT || e == EFBIG) ?
+	    TD_EX_IOERR : TD_EX_CANTCREAT;
+}
+
+static int
+write_all(int fd, const char *p, size_t n)
+{
+	while (n > 0) {
+		ssize_t w = write(fd, p, n);
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w < 0)
+			return -1;
+		if (w == 0) {
+			errno = EIO;
+			return -1;
+		}
+		p += w;
+		n -= (size_t)w;
+	}
+	return 0;
+}
+
+int
+td_preset_save(const char *path, const struct td_design *d,
+    struct td_error *err)
+{
+	char text[16384];
+	char *tmp, *dir, *slash;
+	const char *step;
+	struct stat st;
+	mode_t mode, mask;
+	int len, fd, e;
+	size_t plen = strlen(path);
+
+	td_error_clear(err);
+	len = td_preset_format(d, text, sizeof(text));
+	if (len < 0) {
+		td_error_add(err, TD_EX_SOFTWARE, "%s: preset text too long", path);
+		return -1;
+	}
+	/* The temporary file sits beside the target: rename is atomic only
+	 * within one file system. */
+	tmp = malloc(plen * 2 + 32);
+	if (!tmp) {
+		td_error_add(err, TD_EX_SOFTWARE, "%s: out of memory", path);
+		return -1;
+	}
+	dir = tmp + plen + 16;
+	slash = strrchr(path, '/');
+	if (!slash) {
+		strcpy(dir, ".");
+		snprintf(tmp, plen + 16, ".%s.XXXXXX", path);
+	} else {
+		size_t dl = slash == path ? 1 : (size_t)(slash - path);
+		memcpy(dir, path, dl);
+		dir[dl] = '\0';
+		snprintf(tmp, plen + 16, "%.*s.%s.XXXXXX",
+		    (int)(slash - path + 1), path, slash + 1);
+	}
+
+	/* Keep an existing file's permissions; a new one gets 0666 & ~umask. */
+	mask = umask(0);
+	umask(mask);
+	mode = (stat(path, &st) == 0) ? (st.st_mode & 07777) : (0666 & ~mask);
+	if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+		td_error_add(err, TD_EX_CANTCREAT, "%s: is a directory", path);
+		free(tmp);
+		return -1;
+	}
+
+	fd = mkstemp(tmp);
+	if (fd < 0) {
+		e = errno;
+		td_error_add(err, save_code(e), "%s: cannot create file in %s: %s",
+		    path, dir, strerror(e));
+		free(tmp);
+		return -1;
+	}
+	step = "write";
+	if (write_all(fd, text, (size_t)len) != 0)
+		goto fail;
+	step = "set permissions on";
+	if (fchmod(fd, mode) != 0)
+		goto fail;
+	step = "sync";
+	if (fsync(fd) != 0)
+		goto fail;
+	step = "close";
+	if (close(fd) != 0) {
+		fd = -1;
+		goto fail;
+	}
+	fd = -1;
+	step = "rename";
+	if (rename(tmp, path) != 0)
+		goto fail;
+	/* Make the rename itself durable; failure here loses nothing. */
+	{
+		int dfd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+		if (dfd >= 0) {
+			(void)fsync(dfd);
+			close(dfd);
+		}
+	}
+	free(tmp);
+	return 0;
+
+fail:
+	e = errno;
+	if (fd >= 0)
+		close(fd);
+	unlink(tmp);
+	td_error_add(err, save_code(e), "%s: cannot %s the new file: %s; "
+	    "the old file is unchanged", path, step, strerror(e));
+	free(tmp);
+	return -1;
+}
