@@ -97,6 +97,7 @@ $(BENCH_BIN): tests/bench/bench.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -o $@ tests/bench/bench.c $(LIB_A) $(GSL_LIBS) -lm
 
 bench: all $(BENCH_BIN)
+	@sh .ci/deps bench
 	$(BENCH_BIN)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/sweep.sh
 

@@ -52,6 +52,7 @@ enum td_roll_status td_roll(const struct td_design *d, double *hz,
 struct td_truck {
 	double f;      /* creep coefficient F = 3500 sqrt(d W_a), Eq. 16 */
 	double mt, it; /* truck mass and yaw moment of inertia */
+	double imt, iit; /* their reciprocals */
 	double a, b, r;/* half gauge, half wheel base, wheel radius */
 	double kappa;  /* a lambda / r */
 };

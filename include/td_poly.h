@@ -13,6 +13,11 @@
 int td_poly_roots(const double *c, int deg, double lo, double hi,
     double *roots);
 
+/* Every positive root at which the polynomial changes sign, increasing.
+ * Descartes' rule of signs settles the common cases (no root, exactly one)
+ * before the general search of td_poly_roots is needed. */
+int td_poly_positive_roots(const double *c, int deg, double *roots);
+
 /* An upper bound on the magnitude of every root (Cauchy), or 0 when the
  * polynomial is constant. */
 double td_poly_root_bound(const double *c, int deg);

@@ -27,13 +27,13 @@ td_state_matrix(const struct td_design *d, double v, double m[4][4])
 	m[0][2] = 1;
 	m[1][3] = 1;
 	/* M_t y'' = -(A/V) y' - K_Y y + 4F theta */
-	m[2][0] = -V(d, LATERAL_SPRING_RATE) / t.mt;
-	m[2][1] = 4 * t.f / t.mt;
-	m[2][2] = -bigA / (v * t.mt);
+	m[2][0] = -V(d, LATERAL_SPRING_RATE) * t.imt;
+	m[2][1] = 4 * t.f * t.imt;
+	m[2][2] = -bigA * t.imt / v;
 	/* I_t theta'' = -(B/V) theta' - K_theta theta - 4F (a lambda / r) y */
-	m[3][0] = -4 * t.f * t.kappa / t.it;
-	m[3][1] = -V(d, YAW_SPRING_RATE) / t.it;
-	m[3][3] = -bigB / (v * t.it);
+	m[3][0] = -4 * t.f * t.kappa * t.iit;
+	m[3][1] = -V(d, YAW_SPRING_RATE) * t.iit;
+	m[3][3] = -bigB * t.iit / v;
 }
 
 static int

@@ -67,43 +67,41 @@ td_truck_terms(const struct td_design *d, struct td_truck *t)
 	/* Weight on one axle: the car on four axles plus the sprung part of
 	 * two trucks. */
 	double wa = (V(d, CAR_WEIGHT) +
-	    2 * (V(d, TRUCK_WEIGHT) - V(d, UNSPRUNG_WEIGHT))) / 4;
+	    2 * (V(d, TRUCK_WEIGHT) - V(d, UNSPRUNG_WEIGHT))) * 0.25;
+	double wt = V(d, TRUCK_WEIGHT);
+	double rho2 = V(d, TRUCK_YAW_RADIUS) * V(d, TRUCK_YAW_RADIUS);
+	double q;
 
 	t->f = 3500 * sqrt(V(d, WHEEL_DIAMETER) * wa);
-	t->mt = V(d, TRUCK_WEIGHT) / TD_G;
-	t->it = t->mt * V(d, TRUCK_YAW_RADIUS) * V(d, TRUCK_YAW_RADIUS);
-	t->a = V(d, TRACK_GAUGE) / 2;
-	t->b = V(d, WHEEL_BASE) / 2;
-	t->r = V(d, WHEEL_DIAMETER) / 2;
-	t->kappa = t->a * V(d, CONING_RATIO) / t->r;
+	t->a = V(d, TRACK_GAUGE) * 0.5;
+	t->b = V(d, WHEEL_BASE) * 0.5;
+	t->r = V(d, WHEEL_DIAMETER) * 0.5;
+	/* One division serves 1/M_t, 1/I_t and 1/r: this runs per solve. */
+	q = 1 / (wt * rho2 * t->r);
+	t->mt = wt / TD_G;
+	t->it = t->mt * rho2;
+	t->imt = TD_G * rho2 * t->r * q;
+	t->iit = TD_G * t->r * q;
+	t->kappa = t->a * V(d, CONING_RATIO) * (wt * rho2 * q);
 }
 
 static void
 hunt_model(const struct td_design *d, struct hunt_model *m)
 {
 	struct td_truck t;
+	double imt, iit;
 
 	td_truck_terms(d, &t);
-	m->alpha = 4 * t.f / t.mt;
-	m->dy = V(d, LATERAL_DAMPING) / t.mt;
-	m->beta = 4 * t.f * (t.a * t.a + t.b * t.b) / t.it;
-	m->dth = V(d, YAW_DAMPING) / t.it;
-	m->ky = V(d, LATERAL_SPRING_RATE) / t.mt;
-	m->kth = V(d, YAW_SPRING_RATE) / t.it;
-	m->f1 = 4 * t.f / t.mt;
-	m->f2 = 4 * t.f * t.kappa / t.it;
-}
-
-/* Products of polynomials of degree <= 4 given as c[0..4]. */
-static void
-pmul(const double *p, int dp, const double *q, int dq, double *out)
-{
-	double t[5] = { 0 };
-	for (int i = 0; i <= dp; i++)
-		for (int j = 0; j <= dq; j++)
-			t[i + j] += p[i] * q[j];
-	for (int i = 0; i <= dp + dq; i++)
-		out[i] = t[i];
+	imt = t.imt;
+	iit = t.iit;
+	m->alpha = 4 * t.f * imt;
+	m->dy = V(d, LATERAL_DAMPING) * imt;
+	m->beta = 4 * t.f * (t.a * t.a + t.b * t.b) * iit;
+	m->dth = V(d, YAW_DAMPING) * iit;
+	m->ky = V(d, LATERAL_SPRING_RATE) * imt;
+	m->kth = V(d, YAW_SPRING_RATE) * iit;
+	m->f1 = m->alpha;
+	m->f2 = 4 * t.f * t.kappa * iit;
 }
 
 void
@@ -111,62 +109,61 @@ td_hunting_poly(const struct td_design *d, double c[5], double *vscale)
 {
 	struct hunt_model m;
 	double s, big = 0;
-	double A[2], B[2], T1[2], T2[2], AB[3], T1s[3], D[3], N[5], T1T2[3];
-	double t3, g;
+	double a0, a1, b0, b1, t10, t11, t20, t21, ab0, ab1, ab2;
+	double q0, q1, q2, g, t3s, d0, d1, d2;
 
 	hunt_model(d, &m);
-	/* Speed unit: where the speed-dependent damping of Eq. 19 matches its
-	 * creep term, or the thesis's starting guess when there is no damper. */
-	s = m.dy > 0 ? m.alpha / m.dy : 1200.0;
-	if (m.dth > 0 && m.beta / m.dth < s)
-		s = m.beta / m.dth;
-	if (!(s > 0) || !isfinite(s))
-		s = 1200.0;
+	/* Speed unit: the thesis's starting guess, near typical critical
+	 * speeds.  The per-unit-mass form already keeps the coefficients of
+	 * moderate size; the final normalisation takes care of the rest. */
+	s = 1200.0;
 	*vscale = s;
 
-	/* With V = s u: A = alpha + dy s u, etc. */
-	A[0] = m.alpha;
-	A[1] = m.dy * s;
-	B[0] = m.beta;
-	B[1] = m.dth * s;
-	T1[0] = A[0] + B[0];
-	T1[1] = A[1] + B[1];
-	T2[0] = A[0] * m.kth + B[0] * m.ky;
-	T2[1] = A[1] * m.kth + B[1] * m.ky;
-	t3 = m.kth - m.ky;
+	/* With V = s u, every factor is linear in u: A = a0 + a1 u, ... */
+	a0 = m.alpha;
+	a1 = m.dy * s;
+	b0 = m.beta;
+	b1 = m.dth * s;
+	t10 = a0 + b0;
+	t11 = a1 + b1;
+	t20 = a0 * m.kth + b0 * m.ky;
+	t21 = a1 * m.kth + b1 * m.ky;
+	t3s = (m.kth - m.ky) * (m.kth - m.ky);
 	g = m.f1 * m.f2;
-
-	pmul(A, 1, B, 1, AB);
-	pmul(T1, 1, T1, 1, T1s);
-	for (int i = 0; i < 3; i++)
-		D[i] = g * T1s[i] - AB[i] * t3 * t3;
-	pmul(T1, 1, T2, 1, T1T2);
-	pmul(AB, 2, T1T2, 2, N);
-	/* P(u) = s^2 u^2 D(u) - N(u) */
-	c[0] = -N[0];
-	c[1] = -N[1];
-	c[2] = s * s * D[0] - N[2];
-	c[3] = s * s * D[1] - N[3];
-	c[4] = s * s * D[2] - N[4];
+	/* AB, T1 T2 and D = g T1^2 - AB T3^2 (quadratics in u) */
+	ab0 = a0 * b0;
+	ab1 = a0 * b1 + a1 * b0;
+	ab2 = a1 * b1;
+	q0 = t10 * t20;
+	q1 = t10 * t21 + t11 * t20;
+	q2 = t11 * t21;
+	d0 = g * t10 * t10 - ab0 * t3s;
+	d1 = g * 2 * t10 * t11 - ab1 * t3s;
+	d2 = g * t11 * t11 - ab2 * t3s;
+	/* P(u) = s^2 u^2 D(u) - AB(u) T1T2(u) */
+	c[0] = -ab0 * q0;
+	c[1] = -(ab0 * q1 + ab1 * q0);
+	c[2] = s * s * d0 - (ab0 * q2 + ab1 * q1 + ab2 * q0);
+	c[3] = s * s * d1 - (ab1 * q2 + ab2 * q1);
+	c[4] = s * s * d2 - ab2 * q2;
 	for (int i = 0; i < 5; i++)
 		if (fabs(c[i]) > big)
 			big = fabs(c[i]);
-	if (big > 0)
+	if (big > 0) {
+		big = 1 / big;
 		for (int i = 0; i < 5; i++)
-			c[i] /= big;
+			c[i] *= big;
+	}
 }
 
 int
 td_hunting_roots(const struct td_design *d, double roots_ins[4])
 {
-	double c[5], s, bound;
+	double c[5], s;
 	int n;
 
 	td_hunting_poly(d, c, &s);
-	bound = td_poly_root_bound(c, 4);
-	if (!(bound > 0))
-		return 0;
-	n = td_poly_roots(c, 4, 0.0, bound * 1.0000001, roots_ins);
+	n = td_poly_positive_roots(c, 4, roots_ins);
 	for (int i = 0; i < n; i++)
 		roots_ins[i] *= s;
 	return n;

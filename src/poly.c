@@ -27,27 +27,35 @@ td_poly_root_bound(const double *c, int deg)
 	deg = true_degree(c, deg);
 	if (deg == 0)
 		return 0;
-	for (int i = 0; i < deg; i++) {
-		double r = fabs(c[i] / c[deg]);
-		if (r > m)
-			m = r;
-	}
-	return 1 + m;
+	for (int i = 0; i < deg; i++)
+		if (fabs(c[i]) > m)
+			m = fabs(c[i]);
+	return 1 + m / fabs(c[deg]);
 }
 
-/* The one root of a polynomial that is monotone on [a, b] with
- * fa = p(a) and fb = p(b) of opposite signs.  Newton steps are taken
- * only while they stay inside the shrinking bracket. */
+/* A root of p in [a, b], where fa = p(a) and p(b) have opposite signs:
+ * the only one when p is monotone there or has a single root there.
+ * Halley steps are taken only while they stay inside the shrinking
+ * bracket; otherwise the bracket is halved, so it always converges. */
 static double
-bracketed_root(const double *c, const double *dc, int deg, double a,
-    double b, double fa)
+bracketed_root(const double *c, int deg, double a, double b, double fa,
+    double x)
 {
-	double x = 0.5 * (a + b);
+	/* Without a better guess, start at the end where p has the sign of
+	 * the leading coefficient: Newton comes down monotonically there. */
+	if (!(x > a && x < b))
+		x = ((fa < 0) == (c[deg] < 0)) ? a : b;
+
+	double prev = INFINITY;
 
 	for (int it = 0; it < 200; it++) {
-		double f = td_poly_eval(c, deg, x);
-		double df = td_poly_eval(dc, deg - 1, x);
-		double nx;
+		double f = c[deg], df = 0, nx, step;
+
+		/* p and p' in one Horner pass. */
+		for (int i = deg - 1; i >= 0; i--) {
+			df = df * x + f;
+			f = f * x + c[i];
+		}
 
 		if (f == 0)
 			return x;
@@ -58,16 +66,22 @@ bracketed_root(const double *c, const double *dc, int deg, double a,
 			b = x;
 		}
 		nx = df != 0 ? x - f / df : a;
-		if (!(nx > a && nx < b))
+		if (!(nx > a && nx < b)) {
+			if (isinf(b))
+				b = td_poly_root_bound(c, deg);
 			nx = 0.5 * (a + b);
-		if (nx == x || b - a <= 4e-16 * fabs(nx))
-			return nx;
-		/* When Newton barely moves, its next step is below rounding. */
-		if (fabs(nx - x) <= 1e-15 * fabs(nx)) {
-			double fn = td_poly_eval(c, deg, nx);
-			if (fn == 0 || (fn < 0) != (f < 0) || fabs(fn) >= fabs(f))
-				return nx;
 		}
+		step = fabs(nx - x);
+		/* Stop when the error left is below 1e-11.  While Newton
+		 * converges quadratically (this step far below the last), the
+		 * error after it is about step^3 / prev^2.  A 1e-12 step ends
+		 * it in any case (linear convergence near a double root), as
+		 * does a closed bracket. */
+		if ((step <= 0.1 * prev && isfinite(prev) &&
+		    step * step * step <= 1e-11 * fabs(nx) * prev * prev) ||
+		    step <= 1e-12 * fabs(nx) || b - a <= 4e-16 * fabs(nx))
+			return nx;
+		prev = step;
 		x = nx;
 	}
 	return x;
@@ -117,8 +131,8 @@ td_poly_roots(const double *c, int deg, double lo, double hi, double *roots)
 				if (!isnan(pending))
 					roots[nroot++] = pending;
 				else
-					roots[nroot++] = bracketed_root(c, dc,
-					    deg, a, b, td_poly_eval(c, deg, a));
+					roots[nroot++] = bracketed_root(c, deg,
+					    a, b, td_poly_eval(c, deg, a), NAN);
 			}
 			pending = NAN;
 			if (fb != 0 || fa == 0)
@@ -127,4 +141,69 @@ td_poly_roots(const double *c, int deg, double lo, double hi, double *roots)
 		}
 	}
 	return nroot;
+}
+
+/* Sign changes in the coefficient sequence (Descartes' rule of signs:
+ * the number of positive roots is this, or less by an even number). */
+static int
+sign_changes(const double *c, int deg)
+{
+	int n = 0, last = 0;
+	for (int i = 0; i <= deg; i++) {
+		int sg = c[i] > 0 ? 1 : c[i] < 0 ? -1 : 0;
+		if (sg && last && sg != last)
+			n++;
+		if (sg)
+			last = sg;
+	}
+	return n;
+}
+
+/* Kioustelidis' bound on the positive roots: 2 max (|c_i| / c_n)^(1/(n-i))
+ * over the coefficients whose sign differs from the leading one.  Much
+ * tighter than Cauchy's for this use, so the search starts close. */
+static double
+positive_root_bound(const double *c, int deg)
+{
+	double m = 0, lead = c[deg];
+
+	for (int i = 0; i < deg; i++) {
+		double r;
+		if (c[i] == 0 || (c[i] < 0) == (lead < 0))
+			continue;
+		r = pow(fabs(c[i] / lead), 1.0 / (deg - i));
+		if (r > m)
+			m = r;
+	}
+	return 2 * m;
+}
+
+int
+td_poly_positive_roots(const double *c, int deg, double *roots)
+{
+	double bound, f0;
+	int changes;
+
+	deg = true_degree(c, deg);
+	if (deg <= 0)
+		return 0;
+	changes = sign_changes(c, deg);
+	if (changes == 0)
+		return 0;
+	f0 = c[0];
+	if (changes == 1 && f0 != 0) {
+		/* Exactly one positive root, and p(0), p(bound) differ in sign:
+		 * no need to find the turning points first.  The root of the
+		 * even part c0 + c2 x^2 is a good first guess when the odd
+		 * terms are small (the thesis's zero-damping estimate). */
+		double guess = (deg >= 2 && c[2] != 0 && -c[0] / c[2] > 0) ?
+		    sqrt(-c[0] / c[2]) : NAN;
+		/* With a guess the bound only guards the bracket, and is found
+		 * only if a step leaves it.  Without one, the search starts at
+		 * the bound, so take the tighter one. */
+		bound = isnan(guess) ? positive_root_bound(c, deg) : INFINITY;
+		roots[0] = bracketed_root(c, deg, 0.0, bound, f0, guess);
+		return 1;
+	}
+	return td_poly_roots(c, deg, 0.0, positive_root_bound(c, deg), roots);
 }
