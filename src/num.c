@@ -189,7 +189,7 @@ td_num_format(double x, char *buf)
 	if (!isfinite(x))
 		return (size_t)snprintf(buf, TD_NUM_BUF, "%s",
 		    isnan(x) ? "nan" : (neg ? "-inf" : "inf"));
-	if (a < 1e-5 || a >= 1e17)
+	if (a < 1e-4 || a >= 1e17) /* where %g too would use an exponent */
 		return format_slow(x, buf);
 
 	/* Fewest fraction digits k such that n / 10^k == a.  Both n and 10^k

@@ -226,7 +226,7 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 			n += (size_t)snprintf(list + n, sizeof(list) - n, "%s%s",
 			    n ? ", " : "", td_params[i].key);
 		}
-		if (nkeys == 0 && err->count == 0)
+		if (nkeys == 0 && !name_line && !desc_line && err->count == 0)
 			td_error_add(err, TD_EX_DATAERR,
 			    "%s: no keys found: a preset needs all %d inputs",
 			    fname, TD_NPARAM);
