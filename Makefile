@@ -80,12 +80,16 @@ $(UNIT_BIN): $(UNIT_SRC) $(LIB_A) | $(BUILD)
 unit: test-deps $(UNIT_BIN)
 	$(UNIT_BIN)
 
-e2e: test-deps all
-	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/e2e.sh
+e2e: test-deps all $(JSONCHECK)
+	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) sh tests/e2e.sh
 
-check: test-deps all $(UNIT_BIN)
+JSONCHECK = $(BUILD)/jsoncheck
+$(JSONCHECK): tests/jsoncheck.c | $(BUILD)
+	$(CC) $(ALL_CFLAGS) -o $@ tests/jsoncheck.c $(JANSSON_LIBS)
+
+check: test-deps all $(UNIT_BIN) $(JSONCHECK)
 	$(UNIT_BIN)
-	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/e2e.sh
+	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) sh tests/e2e.sh
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
 SAN_FLAGS = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
