@@ -1,0 +1,199 @@
+/* The editor's state and actions, without a terminal.
+ *
+ * The screen code turns terminal input into the TD_K_* codes below (a
+ * character is its own code), feeds them to td_editor_key() and draws
+ * whatever the state says.  Tests and fuzzers drive this directly. */
+#ifndef TD_EDITOR_H
+#define TD_EDITOR_H
+
+#include <stddef.h>
+#include <sys/types.h>
+#include <time.h>
+
+#include "td_lineedit.h"
+#include "td_params.h"
+#include "td_paths.h"
+#include "td_physics.h"
+#include "td_undo.h"
+
+/* Keys that are not characters sit above Unicode. */
+enum td_key {
+	TD_K_UP = 0x110000, TD_K_DOWN, TD_K_LEFT, TD_K_RIGHT, TD_K_HOME,
+	TD_K_END, TD_K_PGUP, TD_K_PGDN, TD_K_BACKSPACE, TD_K_DELETE,
+	TD_K_ENTER, TD_K_ESC, TD_K_TAB,
+	TD_K_F1, TD_K_F2, TD_K_F3, TD_K_F4, TD_K_F5, TD_K_F6, TD_K_F7,
+	TD_K_F8, TD_K_F9, TD_K_F10
+};
+#define TD_CTRL(c) ((c) & 0x1f)
+
+/* What the screen must do after a key (htop-style flags). */
+#define TD_F_HANDLED 0x01
+#define TD_F_REDRAW  0x02
+#define TD_F_QUIT    0x04
+#define TD_F_SUSPEND 0x08 /* Ctrl-Z: the screen code stops the process */
+#define TD_F_REPAINT 0x10 /* Ctrl-L: redraw the whole terminal */
+
+enum td_ed_mode {
+	TD_ED_TABLE,   /* moving among the inputs */
+	TD_ED_EDIT,    /* typing a value */
+	TD_ED_PROMPT,  /* typing a path (save as) */
+	TD_ED_ASK,     /* a yes/no(/cancel) question on the message line */
+	TD_ED_PICKER,  /* choosing a preset to open */
+	TD_ED_HELP     /* the key list */
+};
+
+/* Contexts of the key table: where a binding applies. */
+enum td_ctx {
+	TD_CTX_TABLE = 1, TD_CTX_EDIT = 2, TD_CTX_PICKER = 4, TD_CTX_ASK = 8,
+	TD_CTX_PROMPT = 16, TD_CTX_HELP = 32
+};
+
+enum td_action {
+	TD_A_NONE, TD_A_UP, TD_A_DOWN, TD_A_PGUP, TD_A_PGDN, TD_A_FIRST,
+	TD_A_LAST, TD_A_EDIT, TD_A_STEP_DOWN, TD_A_STEP_UP, TD_A_UNDO,
+	TD_A_REDO, TD_A_SAVE, TD_A_SAVE_AS, TD_A_OPEN, TD_A_QUIT, TD_A_HELP,
+	TD_A_REPAINT, TD_A_SUSPEND,
+	TD_A_LE_LEFT, TD_A_LE_RIGHT, TD_A_LE_HOME, TD_A_LE_END,
+	TD_A_LE_BACKSPACE, TD_A_LE_DELETE, TD_A_LE_KILL,
+	TD_A_COMMIT, TD_A_CANCEL, TD_A_YES, TD_A_NO,
+	TD_A_PICK_OPEN, TD_A_CLOSE
+};
+
+/* One binding: up to four keys, their names as shown to the user, the
+ * action, the contexts, and a key-bar label (NULL: help screen only).
+ * The dispatcher, the key bar and the help screen all read this table. */
+struct td_keybind {
+	int keys[4];
+	const char *names;
+	const char *barkey;
+	const char *bar;
+	const char *help;
+	enum td_action action;
+	int ctx;
+};
+
+extern const struct td_keybind td_keytable[];
+extern const size_t td_nkeytable;
+/* Keys that start an edit by being typed (not in the table as keys). */
+#define TD_EDIT_START_CHARS "0123456789.-"
+
+/* One preset offered by the picker. */
+struct td_pick {
+	char path[TD_PATH_MAX];
+	char name[TD_NAME_MAX];
+	char description[TD_DESC_MAX];
+	int bad; /* did not load; description holds the reason */
+};
+
+struct td_file_id {
+	int known;
+	dev_t dev;
+	ino_t ino;
+	off_t size;
+	struct timespec mtime;
+};
+
+enum td_ask_kind { TD_ASK_SAVE_CHANGES, TD_ASK_OVERWRITE };
+enum td_pending { TD_PEND_NONE, TD_PEND_QUIT, TD_PEND_OPEN };
+
+#define TD_MSG_MAX 1024
+
+struct td_editor {
+	struct td_design d;          /* the committed design */
+	struct td_results r;
+	struct td_design saved;      /* as last loaded or saved */
+	int saved_known;             /* 0: modified until saved (--set) */
+	char path[TD_PATH_MAX];      /* "" for the built-in design */
+	struct td_file_id fid;       /* the file as last read or written */
+	struct td_undo undo;
+
+	enum td_ed_mode mode;
+	int row;                     /* selected input, 0..TD_NPARAM-1 */
+	int top;                     /* first row shown; kept by the screen */
+	int page;                    /* rows shown; set by the screen */
+
+	/* TD_ED_EDIT: the value being typed and its preview. */
+	struct td_lineedit le;
+	size_t le_first;             /* first character shown */
+	int preview_ok;
+	struct td_design pd;
+	struct td_results pr;
+
+	/* TD_ED_PROMPT: a path. */
+	struct td_lineedit prompt;
+	size_t prompt_first;
+	const char *prompt_label;
+
+	/* TD_ED_ASK */
+	enum td_ask_kind ask;
+	char ask_path[TD_PATH_MAX];  /* the file the question is about */
+	char ask_text[TD_PATH_MAX + 128];
+
+	/* What to do after a save or a "no" succeeds. */
+	enum td_pending pending;
+	struct td_design pend_design;
+	char pend_path[TD_PATH_MAX];
+	struct td_file_id pend_fid;
+
+	/* TD_ED_PICKER */
+	struct td_pick *picks;
+	int npicks, pick_sel, pick_top;
+	struct td_lineedit pick_path; /* a typed path, used when not empty */
+	size_t pick_first;
+
+	/* TD_ED_HELP */
+	enum td_ed_mode help_back;
+	int help_top;
+
+	char msg[TD_MSG_MAX];
+	int msg_error;
+	int quit;
+};
+
+/* Starts the editor on a valid design; path NULL means built-in.
+ * modified: start marked modified (the design is not the file's). */
+void td_editor_init(struct td_editor *ed, const struct td_design *d,
+    const char *path, int modified);
+void td_editor_free(struct td_editor *ed);
+/* Feeds one key; returns TD_F_* flags. */
+int td_editor_key(struct td_editor *ed, int key);
+/* Selects an input row (a mouse click); ignored outside the table. */
+int td_editor_select(struct td_editor *ed, int row);
+/* Selects a picker entry (a mouse click). */
+int td_editor_pick_select(struct td_editor *ed, int i);
+
+int td_editor_modified(const struct td_editor *ed);
+/* The results to show: the preview while a valid value is typed. */
+const struct td_results *td_editor_results(const struct td_editor *ed,
+    int *preview);
+/* The design those results belong to. */
+const struct td_design *td_editor_shown(const struct td_editor *ed);
+/* The key table's context for the current mode. */
+int td_editor_ctx(const struct td_editor *ed);
+/* The action bound to a key in a context, or TD_A_NONE. */
+enum td_action td_keytable_lookup(int ctx, int key);
+/* The name to use for the current file in messages. */
+const char *td_editor_filename(const struct td_editor *ed);
+
+/* Sets the message line (printf-style). */
+void td_editor_msg(struct td_editor *ed, int error, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+
+/* The file actions, in editor_files.c. */
+void td_editor_save(struct td_editor *ed);
+void td_editor_save_as(struct td_editor *ed);
+void td_editor_open(struct td_editor *ed);
+void td_editor_quit(struct td_editor *ed);
+void td_editor_close_picker(struct td_editor *ed);
+/* Applies an editing action or a typed character to a field; returns 1
+ * when the text changed, 0 when not, -1 when the key is not for it. */
+int td_editor_field_key(struct td_lineedit *le, enum td_action a, int key);
+int td_editor_key_prompt(struct td_editor *ed, enum td_action a, int key);
+int td_editor_key_ask(struct td_editor *ed, enum td_action a);
+int td_editor_key_picker(struct td_editor *ed, enum td_action a, int key);
+/* Records what a file looks like on disk now. */
+void td_file_id_read(const char *path, struct td_file_id *id);
+/* Non-zero when the file on disk is no longer the one recorded. */
+int td_file_id_changed(const char *path, const struct td_file_id *id);
+
+#endif

@@ -1,0 +1,170 @@
+/* The one-line text field: see td_lineedit.h. */
+#include <string.h>
+#include <wchar.h>
+#include <wctype.h>
+
+#include "td_lineedit.h"
+
+void
+td_le_clear(struct td_lineedit *le)
+{
+	le->len = le->cur = 0;
+	le->buf[0] = L'\0';
+}
+
+void
+td_le_set(struct td_lineedit *le, const char *text)
+{
+	mbstate_t st;
+	size_t left = strlen(text);
+
+	td_le_clear(le);
+	memset(&st, 0, sizeof(st));
+	while (left > 0 && le->len < TD_LE_MAX) {
+		wchar_t wc;
+		size_t n = mbrtowc(&wc, text, left, &st);
+		if (n == (size_t)-1 || n == (size_t)-2) {
+			/* Keep going after a bad byte instead of losing the rest. */
+			wc = 0xFFFD;
+			n = 1;
+			memset(&st, 0, sizeof(st));
+		} else if (n == 0) {
+			break;
+		}
+		le->buf[le->len++] = wc;
+		text += n;
+		left -= n;
+	}
+	le->buf[le->len] = L'\0';
+	le->cur = le->len;
+}
+
+int
+td_le_insert(struct td_lineedit *le, wchar_t c)
+{
+	if (le->len >= TD_LE_MAX || c == L'\0' || !iswprint((wint_t)c))
+		return -1;
+	memmove(&le->buf[le->cur + 1], &le->buf[le->cur],
+	    (le->len - le->cur + 1) * sizeof(wchar_t));
+	le->buf[le->cur++] = c;
+	le->len++;
+	return 0;
+}
+
+static void
+cut(struct td_lineedit *le, size_t from, size_t to)
+{
+	memmove(&le->buf[from], &le->buf[to],
+	    (le->len - to + 1) * sizeof(wchar_t));
+	le->len -= to - from;
+	le->cur = from;
+}
+
+int
+td_le_apply(struct td_lineedit *le, enum td_le_op op)
+{
+	switch (op) {
+	case TD_LE_LEFT:
+		if (le->cur > 0)
+			le->cur--;
+		return 0;
+	case TD_LE_RIGHT:
+		if (le->cur < le->len)
+			le->cur++;
+		return 0;
+	case TD_LE_HOME:
+		le->cur = 0;
+		return 0;
+	case TD_LE_END:
+		le->cur = le->len;
+		return 0;
+	case TD_LE_BACKSPACE:
+		if (le->cur == 0)
+			return 0;
+		cut(le, le->cur - 1, le->cur);
+		return 1;
+	case TD_LE_DELETE:
+		if (le->cur == le->len)
+			return 0;
+		cut(le, le->cur, le->cur + 1);
+		return 1;
+	case TD_LE_KILL:
+		if (le->cur == 0)
+			return 0;
+		cut(le, 0, le->cur);
+		return 1;
+	}
+	return 0;
+}
+
+int
+td_le_text(const struct td_lineedit *le, char *out, size_t size)
+{
+	return td_le_text_from(le, 0, out, size);
+}
+
+int
+td_le_text_from(const struct td_lineedit *le, size_t from, char *out,
+    size_t size)
+{
+	mbstate_t st;
+	char mb[16];
+	size_t w = 0;
+
+	if (size == 0)
+		return -1;
+	memset(&st, 0, sizeof(st));
+	for (size_t i = from; i < le->len; i++) {
+		size_t n = wcrtomb(mb, le->buf[i], &st);
+		if (n == (size_t)-1) {
+			/* Not representable in this locale. */
+			mb[0] = '?';
+			n = 1;
+			memset(&st, 0, sizeof(st));
+		}
+		if (w + n >= size) {
+			out[w] = '\0';
+			return -1;
+		}
+		memcpy(out + w, mb, n);
+		w += n;
+	}
+	out[w] = '\0';
+	return (int)w;
+}
+
+static int
+char_width(wchar_t c)
+{
+	int w = wcwidth(c);
+	return w < 0 ? 1 : w;
+}
+
+int
+td_le_width(const struct td_lineedit *le, size_t from, size_t to)
+{
+	int w = 0;
+
+	if (to > le->len)
+		to = le->len;
+	for (size_t i = from; i < to; i++)
+		w += char_width(le->buf[i]);
+	return w;
+}
+
+size_t
+td_le_scroll(const struct td_lineedit *le, int width, size_t first)
+{
+	int cw;
+
+	if (width < 1)
+		return le->cur;
+	if (first > le->cur)
+		first = le->cur;
+	/* The cursor cell itself needs a column: a wide character under it,
+	 * or one blank at the end of the text. */
+	cw = le->cur < le->len ? char_width(le->buf[le->cur]) : 1;
+	while (first < le->cur && td_le_width(le, first, le->cur) + cw > width)
+		first++;
+	return first;
+}

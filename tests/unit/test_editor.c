@@ -1,0 +1,750 @@
+/* Unit tests of the editor without a terminal (cmocka): the line editor,
+ * the undo stack, the key table and the key dispatcher with its file
+ * actions. */
+#include <locale.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "td_editor.h"
+#include "td_lineedit.h"
+#include "td_num.h"
+#include "td_preset.h"
+#include "td_undo.h"
+
+static char tmpdir[256];
+
+static int
+setup_tmp(void **state)
+{
+	char xdg[300];
+
+	(void)state;
+	snprintf(tmpdir, sizeof(tmpdir), "/tmp/td-editor-XXXXXX");
+	if (!mkdtemp(tmpdir))
+		return -1;
+	snprintf(xdg, sizeof(xdg), "%s/data", tmpdir);
+	setenv("XDG_DATA_HOME", xdg, 1);
+	return 0;
+}
+
+static int
+teardown_tmp(void **state)
+{
+	char cmd[300];
+
+	(void)state;
+	snprintf(cmd, sizeof(cmd), "rm -rf '%s'", tmpdir);
+	return system(cmd) == 0 ? 0 : -1;
+}
+
+static void
+le_text(const struct td_lineedit *le, char *buf)
+{
+	assert_true(td_le_text(le, buf, 256) >= 0);
+}
+
+/* ---- line editor ---- */
+
+static void
+test_le_keys(void **state)
+{
+	struct td_lineedit le;
+	char t[256];
+
+	(void)state;
+	td_le_set(&le, "2550");
+	assert_int_equal(le.len, 4);
+	assert_int_equal(le.cur, 4);
+	td_le_apply(&le, TD_LE_LEFT);
+	td_le_apply(&le, TD_LE_LEFT);
+	assert_int_equal(td_le_insert(&le, L'9'), 0);
+	le_text(&le, t);
+	assert_string_equal(t, "25950");
+	assert_int_equal(le.cur, 3);
+	assert_int_equal(td_le_apply(&le, TD_LE_BACKSPACE), 1);
+	le_text(&le, t);
+	assert_string_equal(t, "2550");
+	assert_int_equal(td_le_apply(&le, TD_LE_DELETE), 1);
+	le_text(&le, t);
+	assert_string_equal(t, "250");
+	td_le_apply(&le, TD_LE_HOME);
+	assert_int_equal(le.cur, 0);
+	assert_int_equal(td_le_apply(&le, TD_LE_BACKSPACE), 0);
+	assert_int_equal(td_le_apply(&le, TD_LE_LEFT), 0);
+	assert_int_equal(le.cur, 0);
+	td_le_apply(&le, TD_LE_END);
+	assert_int_equal(le.cur, 3);
+	assert_int_equal(td_le_apply(&le, TD_LE_DELETE), 0);
+	td_le_apply(&le, TD_LE_RIGHT);
+	assert_int_equal(le.cur, 3);
+	/* Ctrl-U: from the start to the cursor, as in a shell. */
+	td_le_apply(&le, TD_LE_LEFT);
+	assert_int_equal(td_le_apply(&le, TD_LE_KILL), 1);
+	le_text(&le, t);
+	assert_string_equal(t, "0");
+	assert_int_equal(le.cur, 0);
+	assert_int_equal(td_le_apply(&le, TD_LE_KILL), 0);
+	/* Control characters are not text. */
+	assert_int_equal(td_le_insert(&le, L'\t'), -1);
+	assert_int_equal(td_le_insert(&le, 0x1b), -1);
+	le_text(&le, t);
+	assert_string_equal(t, "0");
+}
+
+static void
+test_le_wide(void **state)
+{
+	struct td_lineedit le;
+	char t[256];
+
+	(void)state;
+	if (!setlocale(LC_CTYPE, "C.UTF-8"))
+		skip();
+	/* a, CJK (2 columns), e with a combining acute (0 columns), b. */
+	td_le_set(&le, "a\xe6\xbc\xa2" "e\xcc\x81" "b");
+	assert_int_equal(le.len, 5);
+	assert_int_equal(td_le_width(&le, 0, le.len), 5);
+	assert_int_equal(td_le_width(&le, 1, 2), 2);
+	td_le_apply(&le, TD_LE_HOME);
+	td_le_apply(&le, TD_LE_RIGHT);
+	td_le_apply(&le, TD_LE_RIGHT);
+	assert_int_equal(le.cur, 2);
+	assert_int_equal(td_le_width(&le, 0, le.cur), 3);
+	/* Backspace removes the whole wide character. */
+	td_le_apply(&le, TD_LE_BACKSPACE);
+	le_text(&le, t);
+	assert_string_equal(t, "ae\xcc\x81" "b");
+	assert_int_equal(td_le_insert(&le, 0x25B2), 0);
+	le_text(&le, t);
+	assert_string_equal(t, "a\xe2\x96\xb2" "e\xcc\x81" "b");
+	/* A byte that is not UTF-8 becomes U+FFFD, the rest is kept. */
+	td_le_set(&le, "1\xff" "2");
+	assert_int_equal(le.len, 3);
+	assert_true(le.buf[1] == 0xFFFD);
+	assert_true(le.buf[2] == L'2');
+	/* Scrolling keeps the cursor (and its cell) inside the field. */
+	td_le_set(&le, "\xe6\xbc\xa2\xe6\xbc\xa2\xe6\xbc\xa2\xe6\xbc\xa2");
+	assert_int_equal(td_le_scroll(&le, 5, 0), 2);
+	assert_true(td_le_width(&le, 2, le.cur) + 1 <= 5);
+	td_le_apply(&le, TD_LE_HOME);
+	assert_int_equal(td_le_scroll(&le, 5, 2), 0);
+	{
+		char part[64];
+		td_le_set(&le, "abcdef");
+		assert_int_equal(td_le_text_from(&le, 4, part, sizeof(part)), 2);
+		assert_string_equal(part, "ef");
+		/* Too small a buffer is reported, never overrun. */
+		assert_int_equal(td_le_text(&le, part, 4), -1);
+		assert_string_equal(part, "abc");
+	}
+	setlocale(LC_CTYPE, "C");
+}
+
+static void
+test_le_full(void **state)
+{
+	struct td_lineedit le;
+
+	(void)state;
+	td_le_clear(&le);
+	for (int i = 0; i < TD_LE_MAX; i++)
+		assert_int_equal(td_le_insert(&le, L'7'), 0);
+	assert_int_equal(td_le_insert(&le, L'7'), -1);
+	assert_int_equal(le.len, TD_LE_MAX);
+	assert_true(le.buf[TD_LE_MAX] == L'\0');
+}
+
+/* ---- undo ---- */
+
+static void
+test_undo_stack(void **state)
+{
+	struct td_undo u;
+	const struct td_undo_step *s;
+
+	(void)state;
+	td_undo_init(&u);
+	assert_null(td_undo_back(&u));
+	assert_null(td_undo_forward(&u));
+	assert_int_equal(td_undo_push(&u, 3, 1.0, 2.0), 0);
+	assert_int_equal(td_undo_push(&u, 4, 5.0, 6.0), 0);
+	s = td_undo_back(&u);
+	assert_int_equal(s->id, 4);
+	assert_true(s->before == 5.0);
+	s = td_undo_forward(&u);
+	assert_int_equal(s->id, 4);
+	assert_true(s->after == 6.0);
+	td_undo_back(&u);
+	/* A new edit drops what was undone. */
+	assert_int_equal(td_undo_push(&u, 7, 8.0, 9.0), 0);
+	assert_int_equal(td_undo_can_redo(&u), 0);
+	assert_int_equal(td_undo_can_undo(&u), 2);
+	assert_int_equal(td_undo_back(&u)->id, 7);
+	assert_int_equal(td_undo_back(&u)->id, 3);
+	assert_null(td_undo_back(&u));
+	td_undo_clear(&u);
+	assert_int_equal(td_undo_can_undo(&u) + td_undo_can_redo(&u), 0);
+	td_undo_free(&u);
+}
+
+static void
+test_undo_many(void **state)
+{
+	struct td_undo u;
+
+	(void)state;
+	td_undo_init(&u);
+	for (int i = 0; i < 10000; i++)
+		assert_int_equal(td_undo_push(&u, i % TD_NPARAM, i, i + 1), 0);
+	assert_true(u.cap < 2 * 10000 + 64);
+	for (int i = 9999; i >= 0; i--) {
+		const struct td_undo_step *s = td_undo_back(&u);
+		assert_non_null(s);
+		assert_true(s->before == i);
+	}
+	assert_null(td_undo_back(&u));
+	for (int i = 0; i < 10000; i++)
+		assert_true(td_undo_forward(&u)->after == i + 1);
+	assert_null(td_undo_forward(&u));
+	td_undo_free(&u);
+}
+
+/* ---- the key table ---- */
+
+static void
+test_keytable(void **state)
+{
+	static const int ctxs[] = { TD_CTX_TABLE, TD_CTX_EDIT, TD_CTX_PICKER,
+		TD_CTX_ASK, TD_CTX_PROMPT, TD_CTX_HELP };
+
+	(void)state;
+	assert_true(td_nkeytable > 20);
+	for (size_t i = 0; i < td_nkeytable; i++) {
+		const struct td_keybind *b = &td_keytable[i];
+		assert_non_null(b->names);
+		assert_non_null(b->help);
+		assert_true(b->keys[0] != 0);
+		assert_true((b->bar == NULL) == (b->barkey == NULL));
+		/* No binding is hidden by an earlier one for the same key. */
+		for (size_t c = 0; c < sizeof(ctxs) / sizeof(ctxs[0]); c++) {
+			if (!(b->ctx & ctxs[c]))
+				continue;
+			for (int k = 0; k < 4 && b->keys[k]; k++)
+				assert_int_equal(td_keytable_lookup(ctxs[c], b->keys[k]),
+				    b->action);
+		}
+	}
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, TD_CTRL('s')), TD_A_SAVE);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, TD_K_F2), TD_A_SAVE);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, 'q'), TD_A_QUIT);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, TD_CTRL('c')), TD_A_QUIT);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, TD_CTRL('r')), TD_A_REDO);
+	assert_int_equal(td_keytable_lookup(TD_CTX_EDIT, 'q'), TD_A_NONE);
+	assert_int_equal(td_keytable_lookup(TD_CTX_EDIT, TD_CTRL('g')), TD_A_CANCEL);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, TD_CTRL('z')), TD_A_SUSPEND);
+}
+
+/* ---- the dispatcher ---- */
+
+static int
+keys(struct td_editor *ed, const char *s)
+{
+	int f = 0;
+
+	for (; *s; s++)
+		f |= td_editor_key(ed, *s == '\n' ? TD_K_ENTER : (unsigned char)*s);
+	return f;
+}
+
+static void
+go_row(struct td_editor *ed, int row)
+{
+	td_editor_key(ed, TD_K_HOME);
+	for (int i = 0; i < row; i++)
+		td_editor_key(ed, TD_K_DOWN);
+	assert_int_equal(ed->row, row);
+}
+
+static void
+fmt3(double v, char *buf)
+{
+	snprintf(buf, 32, "%.3f", v);
+}
+
+static void
+test_edit_commit(void **state)
+{
+	struct td_editor ed;
+	struct td_design d;
+	char b[32];
+
+	(void)state;
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+	assert_int_equal(ed.row, 0);
+	assert_false(td_editor_modified(&ed));
+	fmt3(ed.r.hunting_mph, b);
+	assert_string_equal(b, "67.437");
+
+	/* Row 15, 3600, Enter: 88.220 mph. */
+	go_row(&ed, 14);
+	keys(&ed, "3600");
+	assert_int_equal(ed.mode, TD_ED_EDIT);
+	{
+		int preview;
+		const struct td_results *r = td_editor_results(&ed, &preview);
+		assert_true(preview);
+		fmt3(r->hunting_mph, b);
+		assert_string_equal(b, "88.220");
+		/* Nothing is committed before Enter. */
+		assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == 2066);
+	}
+	keys(&ed, "\n");
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == 3600);
+	fmt3(ed.r.hunting_mph, b);
+	assert_string_equal(b, "88.220");
+	assert_true(td_editor_modified(&ed));
+
+	/* Enter keeps the old text for editing. */
+	go_row(&ed, 12);
+	keys(&ed, "\n");
+	{
+		char t[64];
+		td_le_text(&ed.le, t, sizeof(t));
+		assert_string_equal(t, "2550");
+	}
+	td_editor_key(&ed, TD_CTRL('u'));
+	keys(&ed, "4000\n");
+	fmt3(ed.r.vertical_hz, b);
+	assert_string_equal(b, "1.476");
+	assert_int_equal(ed.r.vertical_band, TD_BAND_HIGH);
+	td_editor_free(&ed);
+}
+
+static void
+test_edit_invalid(void **state)
+{
+	struct td_editor ed;
+	struct td_design d;
+
+	(void)state;
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+	go_row(&ed, 14);
+	keys(&ed, "12x");
+	assert_int_equal(ed.mode, TD_ED_EDIT);
+	assert_true(ed.msg_error);
+	assert_non_null(strstr(ed.msg, "lateral_spring_rate"));
+	assert_non_null(strstr(ed.msg, "allowed"));
+	/* The outputs keep the last valid state. */
+	{
+		int preview;
+		assert_ptr_equal(td_editor_results(&ed, &preview), &ed.r);
+		assert_false(preview);
+	}
+	keys(&ed, "\n");
+	assert_int_equal(ed.mode, TD_ED_EDIT); /* refused */
+	assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == 2066);
+	/* Backspace makes it valid again; Esc still restores the old one. */
+	td_editor_key(&ed, TD_K_BACKSPACE);
+	assert_false(ed.msg_error);
+	assert_int_equal(td_editor_key(&ed, TD_K_ESC) & TD_F_REDRAW, TD_F_REDRAW);
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == 2066);
+	assert_false(td_editor_modified(&ed));
+
+	/* Out of range, and the rule joining two inputs. */
+	go_row(&ed, 0);
+	keys(&ed, "-5");
+	assert_non_null(strstr(ed.msg, "car_weight"));
+	td_editor_key(&ed, TD_CTRL('g'));
+	go_row(&ed, 2);
+	keys(&ed, "20000\n");
+	assert_int_equal(ed.mode, TD_ED_EDIT);
+	assert_non_null(strstr(ed.msg, "must be less than truck_weight"));
+	td_editor_key(&ed, TD_K_ESC);
+	assert_true(ed.d.v[TD_P_UNSPRUNG_WEIGHT] == 4000);
+	td_editor_free(&ed);
+}
+
+static void
+test_valves_and_undo(void **state)
+{
+	struct td_editor ed;
+	struct td_design d;
+
+	(void)state;
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+	go_row(&ed, TD_P_LEVEL_VALVES);
+	td_editor_key(&ed, TD_K_RIGHT);
+	assert_true(ed.d.v[TD_P_LEVEL_VALVES] == 4);
+	td_editor_key(&ed, '+');
+	assert_true(ed.d.v[TD_P_LEVEL_VALVES] == 4);
+	td_editor_key(&ed, TD_K_LEFT);
+	td_editor_key(&ed, '-');
+	assert_true(ed.d.v[TD_P_LEVEL_VALVES] == 2);
+	td_editor_key(&ed, '-');
+	assert_true(ed.d.v[TD_P_LEVEL_VALVES] == 2);
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	/* Typed, a value that is not 2, 3 or 4 is refused. */
+	keys(&ed, "\n");
+	td_editor_key(&ed, TD_CTRL('u'));
+	keys(&ed, "5\n");
+	assert_int_equal(ed.mode, TD_ED_EDIT);
+	td_editor_key(&ed, TD_K_ESC);
+	/* '-' elsewhere starts a value, replacing the old one. */
+	go_row(&ed, 0);
+	keys(&ed, "-");
+	assert_int_equal(ed.mode, TD_ED_EDIT);
+	td_editor_key(&ed, TD_K_ESC);
+	keys(&ed, "9");
+	{
+		char t[16];
+		td_le_text(&ed.le, t, sizeof(t));
+		assert_string_equal(t, "9");
+	}
+	keys(&ed, "0000\n");
+	assert_true(ed.d.v[TD_P_CAR_WEIGHT] == 90000);
+
+	/* Three steps back: the loaded state, not modified. */
+	keys(&ed, "u");
+	assert_true(ed.d.v[TD_P_CAR_WEIGHT] == 71820);
+	keys(&ed, "u");
+	assert_true(ed.d.v[TD_P_LEVEL_VALVES] == 3);
+	assert_int_equal(ed.row, TD_P_LEVEL_VALVES);
+	keys(&ed, "u");
+	assert_true(ed.d.v[TD_P_LEVEL_VALVES] == 4);
+	keys(&ed, "u");
+	assert_true(ed.d.v[TD_P_LEVEL_VALVES] == 3);
+	assert_false(td_editor_modified(&ed));
+	keys(&ed, "u");
+	assert_string_equal(ed.msg, "Nothing to undo");
+	td_editor_key(&ed, TD_CTRL('r'));
+	assert_true(ed.d.v[TD_P_LEVEL_VALVES] == 4);
+	td_editor_key(&ed, TD_CTRL('r'));
+	td_editor_key(&ed, TD_CTRL('r'));
+	td_editor_key(&ed, TD_CTRL('r'));
+	assert_true(ed.d.v[TD_P_CAR_WEIGHT] == 90000);
+	assert_true(ed.d.v[TD_P_LEVEL_VALVES] == 2);
+	td_editor_key(&ed, TD_CTRL('r'));
+	assert_string_equal(ed.msg, "Nothing to redo");
+	td_editor_free(&ed);
+}
+
+static void
+test_undo_ten_thousand(void **state)
+{
+	struct td_editor ed;
+	struct td_design d;
+
+	(void)state;
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+	go_row(&ed, TD_P_LEVEL_VALVES);
+	for (int i = 0; i < 10000; i++)
+		td_editor_key(&ed, i % 2 ? TD_K_LEFT : TD_K_RIGHT);
+	assert_int_equal(td_undo_can_undo(&ed.undo), 10000);
+	for (int i = 0; i < 10000; i++)
+		td_editor_key(&ed, 'u');
+	assert_true(ed.d.v[TD_P_LEVEL_VALVES] == 3);
+	assert_false(td_editor_modified(&ed));
+	td_editor_free(&ed);
+}
+
+static void
+test_quit(void **state)
+{
+	struct td_editor ed;
+	struct td_design d;
+
+	(void)state;
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+	assert_true(td_editor_key(&ed, 'q') & TD_F_QUIT);
+	td_editor_free(&ed);
+
+	td_editor_init(&ed, &d, NULL, 0);
+	assert_true(td_editor_key(&ed, TD_CTRL('c')) & TD_F_QUIT);
+	td_editor_free(&ed);
+
+	/* --set: modified from the start. */
+	td_editor_init(&ed, &d, NULL, 1);
+	assert_true(td_editor_modified(&ed));
+	assert_false(td_editor_key(&ed, TD_K_F10) & TD_F_QUIT);
+	assert_int_equal(ed.mode, TD_ED_ASK);
+	assert_string_equal(ed.ask_text,
+	    "Save changes to built-in? (y)es (n)o (c)ancel");
+	assert_false(td_editor_key(&ed, 'c') & TD_F_QUIT);
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	td_editor_key(&ed, 'q');
+	td_editor_key(&ed, TD_K_ESC);
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	/* Ctrl-C while typing a value cancels it and asks too. */
+	keys(&ed, "12");
+	assert_false(td_editor_key(&ed, TD_CTRL('c')) & TD_F_QUIT);
+	assert_int_equal(ed.mode, TD_ED_ASK);
+	assert_true(ed.d.v[0] == 71820);
+	assert_true(td_editor_key(&ed, 'n') & TD_F_QUIT);
+	td_editor_free(&ed);
+}
+
+static void
+test_help(void **state)
+{
+	struct td_editor ed;
+	struct td_design d;
+
+	(void)state;
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+	td_editor_key(&ed, '?');
+	assert_int_equal(ed.mode, TD_ED_HELP);
+	td_editor_key(&ed, TD_K_DOWN);
+	assert_int_equal(ed.help_top, 1);
+	td_editor_key(&ed, TD_K_UP);
+	td_editor_key(&ed, TD_K_UP);
+	assert_int_equal(ed.help_top, 0);
+	/* q closes the help; it does not quit. */
+	assert_false(td_editor_key(&ed, 'q') & TD_F_QUIT);
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	td_editor_key(&ed, TD_K_F1);
+	assert_int_equal(ed.mode, TD_ED_HELP);
+	td_editor_key(&ed, 'x');
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	td_editor_free(&ed);
+}
+
+static void
+write_file(const char *path, const char *text)
+{
+	FILE *f = fopen(path, "w");
+	assert_non_null(f);
+	fputs(text, f);
+	assert_int_equal(fclose(f), 0);
+}
+
+static void
+test_save(void **state)
+{
+	struct td_editor ed;
+	struct td_design d, back;
+	struct td_error err;
+	char path[400];
+
+	(void)state;
+	snprintf(path, sizeof(path), "%s/a.truck", tmpdir);
+	td_design_default(&d);
+	assert_int_equal(td_preset_save(path, &d, &err), 0);
+	td_editor_init(&ed, &d, path, 0);
+	go_row(&ed, 14);
+	keys(&ed, "3600\n");
+	assert_true(td_editor_modified(&ed));
+	td_editor_key(&ed, TD_CTRL('s'));
+	assert_false(ed.msg_error);
+	assert_false(td_editor_modified(&ed));
+	assert_int_equal(td_preset_load(path, &back, &err), 0);
+	assert_true(back.v[TD_P_LATERAL_SPRING_RATE] == 3600);
+
+	/* Changed on disk since: ask; "no" keeps it modified. */
+	keys(&ed, "4000\n");
+	/* Another program replaces the file (a new inode). */
+	{
+		struct td_design other = d;
+		other.v[TD_P_CAR_WEIGHT] = 70000;
+		assert_int_equal(td_preset_save(path, &other, &err), 0);
+	}
+	td_editor_key(&ed, 's');
+	assert_int_equal(ed.mode, TD_ED_ASK);
+	assert_non_null(strstr(ed.ask_text, "changed on disk"));
+	td_editor_key(&ed, 'n');
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_true(td_editor_modified(&ed));
+	assert_int_equal(td_preset_load(path, &back, &err), 0);
+	assert_true(back.v[TD_P_CAR_WEIGHT] == 70000);
+	td_editor_key(&ed, TD_K_F2);
+	td_editor_key(&ed, 'y');
+	assert_false(td_editor_modified(&ed));
+	assert_int_equal(td_preset_load(path, &back, &err), 0);
+	assert_true(back.v[TD_P_LATERAL_SPRING_RATE] == 4000);
+	/* Saved by us: no question the next time. */
+	keys(&ed, "5000\n");
+	td_editor_key(&ed, 's');
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_false(td_editor_modified(&ed));
+
+	/* A failed save keeps the design modified and says why. */
+	snprintf(ed.path, sizeof(ed.path), "%s/no/such/dir/a.truck", tmpdir);
+	keys(&ed, "6000\n");
+	td_editor_key(&ed, 's');
+	assert_true(ed.msg_error);
+	assert_non_null(strstr(ed.msg, "no/such/dir/a.truck"));
+	assert_true(td_editor_modified(&ed));
+	assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == 6000);
+	td_editor_free(&ed);
+}
+
+static void
+test_save_builtin(void **state)
+{
+	struct td_editor ed;
+	struct td_design d, back;
+	struct td_error err;
+	char udir[400], want[500], t[600];
+	struct stat st;
+
+	(void)state;
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 1);
+	assert_int_equal(td_user_preset_dir(udir, sizeof(udir)), 0);
+	assert_int_not_equal(stat(udir, &st), 0);
+	/* q asks, y has no file to save to, so a path is asked for. */
+	td_editor_key(&ed, 'q');
+	assert_false(td_editor_key(&ed, 'y') & TD_F_QUIT);
+	assert_int_equal(ed.mode, TD_ED_PROMPT);
+	td_le_text(&ed.prompt, t, sizeof(t));
+	snprintf(want, sizeof(want), "%s/", udir);
+	assert_string_equal(t, want);
+	/* A folder is not a file name. */
+	td_editor_key(&ed, TD_K_ENTER);
+	assert_int_equal(ed.mode, TD_ED_PROMPT);
+	assert_true(ed.msg_error);
+	keys(&ed, "mine.truck");
+	/* The folder is created; the quit asked for goes ahead. */
+	assert_true(td_editor_key(&ed, TD_K_ENTER) & TD_F_QUIT);
+	snprintf(want, sizeof(want), "%s/mine.truck", udir);
+	assert_string_equal(ed.path, want);
+	assert_int_equal(td_preset_load(want, &back, &err), 0);
+	td_editor_free(&ed);
+
+	/* Save as onto an existing file asks first. */
+	td_editor_init(&ed, &d, NULL, 0);
+	td_editor_key(&ed, 'S');
+	keys(&ed, "mine.truck");
+	td_editor_key(&ed, TD_K_ENTER);
+	assert_int_equal(ed.mode, TD_ED_ASK);
+	assert_non_null(strstr(ed.ask_text, "exists"));
+	td_editor_key(&ed, 'n');
+	assert_string_equal(ed.path, "");
+	/* Esc at the prompt saves nothing. */
+	td_editor_key(&ed, 'S');
+	td_editor_key(&ed, TD_K_ESC);
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_string_equal(ed.path, "");
+	td_editor_free(&ed);
+}
+
+static void
+type_path(struct td_editor *ed, const char *p)
+{
+	for (; *p; p++)
+		td_editor_key(ed, (unsigned char)*p);
+}
+
+static void
+test_open(void **state)
+{
+	struct td_editor ed;
+	struct td_design d;
+	char bad[400], good[400];
+	int found = 0;
+
+	(void)state;
+	snprintf(bad, sizeof(bad), "%s/bad.truck", tmpdir);
+	snprintf(good, sizeof(good), "%s/good.truck", tmpdir);
+	write_file(bad, "name = bad\ncar_weight = heavy\n");
+	td_design_default(&d);
+	{
+		struct td_design g = d;
+		struct td_error err;
+		snprintf(g.name, sizeof(g.name), "good one");
+		snprintf(g.description, sizeof(g.description), "a test truck");
+		g.v[TD_P_CAR_WEIGHT] = 80000;
+		assert_int_equal(td_preset_save(good, &g, &err), 0);
+	}
+	td_editor_init(&ed, &d, NULL, 0);
+	td_editor_key(&ed, 'o');
+	assert_int_equal(ed.mode, TD_ED_PICKER);
+	/* The shipped presets of ./presets, with their descriptions. */
+	for (int i = 0; i < ed.npicks; i++)
+		if (strcmp(ed.picks[i].path, "presets/lightweight.truck") == 0) {
+			found = 1;
+			assert_false(ed.picks[i].bad);
+			assert_non_null(strstr(ed.picks[i].description, "Table 1"));
+		}
+	assert_true(found);
+
+	/* A bad file: the design is untouched, FILE:LINE shown. */
+	type_path(&ed, bad);
+	td_editor_key(&ed, TD_K_ENTER);
+	assert_int_equal(ed.mode, TD_ED_PICKER);
+	assert_true(ed.msg_error);
+	{
+		char want[500];
+		snprintf(want, sizeof(want), "%s:2", bad);
+		assert_non_null(strstr(ed.msg, want));
+	}
+	assert_true(ed.d.v[0] == 71820);
+	assert_string_equal(ed.path, "");
+
+	td_editor_key(&ed, TD_CTRL('u'));
+	type_path(&ed, good);
+	td_editor_key(&ed, TD_K_ENTER);
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_string_equal(ed.path, good);
+	assert_string_equal(ed.d.name, "good one");
+	assert_true(ed.d.v[0] == 80000);
+	assert_false(td_editor_modified(&ed));
+	assert_null(ed.picks);
+
+	/* Unsaved changes: asked first; cancel keeps everything. */
+	keys(&ed, "90000\n");
+	td_editor_key(&ed, TD_K_F3);
+	td_editor_key(&ed, TD_K_ENTER); /* the first preset listed */
+	assert_int_equal(ed.mode, TD_ED_ASK);
+	td_editor_key(&ed, 'c');
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_string_equal(ed.path, good);
+	assert_true(ed.d.v[0] == 90000);
+	/* "no" discards them and opens. */
+	td_editor_key(&ed, 'o');
+	td_editor_key(&ed, TD_K_ENTER);
+	td_editor_key(&ed, 'n');
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_string_not_equal(ed.path, good);
+	assert_int_equal(td_undo_can_undo(&ed.undo), 0);
+	td_editor_free(&ed);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_le_keys),
+		cmocka_unit_test(test_le_wide),
+		cmocka_unit_test(test_le_full),
+		cmocka_unit_test(test_undo_stack),
+		cmocka_unit_test(test_undo_many),
+		cmocka_unit_test(test_keytable),
+		cmocka_unit_test(test_edit_commit),
+		cmocka_unit_test(test_edit_invalid),
+		cmocka_unit_test(test_valves_and_undo),
+		cmocka_unit_test(test_undo_ten_thousand),
+		cmocka_unit_test(test_quit),
+		cmocka_unit_test(test_help),
+		cmocka_unit_test_setup_teardown(test_save, setup_tmp, teardown_tmp),
+		cmocka_unit_test_setup_teardown(test_save_builtin, setup_tmp, teardown_tmp),
+		cmocka_unit_test_setup_teardown(test_open, setup_tmp, teardown_tmp),
+	};
+	return cmocka_run_group_tests_name("truckdyn editor", tests, NULL, NULL);
+}
