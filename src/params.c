@@ -93,13 +93,23 @@ td_param_suggest(const char *key)
 	return NULL;
 }
 
+/* Range limits are round numbers: 1e12 reads better than 13 digits. */
+static void
+format_limit(double x, char *buf)
+{
+	if (x >= 1e6 && x == pow(10, round(log10(x))))
+		snprintf(buf, TD_NUM_BUF, "1e%d", (int)round(log10(x)));
+	else
+		td_num_format(x, buf);
+}
+
 void
 td_param_range(int id, char *buf, size_t size)
 {
 	const struct td_param *p = &td_params[id];
 	char hi[TD_NUM_BUF];
 
-	td_num_format(p->max, hi);
+	format_limit(p->max, hi);
 	switch (p->kind) {
 	case TD_INT:
 		snprintf(buf, size, "%g, %g or %g", p->min, p->min + 1, p->max);

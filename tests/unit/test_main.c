@@ -190,7 +190,7 @@ test_params_messages(void **state)
 	assert_int_not_equal(td_param_parse(TD_P_CAR_WEIGHT, "abc", 3, &v, msg,
 	    sizeof(msg)), 0);
 	assert_string_equal(msg, "car_weight = 'abc': not a decimal number; "
-	    "allowed: greater than 0, up to 1000000000000 lb");
+	    "allowed: greater than 0, up to 1e12 lb");
 	assert_int_not_equal(td_param_parse(TD_P_CONING_RATIO, "-0.1", 4, &v, msg,
 	    sizeof(msg)), 0);
 	assert_string_equal(msg, "coning_ratio = -0.1 is out of range; "
