@@ -76,6 +76,14 @@ for k in $keys; do
 	check "out of range $k" 65 "$k = -1 is out of range; allowed: "
 done
 
+# The man page's key table matches the declaration.
+i=0
+for k in $keys; do
+	i=$((i + 1))
+	grep -qF ".BR $k \" ($i)\"" "$SRC/man/truckdyn-preset.5" && ok ||
+	    bad "truckdyn-preset.5 lacks key $k as item $i"
+done
+
 # An unreadable file: as root, permissions do not stop a read, so use a
 # file whose read fails.
 if [ "$(id -u)" = 0 ]; then
