@@ -29,9 +29,13 @@ JANSSON_LIBS  = $(shell $(PKG_CONFIG) --libs jansson 2>/dev/null || echo -ljanss
 
 # The library: physics, parameters, presets, reports.  No curses here.
 LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
-	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c
-# The editor: every curses call lives in these files.
-TUI_SRC = src/tui.c
+	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
+	  $(EDITOR_SRC)
+# The editor's state, keys, line editor and undo: no curses either.
+EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c \
+	  src/lineedit.c src/undo.c
+# The editor's screen: every curses call lives in these files.
+TUI_SRC = src/tui.c src/tui_draw.c src/tui_screens.c
 CLI_SRC = src/main.c src/selftest.c
 
 LIB_OBJ = $(LIB_SRC:src/%.c=$(BUILD)/%.o)
@@ -77,6 +81,23 @@ $(UNIT_BIN): $(UNIT_SRC) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -o $@ $(UNIT_SRC) $(LIB_A) \
 		$(CMOCKA_LIBS) $(JANSSON_LIBS) $(GSL_LIBS) -lm
 
+EDITOR_TESTS = $(BUILD)/editor-tests
+$(EDITOR_TESTS): tests/unit/test_editor.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_editor.c $(LIB_A) \
+		$(CMOCKA_LIBS) $(GSL_LIBS) -lm
+
+SCREEN_TESTS = $(BUILD)/screen-tests
+$(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
+		tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) \
+		$(CMOCKA_LIBS) $(CURSES_LIBS) $(GSL_LIBS) -lm
+
+BENCH_KEYS = $(BUILD)/bench-keys
+$(BENCH_KEYS): tests/bench/keystroke.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
+		tests/bench/keystroke.c $(TUI_OBJ) $(LIB_A) \
+		$(CURSES_LIBS) $(GSL_LIBS) -lm
+
 unit: test-deps $(UNIT_BIN)
 	$(UNIT_BIN)
 
@@ -90,6 +111,11 @@ $(JSONCHECK): tests/jsoncheck.c | $(BUILD)
 check: test-deps all $(UNIT_BIN) $(JSONCHECK)
 	$(UNIT_BIN)
 	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) sh tests/e2e.sh
+	$(EDITOR_TESTS)
+	$(SCREEN_TESTS)
+	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/tmux.sh
+# The editor's tests, built before the recipe above runs.
+check: $(EDITOR_TESTS) $(SCREEN_TESTS)
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
 SAN_FLAGS = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all

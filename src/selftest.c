@@ -9,6 +9,7 @@
 #include "td_paths.h"
 #include "td_preset.h"
 #include "td_sens.h"
+#include "td_tui.h"
 
 static int fails, checks;
 
@@ -237,6 +238,15 @@ check_presets(FILE *out)
 		    "no presets found in ./presets or the installed folder");
 }
 
+static void
+check_screen(FILE *out)
+{
+	char detail[256];
+
+	check(out, td_tui_selftest(detail, sizeof(detail)) == 0,
+	    "editor screen rendered headless", detail);
+}
+
 int
 td_self_test(FILE *out)
 {
@@ -246,6 +256,7 @@ td_self_test(FILE *out)
 	check_special(out);
 	check_eigen(out);
 	check_presets(out);
+	check_screen(out);
 	fprintf(out, "%d passed, %d failed\n", checks - fails, fails);
 	return fails;
 }

@@ -1,16 +1,441 @@
-/* Placeholder until the editor lands: shows the report. */
+/* The editor's terminal: start-up, the input loop, signals, suspend, and
+ * the headless screen used by the tests, the benchmark and the self-test.
+ * The drawing is in tui_draw.c and tui_screens.c; the editor itself
+ * (keys, edits, files) has no curses and lives in editor*.c. */
+#include <curses.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <langinfo.h>
+#include <limits.h>
+#include <locale.h>
+#include <poll.h>
+#include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <wchar.h>
 
-#include "td_physics.h"
-#include "td_report.h"
+#include "td_editor.h"
+#include "td_error.h"
 #include "td_tui.h"
+
+/* Set by the signal handlers; the loop acts on them (never the handler). */
+static volatile sig_atomic_t got_signal;
+static int wake_fd[2] = { -1, -1 };
+
+static void
+on_signal(int sig)
+{
+	int e = errno;
+
+	got_signal = sig;
+	/* Wakes the poll() even when the signal came just before it. */
+	if (wake_fd[1] >= 0 && write(wake_fd[1], "", 1) < 0) {
+		/* A full pipe already wakes the loop. */
+	}
+	errno = e;
+}
+
+static int
+translate(int r, wint_t ch)
+{
+	static const struct {
+		int code, key;
+	} codes[] = {
+		{ KEY_UP, TD_K_UP }, { KEY_DOWN, TD_K_DOWN },
+		{ KEY_LEFT, TD_K_LEFT }, { KEY_RIGHT, TD_K_RIGHT },
+		{ KEY_HOME, TD_K_HOME }, { KEY_END, TD_K_END },
+		{ KEY_PPAGE, TD_K_PGUP }, { KEY_NPAGE, TD_K_PGDN },
+		{ KEY_BACKSPACE, TD_K_BACKSPACE }, { KEY_DC, TD_K_DELETE },
+		{ KEY_ENTER, TD_K_ENTER }, { KEY_BTAB, TD_K_TAB },
+	};
+
+	if (r == KEY_CODE_YES) {
+		for (size_t i = 0; i < sizeof(codes) / sizeof(codes[0]); i++)
+			if (codes[i].code == (int)ch)
+				return codes[i].key;
+		if ((int)ch >= KEY_F(1) && (int)ch <= KEY_F(10))
+			return TD_K_F1 + ((int)ch - KEY_F(1));
+		return -1;
+	}
+	switch (ch) {
+	case '\r':
+	case '\n':
+		return TD_K_ENTER;
+	case 27:
+		return TD_K_ESC;
+	case 127:
+	case 8:
+		return TD_K_BACKSPACE;
+	case '\t':
+		return TD_K_TAB;
+	default:
+		return (int)ch;
+	}
+}
+
+static int
+too_small(void)
+{
+	return COLS < TD_TUI_MIN_COLS || LINES < TD_TUI_MIN_LINES;
+}
+
+/* One key, as the terminal gave it.  Returns TD_F_* flags. */
+static int
+dispatch(struct td_editor *ed, int r, wint_t ch)
+{
+	int k;
+
+	if (r == KEY_CODE_YES && ch == KEY_RESIZE)
+		return TD_F_REDRAW;
+	if (r == KEY_CODE_YES && ch == KEY_MOUSE) {
+		MEVENT ev;
+		if (getmouse(&ev) == OK &&
+		    (ev.bstate & (BUTTON1_PRESSED | BUTTON1_CLICKED)))
+			return td_tui_click(ed, ev.y, ev.x);
+		return 0;
+	}
+	if ((k = translate(r, ch)) < 0)
+		return 0;
+	if (too_small()) {
+		/* Nothing can be seen: only keys that need no screen. */
+		if (k == TD_CTRL('c') && !td_editor_modified(ed))
+			return TD_F_QUIT;
+		if (k == TD_CTRL('z'))
+			return TD_F_SUSPEND | TD_F_REDRAW;
+		return k == TD_CTRL('l') ? TD_F_REPAINT | TD_F_REDRAW : 0;
+	}
+	return td_editor_key(ed, k);
+}
+
+int
+td_tui_feed(struct td_editor *ed, int is_code, int key)
+{
+	return dispatch(ed, is_code ? KEY_CODE_YES : OK, (wint_t)key);
+}
+
+/* Ctrl-Z under raw(): the terminal sends no signal, so stop ourselves. */
+static void
+suspend(void)
+{
+	struct sigaction sa, old;
+
+	endwin();
+	memset(&sa, 0, sizeof(sa));
+	sa.sa_handler = SIG_DFL;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGTSTP, &sa, &old);
+	raise(SIGTSTP);
+	/* Here again after SIGCONT. */
+	sigaction(SIGTSTP, &old, NULL);
+	clearok(curscr, TRUE);
+}
+
+static void
+place_cursor(void)
+{
+	static int shown = -1;
+	int y, x, want;
+
+	td_tui_cursor(&y, &x);
+	want = y >= 0 && y < LINES && x >= 0 && x < COLS;
+	if (want)
+		move(y, x);
+	if (want != shown && curs_set(want) != ERR)
+		shown = want;
+}
+
+static void
+drain(int fd)
+{
+	char buf[64];
+
+	while (read(fd, buf, sizeof(buf)) > 0)
+		;
+}
+
+/* Blocks in poll() on the terminal and the wake-up pipe: no timers, so
+ * an idle editor uses no CPU.  Returns the exit code. */
+static int
+loop(struct td_editor *ed)
+{
+	int flags = TD_F_REDRAW;
+
+	while (!got_signal) {
+		struct pollfd pfd[2] = {
+			{ STDIN_FILENO, POLLIN, 0 }, { wake_fd[0], POLLIN, 0 }
+		};
+		int r;
+		wint_t ch;
+
+		if (flags & TD_F_REPAINT)
+			clearok(curscr, TRUE);
+		td_tui_draw(ed);
+		place_cursor();
+		wnoutrefresh(stdscr);
+		doupdate();
+		flags = 0;
+
+		if (poll(pfd, 2, -1) < 0 && errno != EINTR)
+			return TD_EX_IOERR;
+		if (pfd[1].revents)
+			drain(wake_fd[0]);
+		/* ncurses may hold keys it has read; take all that wait. */
+		while ((r = wget_wch(stdscr, &ch)) != ERR) {
+			int f = dispatch(ed, r, ch);
+			if (f & TD_F_SUSPEND)
+				suspend();
+			if (f & TD_F_QUIT)
+				return 0;
+			flags |= f;
+		}
+		if (pfd[0].revents & (POLLHUP | POLLERR | POLLNVAL))
+			return 128 + SIGHUP; /* the terminal went away */
+	}
+	return 128 + got_signal;
+}
 
 int
 td_tui_run(struct td_design *d, const struct td_tui_options *o)
 {
-	struct td_results r;
+	static const int sigs[] = { SIGTERM, SIGHUP };
+	struct sigaction sa, old[2];
+	struct td_tui_look lk;
+	struct td_editor *ed;
+	const char *nc = getenv("NO_COLOR");
+	SCREEN *scr;
+	int rc;
 
-	td_compute(d, &r);
-	td_report_text(stdout, d, &r, o->path ? o->path : "built-in");
+	setlocale(LC_CTYPE, "");
+	if (pipe(wake_fd) != 0) {
+		fprintf(stderr, "truckdyn: pipe: %s\n", strerror(errno));
+		return TD_EX_SOFTWARE;
+	}
+	for (int i = 0; i < 2; i++) {
+		fcntl(wake_fd[i], F_SETFL, O_NONBLOCK);
+		fcntl(wake_fd[i], F_SETFD, FD_CLOEXEC);
+	}
+	ed = malloc(sizeof(*ed));
+	if (!ed) {
+		fprintf(stderr, "truckdyn: out of memory\n");
+		return TD_EX_SOFTWARE;
+	}
+	td_editor_init(ed, d, o->path, o->modified);
+
+	/* Our handlers go in first, so ncurses leaves these signals to us. */
+	memset(&sa, 0, sizeof(sa));
+	sa.sa_handler = on_signal;
+	sigemptyset(&sa.sa_mask);
+	for (int i = 0; i < 2; i++)
+		sigaction(sigs[i], &sa, &old[i]);
+
+	if (!(scr = newterm(NULL, stdout, stdin))) {
+		const char *t = getenv("TERM");
+		fprintf(stderr, "truckdyn: cannot use the terminal type '%s';\n"
+		    "use 'truckdyn --batch' for a report without the editor.\n",
+		    t ? t : "");
+		rc = TD_EX_USAGE;
+		goto out;
+	}
+	if (!getenv("ESCDELAY"))
+		set_escdelay(25);
+	raw();
+	noecho();
+	nonl();
+	intrflush(stdscr, FALSE);
+	keypad(stdscr, TRUE);
+	nodelay(stdscr, TRUE);
+	lk.utf8 = strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
+	lk.color = !o->no_color && !(nc && nc[0]);
+	lk.mouse = !o->no_mouse;
+	td_tui_theme(&lk);
+	if (lk.mouse) {
+		mousemask(BUTTON1_PRESSED | BUTTON1_CLICKED, NULL);
+		mouseinterval(0);
+	}
+
+	rc = loop(ed);
+
+	endwin();
+	delscreen(scr);
+out:
+	for (int i = 0; i < 2; i++)
+		sigaction(sigs[i], &old[i], NULL);
+	close(wake_fd[0]);
+	close(wake_fd[1]);
+	wake_fd[0] = wake_fd[1] = -1;
+	*d = ed->d;
+	td_editor_free(ed);
+	free(ed);
+	return rc;
+}
+
+static SCREEN *hl_scr;
+static FILE *hl_out, *hl_in;
+
+int
+td_tui_headless_open(int lines, int cols, const struct td_tui_look *lk)
+{
+	static const char *const types[] = { "xterm-256color", "xterm", "vt100" };
+
+	hl_out = fopen("/dev/null", "w");
+	hl_in = fopen("/dev/null", "r");
+	if (!hl_out || !hl_in)
+		goto fail;
+	for (size_t i = 0; i < sizeof(types) / sizeof(types[0]) && !hl_scr; i++)
+		hl_scr = newterm(types[i], hl_out, hl_in);
+	if (!hl_scr)
+		goto fail;
+	set_term(hl_scr);
+	resize_term(lines, cols);
+	td_tui_theme(lk);
+	return 0;
+fail:
+	if (hl_out)
+		fclose(hl_out);
+	if (hl_in)
+		fclose(hl_in);
+	hl_out = hl_in = NULL;
+	return -1;
+}
+
+void
+td_tui_headless_close(void)
+{
+	if (!hl_scr)
+		return;
+	endwin();
+	delscreen(hl_scr);
+	hl_scr = NULL;
+	fclose(hl_out);
+	fclose(hl_in);
+	hl_out = hl_in = NULL;
+}
+
+static char
+attr_letter(attr_t a, short pair)
+{
+	int rev = (a & A_REVERSE) != 0, bold = (a & A_BOLD) != 0;
+
+	if (rev && bold)
+		return 'X';
+	if (rev)
+		return 'R';
+	if (a & A_UNDERLINE)
+		return 'U';
+	if (bold)
+		return 'B';
+	return pair ? 'C' : '.';
+}
+
+int
+td_tui_dump(char *buf, size_t size, int attrs)
+{
+	size_t w = 0;
+	char *text = malloc((size_t)COLS * MB_LEN_MAX + 2);
+	char *al = malloc((size_t)COLS + 2);
+
+	if (!text || !al) {
+		free(text);
+		free(al);
+		return -1;
+	}
+	for (int y = 0; y < LINES; y++) {
+		size_t tl = 0, tend = 0, aend = 0;
+		int x;
+		for (x = 0; x < COLS; x++) {
+			cchar_t cc;
+			wchar_t wch[CCHARW_MAX + 1];
+			attr_t a;
+			short pair;
+			mbstate_t st;
+			size_t n;
+			memset(&st, 0, sizeof(st));
+			if (mvwin_wch(stdscr, y, x, &cc) == ERR ||
+			    getcchar(&cc, wch, &a, &pair, NULL) == ERR)
+				wch[0] = L' ', a = 0, pair = 0;
+			n = wcrtomb(text + tl, wch[0] ? wch[0] : L' ', &st);
+			if (n == (size_t)-1)
+				text[tl] = '?', n = 1;
+			tl += n;
+			if (wch[0] != L' ')
+				tend = tl;
+			al[x] = attr_letter(a, pair);
+			if (al[x] != '.')
+				aend = (size_t)x + 1;
+			if (wcwidth(wch[0]) == 2 && x + 1 < COLS) {
+				al[x + 1] = al[x];
+				x++;
+			}
+		}
+		if (w + tend + aend + 3 > size) {
+			free(text);
+			free(al);
+			return -1;
+		}
+		memcpy(buf + w, text, tend);
+		w += tend;
+		buf[w++] = '\n';
+		if (attrs) {
+			memcpy(buf + w, al, aend);
+			w += aend;
+			buf[w++] = '\n';
+		}
+	}
+	buf[w] = '\0';
+	free(text);
+	free(al);
+	return (int)w;
+}
+
+int
+td_tui_selftest(char *detail, size_t size)
+{
+	struct td_tui_look lk = { 0, 0, 0 };
+	struct td_design d;
+	struct td_editor *ed;
+	static char screen[65536];
+	const char *want[] = { "1.178 Hz", "0.539 Hz", "67.437 mph" };
+	int missing = 0, rows = 0;
+
+	lk.utf8 = strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
+	if (!(ed = malloc(sizeof(*ed)))) {
+		snprintf(detail, size, "out of memory");
+		return -1;
+	}
+	if (td_tui_headless_open(24, 80, &lk) != 0) {
+		snprintf(detail, size, "no terminal description (xterm, vt100)");
+		free(ed);
+		return -1;
+	}
+	td_design_default(&d);
+	td_editor_init(ed, &d, NULL, 0);
+	td_tui_draw(ed);
+	if (td_tui_dump(screen, sizeof(screen), 0) < 0)
+		screen[0] = '\0';
+	td_tui_headless_close();
+	td_editor_free(ed);
+	free(ed);
+
+	detail[0] = '\0';
+	for (int i = 0; i < 3; i++)
+		if (!strstr(screen, want[i])) {
+			snprintf(detail, size, "80x24: '%s' not on screen", want[i]);
+			missing++;
+		}
+	for (int i = 0; i < TD_NPARAM; i++) {
+		char row[48];
+		snprintf(row, sizeof(row), "%2d. %.20s", td_params[i].item,
+		    td_params[i].label);
+		if (strstr(screen, row))
+			rows++;
+		else if (!missing++)
+			snprintf(detail, size, "80x24: row '%s' not on screen", row);
+	}
+	if (missing)
+		return -1;
+	snprintf(detail, size, "80x24: 1.178 Hz, 0.539 Hz, 67.437 mph and %d "
+	    "input rows", rows);
 	return 0;
 }

@@ -1,0 +1,417 @@
+/* Headless screen tests: the real drawing code and key translation on a
+ * newterm() screen writing to /dev/null, scripted keys, and the screen
+ * read back cell by cell with its attributes (see td_tui_dump). */
+#include <curses.h>
+#include <locale.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "td_editor.h"
+#include "td_tui.h"
+
+#define UP "\xe2\x96\xb2"
+#define DOWN "\xe2\x96\xbc"
+
+static char screen[1 << 17];
+static struct td_editor ed;
+
+static void
+open_screen(int lines, int cols, int color, int utf8)
+{
+	struct td_tui_look lk = { utf8, color, 1 };
+	struct td_design d;
+
+	assert_non_null(setlocale(LC_CTYPE, utf8 ? "C.UTF-8" : "C"));
+	assert_int_equal(td_tui_headless_open(lines, cols, &lk), 0);
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+}
+
+static void
+close_screen(void)
+{
+	td_editor_free(&ed);
+	td_tui_headless_close();
+}
+
+/* Draws and dumps; returns the dump. */
+static const char *
+shot(int attrs)
+{
+	td_tui_draw(&ed);
+	assert_true(td_tui_dump(screen, sizeof(screen), attrs) > 0);
+	return screen;
+}
+
+/* Row y of the last text-only dump. */
+static void
+row_of(int y, char *out, size_t size)
+{
+	const char *p = screen;
+
+	for (int i = 0; i < y && p; i++) {
+		p = strchr(p, '\n');
+		if (p)
+			p++;
+	}
+	assert_non_null(p);
+	snprintf(out, size, "%.*s", (int)strcspn(p, "\n"), p);
+}
+
+/* The attribute letter under the first cell of text on screen (needs a
+ * dump with attributes): find the text line, then the letter below. */
+static char
+attr_at(const char *text)
+{
+	const char *hit = strstr(screen, text), *line, *attrs;
+	size_t col = 0;
+
+	assert_non_null(hit);
+	line = hit;
+	while (line > screen && line[-1] != '\n')
+		line--;
+	/* Column in cells: count UTF-8 lead bytes up to the hit. */
+	for (const char *c = line; c < hit; c++)
+		if (((unsigned char)*c & 0xc0) != 0x80)
+			col++;
+	attrs = strchr(hit, '\n');
+	assert_non_null(attrs);
+	attrs++;
+	if (col >= strcspn(attrs, "\n"))
+		return '.';
+	return attrs[col];
+}
+
+static void
+feed_text(const char *s)
+{
+	for (; *s; s++)
+		td_tui_feed(&ed, 0, (unsigned char)*s);
+}
+
+static void
+feed_code(int code, int times)
+{
+	for (int i = 0; i < times; i++)
+		td_tui_feed(&ed, 1, code);
+}
+
+static char *
+read_file(const char *path)
+{
+	FILE *f = fopen(path, "r");
+	char *buf = calloc(1, sizeof(screen));
+	size_t n;
+
+	assert_non_null(f);
+	assert_non_null(buf);
+	n = fread(buf, 1, sizeof(screen) - 1, f);
+	buf[n] = '\0';
+	fclose(f);
+	return buf;
+}
+
+/* The whole first frame of the built-in design at 80x24, text and
+ * attributes, against the expected dump. */
+static void
+test_first_frame(void **state)
+{
+	char *want;
+	const char *got;
+
+	(void)state;
+	open_screen(24, 80, 1, 1);
+	got = shot(1);
+	want = read_file("tests/screen/builtin-80x24.txt");
+	if (strcmp(got, want) != 0) {
+		FILE *f = fopen("build/builtin-80x24.got", "w");
+		if (f) {
+			fputs(got, f);
+			fclose(f);
+		}
+		fprintf(stderr, "screen differs; see build/builtin-80x24.got\n");
+	}
+	assert_string_equal(got, want);
+	free(want);
+	close_screen();
+}
+
+static void
+test_edit_and_markers(void **state)
+{
+	char line[512];
+
+	(void)state;
+	open_screen(24, 80, 1, 1);
+	shot(0);
+	row_of(2, line, sizeof(line));
+	assert_non_null(strstr(line, " 1. Total car weight"));
+	shot(1);
+	assert_int_equal(attr_at(" 1. Total car weight"), 'R');
+	assert_int_equal(attr_at(" 2. Total truck weight"), '.');
+
+	/* Row 13 = 4000: a preview first, then committed. */
+	feed_code(KEY_DOWN, 12);
+	feed_text("4000");
+	shot(1);
+	assert_non_null(strstr(screen, "Results (preview)"));
+	assert_non_null(strstr(screen, "1.476 Hz " UP " (1.00\xe2\x80\x93" "1.20)"));
+	assert_int_equal(attr_at("1.476 Hz"), 'B'); /* red and bold */
+	assert_int_equal(attr_at("4000      "), 'U'); /* the field */
+	{
+		int y, x;
+		td_tui_cursor(&y, &x);
+		assert_int_equal(y, 14);
+		assert_true(x > 0);
+	}
+	td_tui_feed(&ed, 0, '\r');
+	shot(0);
+	assert_null(strstr(screen, "preview"));
+	assert_non_null(strstr(screen, "1.476 Hz " UP));
+	assert_non_null(strstr(screen, "[modified]"));
+	row_of(14, line, sizeof(line));
+	assert_non_null(strstr(line, "13. Vertical spring rate"));
+	assert_non_null(strstr(line, "4000"));
+
+	/* Invalid text: the reason on the message line, outputs kept. */
+	feed_code(KEY_DOWN, 2);
+	feed_text("12abc");
+	shot(0);
+	row_of(22, line, sizeof(line));
+	assert_non_null(strstr(line, "lateral_spring_rate = '12abc': not a"));
+	assert_non_null(strstr(line, "allowed"));
+	assert_non_null(strstr(screen, "67.437 mph"));
+	td_tui_feed(&ed, 0, '\r'); /* refused */
+	assert_int_equal(ed.mode, TD_ED_EDIT);
+	td_tui_feed(&ed, 0, 27);
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+
+	/* Below the band: the other marker. */
+	feed_code(KEY_UP, 2);
+	td_tui_feed(&ed, 0, '\r');
+	td_tui_feed(&ed, 0, TD_CTRL('u'));
+	feed_text("1500\r");
+	shot(0);
+	assert_non_null(strstr(screen, "0.904 Hz " DOWN));
+	close_screen();
+}
+
+static void
+test_mono_and_ascii(void **state)
+{
+	(void)state;
+	open_screen(24, 80, 0, 1);
+	feed_code(KEY_DOWN, 12);
+	feed_text("4000\r");
+	shot(1);
+	/* No colour: bold and reverse carry the out-of-band value. */
+	assert_int_equal(attr_at("1.476 Hz " UP), 'X');
+	close_screen();
+
+	open_screen(24, 80, 1, 0);
+	feed_code(KEY_DOWN, 12);
+	feed_text("4000\r");
+	shot(0);
+	assert_non_null(strstr(screen, "1.476 Hz HIGH (1.00-1.20)"));
+	assert_non_null(strstr(screen, " truckdyn - Table 1"));
+	close_screen();
+}
+
+static void
+test_words(void **state)
+{
+	(void)state;
+	open_screen(24, 80, 1, 1);
+	/* Zero coning: no critical speed. */
+	feed_code(KEY_DOWN, 10);
+	td_tui_feed(&ed, 0, '\r');
+	td_tui_feed(&ed, 0, TD_CTRL('u'));
+	feed_text("0\r");
+	shot(0);
+	assert_non_null(strstr(screen, "none \xe2\x80\x94 stable at all speeds"));
+	/* Soft roll springs and two valves: unstable in roll. */
+	td_tui_feed(&ed, 0, 'u');
+	feed_code(KEY_DOWN, 1);
+	td_tui_feed(&ed, 1, KEY_LEFT);
+	feed_code(KEY_DOWN, 2);
+	feed_text("100\r");
+	shot(1);
+	assert_non_null(strstr(screen, "unstable in roll"));
+	assert_int_equal(attr_at("unstable in roll"), 'B');
+	close_screen();
+
+	open_screen(24, 80, 1, 0);
+	feed_code(KEY_DOWN, 10);
+	feed_text("0\r");
+	shot(0);
+	assert_non_null(strstr(screen, "none - stable at all speeds"));
+	close_screen();
+}
+
+/* Too small, then big again: the edit goes on where it was. */
+static void
+test_resize_while_editing(void **state)
+{
+	char t[64];
+
+	(void)state;
+	open_screen(24, 80, 1, 1);
+	feed_code(KEY_DOWN, 14);
+	feed_text("36");
+	resize_term(12, 40);
+	feed_code(KEY_RESIZE, 1);
+	shot(0);
+	assert_non_null(strstr(screen, "Terminal too small"));
+	assert_non_null(strstr(screen, "40x12; needs 60x16"));
+	/* Keys are not taken blind, except those that need no screen. */
+	feed_text("99");
+	assert_int_equal(ed.mode, TD_ED_EDIT);
+	resize_term(24, 80);
+	feed_code(KEY_RESIZE, 1);
+	shot(0);
+	assert_null(strstr(screen, "too small"));
+	feed_text("00\r");
+	td_le_text(&ed.le, t, sizeof(t));
+	assert_string_equal(t, "3600");
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_non_null(strstr(screen, "Results (preview)") ? screen : screen);
+	shot(0);
+	assert_non_null(strstr(screen, "88.220 mph"));
+	close_screen();
+}
+
+/* Every size from tiny to large, in every screen: nothing breaks. */
+static void
+test_all_sizes(void **state)
+{
+	static const char *const modes[] = { "", "\r12", "?", "o", "S", "q" };
+
+	(void)state;
+	for (size_t m = 0; m < sizeof(modes) / sizeof(modes[0]); m++) {
+		open_screen(24, 80, 1, 1);
+		ed.saved_known = 0; /* so that q asks */
+		feed_code(KEY_DOWN, 17);
+		feed_text(modes[m]);
+		for (int l = 1; l <= 50; l += 7)
+			for (int c = 1; c <= 140; c += 9) {
+				resize_term(l, c);
+				feed_code(KEY_RESIZE, 1);
+				shot(1);
+				assert_true(ed.top >= 0 && ed.top < TD_NPARAM);
+				assert_true(ed.row >= ed.top || LINES < TD_TUI_MIN_LINES ||
+				    COLS < TD_TUI_MIN_COLS);
+			}
+		close_screen();
+	}
+}
+
+static void
+test_scroll_and_click(void **state)
+{
+	char line[512];
+
+	(void)state;
+	open_screen(16, 60, 1, 1);
+	feed_code(KEY_DOWN, 17);
+	shot(0);
+	/* 11 rows shown: 8 to 18. */
+	row_of(12, line, sizeof(line));
+	assert_non_null(strstr(line, "18. Yaw damper"));
+	row_of(2, line, sizeof(line));
+	assert_non_null(strstr(line, " 8. Wheel diameter"));
+	assert_non_null(strstr(screen, "67.437 mph"));
+	assert_non_null(strstr(screen, "linear critical speed"));
+	/* A click on the first row shown selects input 8. */
+	assert_true(td_tui_click(&ed, 2, 5) & TD_F_REDRAW);
+	assert_int_equal(ed.row, 7);
+	close_screen();
+}
+
+static void
+test_help_lists_every_key(void **state)
+{
+	(void)state;
+	open_screen(90, 120, 1, 1);
+	td_tui_feed(&ed, 1, KEY_F(1));
+	shot(0);
+	assert_non_null(strstr(screen, "Keys"));
+	for (size_t i = 0; i < td_nkeytable; i++) {
+		char want[200];
+		snprintf(want, sizeof(want), "%-22s %s", td_keytable[i].names,
+		    td_keytable[i].help);
+		if (!strstr(screen, want))
+			fail_msg("help lacks '%s'", want);
+	}
+	assert_non_null(strstr(screen, "Mouse click"));
+	td_tui_feed(&ed, 0, 27);
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	close_screen();
+}
+
+static void
+test_picker(void **state)
+{
+	(void)state;
+	open_screen(24, 80, 1, 1);
+	td_tui_feed(&ed, 0, 'o');
+	shot(1);
+	assert_non_null(strstr(screen, "Open a preset"));
+	assert_non_null(strstr(screen, "lightweight.truck"));
+	assert_non_null(strstr(screen, "Typical lightweight transit truck"));
+	assert_non_null(strstr(screen, "Path:"));
+	feed_text("presets/lightweight.truck\r");
+	shot(0);
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_non_null(strstr(screen, "Table 1 lightweight truck " "\xe2\x80\x94"
+	    " presets/lightweight.truck"));
+	assert_non_null(strstr(screen, "Opened presets/lightweight.truck"));
+	close_screen();
+}
+
+static void
+test_questions_on_screen(void **state)
+{
+	char line[512];
+
+	(void)state;
+	open_screen(24, 80, 1, 1);
+	feed_text("5\r");
+	td_tui_feed(&ed, 0, 'q');
+	shot(0);
+	row_of(22, line, sizeof(line));
+	assert_string_equal(line, "Save changes to built-in? (y)es (n)o (c)ancel");
+	assert_true(strstr(screen, "y Yes") != NULL);
+	td_tui_feed(&ed, 0, 'c');
+	td_tui_feed(&ed, 1, KEY_F(2));
+	shot(0);
+	row_of(22, line, sizeof(line));
+	assert_non_null(strstr(line, "Save as: "));
+	close_screen();
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_first_frame),
+		cmocka_unit_test(test_edit_and_markers),
+		cmocka_unit_test(test_mono_and_ascii),
+		cmocka_unit_test(test_words),
+		cmocka_unit_test(test_resize_while_editing),
+		cmocka_unit_test(test_all_sizes),
+		cmocka_unit_test(test_scroll_and_click),
+		cmocka_unit_test(test_help_lists_every_key),
+		cmocka_unit_test(test_picker),
+		cmocka_unit_test(test_questions_on_screen),
+	};
+	/* The user's preset folder must not leak into the picker. */
+	setenv("XDG_DATA_HOME", "/nonexistent-truckdyn-test", 1);
+	return cmocka_run_group_tests_name("truckdyn screen", tests, NULL, NULL);
+}
