@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "td_args.h"
 #include "td_cli.h"
 #include "td_csv.h"
 #include "td_error.h"
@@ -218,28 +219,14 @@ load_design(const struct options *o, struct td_design *d, char *source,
 	}
 
 	for (int i = 0; i < o->nsets; i++) {
-		const char *s = o->sets[i], *eq = strchr(s, '=');
-		int id;
+		int id, rc;
 		double v;
-		if (!eq || eq == s)
-			usage_error("--set expects KEY=VALUE, got '%s'", s);
-		id = td_param_findn(s, (size_t)(eq - s));
-		if (id < 0) {
-			char key[64];
-			const char *hint;
-			snprintf(key, sizeof(key), "%.*s", (int)(eq - s), s);
-			hint = td_param_suggest(key);
-			fprintf(stderr, "%s: --set: unknown key '%s'%s%s%s\n",
-			    progname, key, hint ? "; did you mean '" : "",
-			    hint ? hint : "", hint ? "'?" : "");
-			fprintf(stderr, "Try '%s --help' for more information.\n",
-			    progname);
-			exit(TD_EX_USAGE);
-		}
-		if (td_param_parse(id, eq + 1, strlen(eq + 1), &v, msg,
-		    sizeof(msg)) != 0) {
-			fprintf(stderr, "%s: --set %s\n", progname, msg);
-			exit(TD_EX_DATAERR);
+		rc = td_arg_set(o->sets[i], &id, &v, msg, sizeof(msg));
+		if (rc == TD_EX_USAGE)
+			usage_error("%s", msg);
+		if (rc != 0) {
+			fprintf(stderr, "%s: %s\n", progname, msg);
+			exit(rc);
 		}
 		d->v[id] = v;
 	}
@@ -488,58 +475,29 @@ run_table(const struct options *o)
 	return errors ? TD_EX_DATAERR : 0;
 }
 
-/* KEY=FROM:TO:N */
 static int
 run_sweep(const struct options *o)
 {
 	struct td_design base, d;
 	struct td_results r;
+	struct td_sweep sw;
 	char source[TD_PATH_MAX], msg[512];
-	const char *spec = o->sweep, *eq = strchr(spec, '='), *c1, *c2;
-	double from, to;
-	unsigned long long n;
-	char *end;
-	int id, errors = 0, rc;
+	int errors = 0, rc;
 
-	if (!eq || !(c1 = strchr(eq + 1, ':')) || !(c2 = strchr(c1 + 1, ':')))
-		usage_error("--sweep expects KEY=FROM:TO:N, got '%s'", spec);
-	id = td_param_findn(spec, (size_t)(eq - spec));
-	if (id < 0) {
-		char key[64];
-		const char *hint;
-		snprintf(key, sizeof(key), "%.*s", (int)(eq - spec), spec);
-		hint = td_param_suggest(key);
-		fprintf(stderr, "%s: --sweep: unknown key '%s'%s%s%s\n", progname,
-		    key, hint ? "; did you mean '" : "", hint ? hint : "",
-		    hint ? "'?" : "");
-		fprintf(stderr, "Try '%s --help' for more information.\n", progname);
-		return TD_EX_USAGE;
-	}
-	if (td_num_parse(eq + 1, (size_t)(c1 - eq - 1), &from) != TD_NUM_OK)
-		usage_error("--sweep: FROM is not a number in '%s'", spec);
-	if (td_num_parse(c1 + 1, (size_t)(c2 - c1 - 1), &to) != TD_NUM_OK)
-		usage_error("--sweep: TO is not a number in '%s'", spec);
-	errno = 0;
-	n = strtoull(c2 + 1, &end, 10);
-	if (c2[1] < '0' || c2[1] > '9' || *end || errno || n < 1 || n > 1000000000000ULL)
-		usage_error("--sweep: N must be a whole number from 1 to "
-		    "1000000000000 in '%s'", spec);
-	if (n == 1 && from != to)
-		usage_error("--sweep: N = 1 needs FROM equal to TO in '%s'", spec);
-
+	if (td_arg_sweep(o->sweep, &sw, msg, sizeof(msg)) != 0)
+		usage_error("%s", msg);
 	load_design(o, &base, source, sizeof(source));
 	td_csv_header(stdout);
-	for (unsigned long long i = 0; i < n; i++) {
-		double v = n == 1 ? from : (i + 1 == n ? to :
-		    from + (to - from) * ((double)i / (double)(n - 1)));
+	for (unsigned long long i = 0; i < sw.n; i++) {
+		double v = td_sweep_value(&sw, i);
 		d = base;
-		d.v[id] = v;
-		if (td_param_check(id, v, msg, sizeof(msg)) != 0 ||
+		d.v[sw.id] = v;
+		if (td_param_check(sw.id, v, msg, sizeof(msg)) != 0 ||
 		    td_design_check(&d, msg, sizeof(msg)) != 0) {
 			unsigned char have[TD_NPARAM];
 			memset(have, 1, sizeof(have));
-			if (td_param_check(id, v, msg, sizeof(msg)) != 0)
-				have[id] = 0;
+			if (td_param_check(sw.id, v, msg, sizeof(msg)) != 0)
+				have[sw.id] = 0;
 			fprintf(stderr, "%s: --sweep row %llu: %s\n", progname,
 			    i + 1, msg);
 			write_row(&d, NULL, have);

@@ -1,0 +1,30 @@
+/* Parsers for the command line's structured arguments, in the library so
+ * that they can be tested and fuzzed without the program around them. */
+#ifndef TD_ARGS_H
+#define TD_ARGS_H
+
+#include <stddef.h>
+
+#include "td_params.h"
+
+/* KEY=VALUE for --set.  Returns 0 with *id and *value; TD_EX_USAGE for a
+ * malformed argument or an unknown key; TD_EX_DATAERR for a bad value.
+ * msg says why, without the program name. */
+int td_arg_set(const char *arg, int *id, double *value, char *msg,
+    size_t size);
+
+/* KEY=FROM:TO:N for --sweep. */
+struct td_sweep {
+	int id;
+	double from, to;
+	unsigned long long n;
+};
+int td_arg_sweep(const char *arg, struct td_sweep *sw, char *msg, size_t size);
+/* The i-th value (0-based) of a sweep: FROM and TO exactly at the ends. */
+double td_sweep_value(const struct td_sweep *sw, unsigned long long i);
+
+/* "unknown key 'x'; did you mean 'y'?" or "unknown key 'x'". */
+void td_unknown_key_msg(const char *what, const char *key, size_t len,
+    char *msg, size_t size);
+
+#endif

@@ -1,0 +1,103 @@
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "td_args.h"
+#include "td_error.h"
+#include "td_num.h"
+
+#define TD_SWEEP_MAX_N 1000000000000ULL
+
+void
+td_unknown_key_msg(const char *what, const char *key, size_t len, char *msg,
+    size_t size)
+{
+	char k[64];
+	const char *hint;
+
+	snprintf(k, sizeof(k), "%.*s", (int)(len < 60 ? len : 60), key);
+	hint = td_param_suggest(k);
+	if (hint)
+		snprintf(msg, size, "%sunknown key '%s'; did you mean '%s'?", what,
+		    k, hint);
+	else
+		snprintf(msg, size, "%sunknown key '%s'", what, k);
+}
+
+int
+td_arg_set(const char *arg, int *id, double *value, char *msg, size_t size)
+{
+	const char *eq = strchr(arg, '=');
+	char why[400];
+
+	if (!eq || eq == arg) {
+		snprintf(msg, size, "--set expects KEY=VALUE, got '%.80s'", arg);
+		return TD_EX_USAGE;
+	}
+	*id = td_param_findn(arg, (size_t)(eq - arg));
+	if (*id < 0) {
+		td_unknown_key_msg("--set: ", arg, (size_t)(eq - arg), msg, size);
+		return TD_EX_USAGE;
+	}
+	if (td_param_parse(*id, eq + 1, strlen(eq + 1), value, why,
+	    sizeof(why)) != 0) {
+		snprintf(msg, size, "--set %s", why);
+		return TD_EX_DATAERR;
+	}
+	return 0;
+}
+
+int
+td_arg_sweep(const char *arg, struct td_sweep *sw, char *msg, size_t size)
+{
+	const char *eq = strchr(arg, '='), *c1 = NULL, *c2 = NULL, *np;
+	char *end;
+
+	if (eq)
+		c1 = strchr(eq + 1, ':');
+	if (c1)
+		c2 = strchr(c1 + 1, ':');
+	if (!eq || !c2 || strchr(c2 + 1, ':')) {
+		snprintf(msg, size, "--sweep expects KEY=FROM:TO:N, got '%.80s'", arg);
+		return TD_EX_USAGE;
+	}
+	sw->id = td_param_findn(arg, (size_t)(eq - arg));
+	if (sw->id < 0) {
+		td_unknown_key_msg("--sweep: ", arg, (size_t)(eq - arg), msg, size);
+		return TD_EX_USAGE;
+	}
+	if (td_num_parse(eq + 1, (size_t)(c1 - eq - 1), &sw->from) != TD_NUM_OK) {
+		snprintf(msg, size, "--sweep: FROM is not a number in '%.80s'", arg);
+		return TD_EX_USAGE;
+	}
+	if (td_num_parse(c1 + 1, (size_t)(c2 - c1 - 1), &sw->to) != TD_NUM_OK) {
+		snprintf(msg, size, "--sweep: TO is not a number in '%.80s'", arg);
+		return TD_EX_USAGE;
+	}
+	np = c2 + 1;
+	errno = 0;
+	sw->n = strtoull(np, &end, 10);
+	if (*np < '0' || *np > '9' || *end || errno || sw->n < 1 ||
+	    sw->n > TD_SWEEP_MAX_N) {
+		snprintf(msg, size, "--sweep: N must be a whole number from 1 to "
+		    "%llu in '%.80s'", TD_SWEEP_MAX_N, arg);
+		return TD_EX_USAGE;
+	}
+	if (sw->n == 1 && sw->from != sw->to) {
+		snprintf(msg, size, "--sweep: N = 1 needs FROM equal to TO in '%.80s'",
+		    arg);
+		return TD_EX_USAGE;
+	}
+	return 0;
+}
+
+double
+td_sweep_value(const struct td_sweep *sw, unsigned long long i)
+{
+	if (sw->n == 1 || i == 0)
+		return sw->from;
+	if (i + 1 >= sw->n)
+		return sw->to;
+	return sw->from + (sw->to - sw->from) * ((double)i / (double)(sw->n - 1));
+}
