@@ -1,0 +1,104 @@
+/* The editor's cost per keystroke and its time to the first frame, on a
+ * headless 120x40 screen (newterm on /dev/null) through the real key
+ * translation, recalculation and drawing code, output included.
+ *
+ *   bench-keys [EDITS]     prints keystrokes, first frame (ms), us/key
+ *
+ * Run under valgrind --tool=callgrind --toggle-collect='run_session*' to
+ * count the instructions of the keystrokes alone (tests/bench/editor.sh). */
+#include <curses.h>
+#include <locale.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "td_editor.h"
+#include "td_tui.h"
+
+static double
+ms_since(const struct timespec *t0)
+{
+	struct timespec t;
+
+	clock_gettime(CLOCK_MONOTONIC, &t);
+	return (double)(t.tv_sec - t0->tv_sec) * 1e3 +
+	    (double)(t.tv_nsec - t0->tv_nsec) / 1e6;
+}
+
+static void
+frame(struct td_editor *ed)
+{
+	td_tui_draw(ed);
+	wnoutrefresh(stdscr);
+	doupdate();
+}
+
+static long
+key(struct td_editor *ed, int is_code, int k)
+{
+	td_tui_feed(ed, is_code, k);
+	frame(ed);
+	return 1;
+}
+
+/* EDITS edits, each: move to the next row, Enter, Ctrl-U, a new value
+ * typed digit by digit (every digit previewed), Enter.  The level valves
+ * are stepped with Right/Left instead. */
+static long __attribute__((noinline))
+run_session(struct td_editor *ed, int edits)
+{
+	long n = 0;
+
+	for (int i = 0; i < edits; i++) {
+		int row = i % TD_NPARAM;
+		char text[64];
+
+		n += key(ed, 1, row == 0 ? KEY_HOME : KEY_DOWN);
+		if (row == TD_P_LEVEL_VALVES) {
+			n += key(ed, 1, i % 2 ? KEY_LEFT : KEY_RIGHT);
+			continue;
+		}
+		snprintf(text, sizeof(text), "%.6g",
+		    ed->d.v[row] * (1.0 + 0.01 * (i % 7 + 1)));
+		n += key(ed, 0, '\r');
+		n += key(ed, 0, TD_CTRL('u'));
+		for (const char *c = text; *c; c++)
+			n += key(ed, 0, (unsigned char)*c);
+		n += key(ed, 0, '\r');
+	}
+	return n;
+}
+
+int
+main(int argc, char **argv)
+{
+	struct td_tui_look lk = { 1, 1, 0 };
+	struct timespec t0;
+	struct td_design d;
+	static struct td_editor ed;
+	int edits = argc > 1 ? atoi(argv[1]) : 200;
+	double first, keys_ms;
+	long n;
+
+	clock_gettime(CLOCK_MONOTONIC, &t0);
+	if (!setlocale(LC_CTYPE, "C.UTF-8"))
+		lk.utf8 = 0;
+	if (td_tui_headless_open(40, 120, &lk) != 0) {
+		fprintf(stderr, "bench-keys: no terminal description\n");
+		return 1;
+	}
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+	frame(&ed);
+	first = ms_since(&t0);
+
+	clock_gettime(CLOCK_MONOTONIC, &t0);
+	n = run_session(&ed, edits < 1 ? 1 : edits);
+	keys_ms = ms_since(&t0);
+
+	td_editor_free(&ed);
+	td_tui_headless_close();
+	printf("keystrokes: %ld\nfirst frame: %.3f ms\nper keystroke: %.1f us\n",
+	    n, first, keys_ms * 1e3 / (double)n);
+	return 0;
+}
