@@ -172,7 +172,10 @@ t_save_restart() {
 	    wait_gone "[modified]" && keys q && wait_for "[exit 0]" || { end_test; return; }
 	grep -q '^lateral_spring_rate = 3600$' "$T/work/lightweight.truck" ||
 	    bad "the file does not hold lateral_spring_rate = 3600"
+	# A new server for the second run: a dying one may still hold the name.
 	tmux -L "$S" kill-server
+	S=$S-again
+	SOCKS="$SOCKS $S"
 	start "'$BIN' lightweight.truck"
 	wait_for "88.220 mph" && wait_for "3600" &&
 	    capture | grep -qF "[modified]" && bad "marked modified after a restart"
