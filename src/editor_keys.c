@@ -73,7 +73,7 @@ const struct td_keybind td_keytable[] = {
 	{ { TD_K_PGUP }, "PgUp", NULL, NULL, "a page up", TD_A_PGUP, TD_CTX_HELP },
 	{ { TD_K_PGDN, ' ' }, "PgDn, Space", NULL, NULL, "a page down", TD_A_PGDN, TD_CTX_HELP },
 	{ { TD_K_ESC, 'q', '?', TD_K_F1 }, "Esc, q, ?, F1", "q", "Close",
-	  "close the help", TD_A_CLOSE, TD_CTX_HELP },
+	  "close the help (any other key does too)", TD_A_CLOSE, TD_CTX_HELP },
 
 	/* Everywhere. */
 	{ { TD_CTRL('l') }, "Ctrl-L", NULL, NULL, "redraw the screen", TD_A_REPAINT, ALL },
