@@ -56,6 +56,36 @@ struct td_param {
 
 extern const struct td_param td_params[TD_NPARAM];
 
+/* The design limits: the bands the results are checked against and the
+ * operating speed the hunting speed must clear.  They live in the
+ * optional [limits] section of a preset.
+ * X(id, key, label, unit, default, min, max) */
+#define TD_LIMITS(X) \
+	X(VERTICAL_HZ_MIN, "vertical_hz_min", "Vertical band, lower limit", "Hz", 1.0, 0, 1e3) \
+	X(VERTICAL_HZ_MAX, "vertical_hz_max", "Vertical band, upper limit", "Hz", 1.2, 0, 1e3) \
+	X(ROLL_HZ_MIN, "roll_hz_min", "Roll band, lower limit", "Hz", 0.45, 0, 1e3) \
+	X(ROLL_HZ_MAX, "roll_hz_max", "Roll band, upper limit", "Hz", 0.65, 0, 1e3) \
+	X(MAX_SPEED_MPH, "max_speed_mph", "Maximum operating speed", "mph", 80, 0, 1e4) \
+	X(REQUIRED_MARGIN, "required_margin", "Required hunting margin", "ratio", 1.0, 0, 1e3)
+
+enum td_limit_id {
+#define TD_X_ENUM(id, key, label, unit, def, lo, hi) TD_L_##id,
+	TD_LIMITS(TD_X_ENUM)
+#undef TD_X_ENUM
+	TD_NLIMIT
+};
+
+struct td_limit {
+	const char *key;
+	const char *label;
+	const char *unit;
+	double def;
+	double min; /* exclusive */
+	double max;
+};
+
+extern const struct td_limit td_limits[TD_NLIMIT];
+
 #define TD_NAME_MAX 256
 #define TD_DESC_MAX 1024
 
@@ -63,12 +93,24 @@ extern const struct td_param td_params[TD_NPARAM];
  * (UTF-8, one line each, no control characters). */
 struct td_design {
 	double v[TD_NPARAM];
+	double lim[TD_NLIMIT];
 	char name[TD_NAME_MAX];
 	char description[TD_DESC_MAX];
 };
 
-/* The built-in design: the thesis's Table 1 truck. */
+/* The built-in design: the thesis's Table 1 truck, default limits. */
 void td_design_default(struct td_design *d);
+
+/* Index of a limit key, or -1. */
+int td_limit_findn(const char *key, size_t len);
+/* Checks one limit (> min, <= max, finite).  Same contract as
+ * td_param_check. */
+int td_limit_check(int id, double value, char *msg, size_t size);
+/* Parses and checks a limit's value text. */
+int td_limit_parse(int id, const char *text, size_t len, double *out,
+    char *msg, size_t size);
+/* Non-zero when every limit has its default value. */
+int td_limits_default(const struct td_design *d);
 
 /* Index of a key, or -1. */
 int td_param_find(const char *key);
@@ -87,8 +129,9 @@ int td_param_parse(int id, const char *text, size_t len, double *out,
     char *msg, size_t size);
 /* The allowed range in words, for messages and the help screen. */
 void td_param_range(int id, char *buf, size_t size);
-/* Checks the rules that join inputs (the unsprung weight must be less
- * than the truck weight).  Same contract as td_param_check. */
+/* Checks every input and limit, and the rules that join them (the
+ * unsprung weight less than the truck weight, each band's lower limit
+ * below its upper one).  Same contract as td_param_check. */
 int td_design_check(const struct td_design *d, char *msg, size_t size);
 
 #endif

@@ -14,7 +14,8 @@
 #define TD_G 386.0                       /* in/s^2, as in the listing */
 #define TD_MPH_PER_INS (60.0 / (88.0 * 12.0)) /* in/s to mph */
 
-/* The design practice bands quoted by the thesis. */
+/* The design practice bands quoted by the thesis: the defaults of the
+ * design limits (td_limits). */
 #define TD_VERTICAL_HZ_MIN 1.0
 #define TD_VERTICAL_HZ_MAX 1.2
 #define TD_ROLL_HZ_MIN 0.45
@@ -38,9 +39,25 @@ struct td_results {
 	double hunting_mph;
 	int has_restabilize;     /* P(V) has a second positive root */
 	double restabilize_mph;  /* upper edge of the unstable band */
+
+	/* At the critical speed (valid when CRITICAL): the frequency of the
+	 * hunting pair as it crosses, w^2 = a1/a3 of Eq. 23, and the
+	 * wavelength of the motion, speed / frequency. */
+	double onset_hz;
+	double wavelength_ft;
+	/* The kinematic wavelength of the rigid truck on conical wheels,
+	 * 2 pi sqrt(r a (1 + b^2/a^2) / lambda); valid when has_kinematic
+	 * (coning > 0). */
+	int has_kinematic;
+	double kinematic_wavelength_ft;
+
+	/* critical speed / maximum operating speed; valid when CRITICAL */
+	double hunting_margin;
+	enum td_band margin_band; /* OK at or above the required margin, else LOW */
 };
 
-/* Computes everything.  The design must pass td_design_check(). */
+/* Computes everything, bands against the design's own limits.  The
+ * design must pass td_design_check(). */
 void td_compute(const struct td_design *d, struct td_results *r);
 
 double td_vertical_hz(const struct td_design *d);

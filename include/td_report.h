@@ -7,11 +7,45 @@
 #include "td_params.h"
 #include "td_physics.h"
 
-/* The result columns of CSV output, after the 18 inputs, and the keys of
- * "results" in JSON. */
-#define TD_RESULT_COLUMNS(X) \
-	X(vertical_hz) X(roll_hz) X(roll_center_in) X(hunting_mph) \
-	X(roll_status) X(hunting_status) X(vertical_band) X(roll_band)
+/* The results as named fields: the CSV columns after the 18 inputs and
+ * the members of "results" in JSON, in this order.
+ * X(id, name, SI name, kind) with kind N (number, may be null) or S (text). */
+#define TD_RESULT_FIELDS(X) \
+	X(VERTICAL_HZ, "vertical_hz", "vertical_hz", N) \
+	X(ROLL_HZ, "roll_hz", "roll_hz", N) \
+	X(ROLL_CENTER_IN, "roll_center_in", "roll_center_mm", N) \
+	X(HUNTING_MPH, "hunting_mph", "hunting_kmh", N) \
+	X(ROLL_STATUS, "roll_status", "roll_status", S) \
+	X(HUNTING_STATUS, "hunting_status", "hunting_status", S) \
+	X(VERTICAL_BAND, "vertical_band", "vertical_band", S) \
+	X(ROLL_BAND, "roll_band", "roll_band", S) \
+	X(HUNTING_MARGIN, "hunting_margin", "hunting_margin", N) \
+	X(MARGIN_STATUS, "margin_status", "margin_status", S) \
+	X(ONSET_HZ, "onset_hz", "onset_hz", N) \
+	X(WAVELENGTH_FT, "wavelength_ft", "wavelength_m", N) \
+	X(RESTABILIZE_MPH, "restabilize_mph", "restabilize_kmh", N) \
+	X(KINEMATIC_WAVELENGTH_FT, "kinematic_wavelength_ft", "kinematic_wavelength_m", N)
+
+enum td_rfield {
+#define TD_X_ENUM(id, name, si, kind) TD_RF_##id,
+	TD_RESULT_FIELDS(TD_X_ENUM)
+#undef TD_X_ENUM
+	TD_NRFIELD
+};
+
+struct td_rfield_info {
+	const char *name;
+	const char *si_name;
+	int is_text;
+};
+extern const struct td_rfield_info td_rfields[TD_NRFIELD];
+
+/* The value of a field: 1 and *v for a number, 2 and *s for text, 0 when
+ * the number does not exist (null in JSON, an empty CSV cell). */
+int td_result_field(const struct td_results *r, int f, double *v,
+    const char **s);
+/* The result field of that (US customary) name, or -1. */
+int td_result_findn(const char *name, size_t len);
 
 /* Non-zero when name is one of the result columns. */
 int td_is_result_column(const char *name, size_t len);

@@ -13,12 +13,22 @@ const struct td_param td_params[TD_NPARAM] = {
 #undef TD_X_ROW
 };
 
+const struct td_limit td_limits[TD_NLIMIT] = {
+#define TD_X_ROW(id, key_, label_, unit_, def_, lo, hi) \
+	[TD_L_##id] = { .key = key_, .label = label_, .unit = unit_, \
+	    .def = def_, .min = lo, .max = hi },
+	TD_LIMITS(TD_X_ROW)
+#undef TD_X_ROW
+};
+
 void
 td_design_default(struct td_design *d)
 {
 	memset(d, 0, sizeof(*d));
 	for (int i = 0; i < TD_NPARAM; i++)
 		d->v[i] = td_params[i].def;
+	for (int i = 0; i < TD_NLIMIT; i++)
+		d->lim[i] = td_limits[i].def;
 	snprintf(d->name, sizeof(d->name), "Table 1 lightweight truck");
 	snprintf(d->description, sizeof(d->description),
 	    "Typical lightweight transit truck: Table 1 of Platner (1976), the thesis's reference design");
@@ -32,6 +42,55 @@ td_param_findn(const char *key, size_t len)
 		    memcmp(td_params[i].key, key, len) == 0)
 			return i;
 	return -1;
+}
+
+int
+td_limit_findn(const char *key, size_t len)
+{
+	for (int i = 0; i < TD_NLIMIT; i++)
+		if (strlen(td_limits[i].key) == len &&
+		    memcmp(td_limits[i].key, key, len) == 0)
+			return i;
+	return -1;
+}
+
+int
+td_limits_default(const struct td_design *d)
+{
+	for (int i = 0; i < TD_NLIMIT; i++)
+		if (d->lim[i] != td_limits[i].def)
+			return 0;
+	return 1;
+}
+
+int
+td_limit_check(int id, double value, char *msg, size_t size)
+{
+	const struct td_limit *l = &td_limits[id];
+	char given[TD_NUM_BUF], hi[TD_NUM_BUF];
+
+	if (isfinite(value) && value > l->min && value <= l->max)
+		return 0;
+	td_num_format(value, given);
+	td_num_format(l->max, hi);
+	snprintf(msg, size, "%s = %s is out of range; allowed: greater than 0, "
+	    "up to %s %s", l->key, given, hi, l->unit);
+	return -1;
+}
+
+int
+td_limit_parse(int id, const char *text, size_t len, double *out, char *msg,
+    size_t size)
+{
+	enum td_num_status st = td_num_parse(text, len, out);
+
+	if (st != TD_NUM_OK) {
+		snprintf(msg, size, "%s = '%.*s': %s; allowed: greater than 0",
+		    td_limits[id].key, (int)(len < 40 ? len : 40), text,
+		    td_num_strerror(st));
+		return -1;
+	}
+	return td_limit_check(id, *out, msg, size);
 }
 
 int
@@ -158,9 +217,28 @@ td_param_check(int id, double value, char *msg, size_t size)
 int
 td_design_check(const struct td_design *d, char *msg, size_t size)
 {
+	static const int bands[][2] = {
+		{ TD_L_VERTICAL_HZ_MIN, TD_L_VERTICAL_HZ_MAX },
+		{ TD_L_ROLL_HZ_MIN, TD_L_ROLL_HZ_MAX },
+	};
+
 	for (int i = 0; i < TD_NPARAM; i++)
 		if (td_param_check(i, d->v[i], msg, size) != 0)
 			return -1;
+	for (int i = 0; i < TD_NLIMIT; i++)
+		if (td_limit_check(i, d->lim[i], msg, size) != 0)
+			return -1;
+	for (size_t b = 0; b < sizeof(bands) / sizeof(bands[0]); b++) {
+		int lo = bands[b][0], hi = bands[b][1];
+		if (!(d->lim[lo] < d->lim[hi])) {
+			char a[TD_NUM_BUF], c[TD_NUM_BUF];
+			td_num_format(d->lim[lo], a);
+			td_num_format(d->lim[hi], c);
+			snprintf(msg, size, "%s = %s must be less than %s = %s",
+			    td_limits[lo].key, a, td_limits[hi].key, c);
+			return -1;
+		}
+	}
 	if (!(d->v[TD_P_UNSPRUNG_WEIGHT] < d->v[TD_P_TRUCK_WEIGHT])) {
 		char u[TD_NUM_BUF], t[TD_NUM_BUF];
 		td_num_format(d->v[TD_P_UNSPRUNG_WEIGHT], u);

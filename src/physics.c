@@ -223,27 +223,50 @@ td_compute(const struct td_design *d, struct td_results *r)
 	int n;
 
 	r->vertical_hz = td_vertical_hz(d);
-	r->vertical_band = td_band_of(r->vertical_hz, TD_VERTICAL_HZ_MIN,
-	    TD_VERTICAL_HZ_MAX);
+	r->vertical_band = td_band_of(r->vertical_hz,
+	    d->lim[TD_L_VERTICAL_HZ_MIN], d->lim[TD_L_VERTICAL_HZ_MAX]);
 
 	r->roll_hz = 0;
 	r->roll_status = td_roll(d, &r->roll_hz, &r->roll_center_in);
 	r->roll_band = r->roll_status == TD_ROLL_OK ?
-	    td_band_of(r->roll_hz, TD_ROLL_HZ_MIN, TD_ROLL_HZ_MAX) :
+	    td_band_of(r->roll_hz, d->lim[TD_L_ROLL_HZ_MIN],
+	    d->lim[TD_L_ROLL_HZ_MAX]) :
 	    TD_BAND_UNSTABLE;
 
 	n = td_hunting_roots(d, roots);
 	r->has_restabilize = n >= 2;
 	r->restabilize_mph = n >= 2 ? roots[1] * TD_MPH_PER_INS : 0;
 	if (n >= 1) {
+		struct hunt_model m;
+		double a, b, w2;
 		r->hunting_status = TD_HUNT_CRITICAL;
 		r->hunting_ins = roots[0];
 		r->hunting_mph = roots[0] * TD_MPH_PER_INS;
+		/* a1/a3 of Eq. 23 is T2/T1, here per unit mass */
+		hunt_model(d, &m);
+		a = m.alpha + m.dy * roots[0];
+		b = m.beta + m.dth * roots[0];
+		w2 = (a * m.kth + b * m.ky) / (a + b);
+		r->onset_hz = sqrt(w2) / (2 * TD_PI);
+		r->wavelength_ft = roots[0] / 12 / r->onset_hz;
 	} else {
 		r->hunting_status = TD_HUNT_STABLE;
 		r->hunting_ins = 0;
 		r->hunting_mph = 0;
+		r->onset_hz = 0;
+		r->wavelength_ft = 0;
 	}
+	{
+		double rr = V(d, WHEEL_DIAMETER) / 2, a = V(d, TRACK_GAUGE) / 2;
+		double b = V(d, WHEEL_BASE) / 2, lam = V(d, CONING_RATIO);
+		r->has_kinematic = lam > 0;
+		r->kinematic_wavelength_ft = lam > 0 ?
+		    2 * TD_PI * sqrt(rr * a * (1 + b * b / (a * a)) / lam) / 12 : 0;
+	}
+	/* Stable at every speed: no margin to speak of, and nothing short. */
+	r->hunting_margin = n >= 1 ? r->hunting_mph / d->lim[TD_L_MAX_SPEED_MPH] : 0;
+	r->margin_band = (n >= 1 && r->hunting_margin < d->lim[TD_L_REQUIRED_MARGIN]) ?
+	    TD_BAND_LOW : TD_BAND_OK;
 }
 
 const char *

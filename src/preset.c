@@ -92,14 +92,19 @@ int
 td_preset_parse(const char *buf, size_t len, const char *fname,
     struct td_design *d, struct td_error *err)
 {
-	int seen[TD_NPARAM] = { 0 };
+	int seen[TD_NPARAM] = { 0 }, lseen[TD_NLIMIT] = { 0 };
+	int in_limits = 0, limits_line = 0;
 	int name_line = 0, desc_line = 0, nkeys = 0, unsprung_line = 0;
 	const char *p = buf, *end = buf + len;
 	int line = 0;
 	char msg[512];
 
 	td_error_clear(err);
-	memset(d, 0, sizeof(*d));
+	/* Limits are optional and keep their defaults; every input is
+	 * required and overwritten. */
+	td_design_default(d);
+	d->name[0] = '\0';
+	d->description[0] = '\0';
 	if (len >= 3 && memcmp(buf, "\xef\xbb\xbf", 3) == 0)
 		p += 3;
 	if (memchr(buf, '\0', len)) {
@@ -128,9 +133,20 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 		if (b == e || *b == '#')
 			continue;
 		if (*b == '[') {
+			if (e - b == 8 && memcmp(b, "[limits]", 8) == 0) {
+				if (limits_line)
+					td_error_add(err, TD_EX_DATAERR,
+					    "%s:%d: second [limits] section (the "
+					    "first is on line %d)", fname, line,
+					    limits_line);
+				in_limits = 1;
+				limits_line = line;
+				continue;
+			}
 			echo(shown, sizeof(shown), b, e);
 			td_error_add(err, TD_EX_DATAERR,
-			    "%s:%d: unknown section '%s'", fname, line, shown);
+			    "%s:%d: unknown section '%s' (the only section is "
+			    "[limits])", fname, line, shown);
 			continue;
 		}
 		eq = memchr(b, '=', (size_t)(e - b));
@@ -174,6 +190,52 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 			}
 			memcpy(dst, vb, (size_t)(ve - vb));
 			dst[ve - vb] = '\0';
+			continue;
+		}
+
+		if (in_limits || td_limit_findn(kb, (size_t)(ke - kb)) >= 0) {
+			int lid = td_limit_findn(kb, (size_t)(ke - kb));
+			double v = 0;
+			char key[64];
+			echo(key, sizeof(key), kb, ke);
+			if (lid < 0 && td_param_findn(kb, (size_t)(ke - kb)) >= 0) {
+				td_error_add(err, TD_EX_DATAERR,
+				    "%s:%d: '%s' is a design input: inputs go before "
+				    "[limits]", fname, line, key);
+				continue;
+			}
+			if (lid < 0) {
+				char known[256];
+				size_t kn = 0;
+				for (int i = 0; i < TD_NLIMIT; i++)
+					kn += (size_t)snprintf(known + kn,
+					    sizeof(known) - kn, "%s%s", i ? ", " : "",
+					    td_limits[i].key);
+				td_error_add(err, TD_EX_DATAERR,
+				    "%s:%d: unknown key '%s' in [limits] (known: %s)",
+				    fname, line, key, known);
+				continue;
+			}
+			if (!in_limits) {
+				td_error_add(err, TD_EX_DATAERR,
+				    "%s:%d: '%s' belongs in the [limits] section",
+				    fname, line, key);
+				continue;
+			}
+			if (lseen[lid]) {
+				td_error_add(err, TD_EX_DATAERR,
+				    "%s:%d: duplicate key '%s' (first set on line %d)",
+				    fname, line, key, lseen[lid]);
+				continue;
+			}
+			lseen[lid] = line;
+			if (td_limit_parse(lid, vb, (size_t)(ve - vb), &v, msg,
+			    sizeof(msg)) != 0) {
+				td_error_add(err, TD_EX_DATAERR, "%s:%d: %s", fname,
+				    line, msg);
+				continue;
+			}
+			d->lim[lid] = v;
 			continue;
 		}
 
@@ -239,7 +301,8 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 		return -1;
 	if (td_design_check(d, msg, sizeof(msg)) != 0) {
 		td_error_add(err, TD_EX_DATAERR, "%s:%d: %s", fname,
-		    unsprung_line, msg);
+		    strncmp(msg, "unsprung", 8) == 0 ? unsprung_line :
+		    limits_line, msg);
 		return -1;
 	}
 	return 0;
@@ -327,6 +390,17 @@ td_preset_format(const struct td_design *d, char *buf, size_t size)
 		td_num_format(d->v[i], num);
 		PUT("\n# %d. %s, %s (%s)\n%s = %s\n", p->item, p->label,
 		    p->symbol, p->unit, p->key, num);
+	}
+	/* The section only when a limit differs from its default, so that
+	 * files without one stay as they were. */
+	if (!td_limits_default(d)) {
+		PUT("\n[limits]\n");
+		for (int i = 0; i < TD_NLIMIT; i++) {
+			char num[TD_NUM_BUF];
+			td_num_format(d->lim[i], num);
+			PUT("# %s (%s)\n%s = %s\n", td_limits[i].label,
+			    td_limits[i].unit, td_limits[i].key, num);
+		}
 	}
 #undef PUT
 	return (int)n;

@@ -661,7 +661,8 @@ test_preset_errors(void **state)
 	expect_error(edit_line("car_weight", "car_weight 71820"),
 	    "expected 'key = value', found 'car_weight 71820'");
 	expect_error(edit_line("car_weight", "= 71820"), "missing key before '='");
-	expect_error(edit_line("car_weight", "[limits]"), "unknown section '[limits]'");
+	expect_error(edit_line("car_weight", "[brakes]"),
+	    "t.truck:7: unknown section '[brakes]' (the only section is [limits])");
 	expect_error("", "no keys found");
 	expect_error("# only a comment\n", "no keys found");
 	expect_error("name = x\n", "missing 18 keys: car_weight, truck_weight");
@@ -695,6 +696,55 @@ test_preset_errors(void **state)
 }
 
 static void
+test_preset_limits(void **state)
+{
+	struct td_design d;
+	struct td_results r;
+	struct td_error err;
+	char text[20000], back[20000];
+	int len;
+	(void)state;
+	snprintf(text, sizeof(text), "%s\n[limits]\nmax_speed_mph = 60\n"
+	    "roll_hz_max = 0.5\n", table1_text());
+	assert_int_equal(parse_str(text, &d, &err), 0);
+	assert_true(d.lim[TD_L_MAX_SPEED_MPH] == 60);
+	assert_true(d.lim[TD_L_ROLL_HZ_MAX] == 0.5);
+	assert_true(d.lim[TD_L_VERTICAL_HZ_MIN] == 1.0);
+	td_compute(&d, &r);
+	assert_int_equal(r.roll_band, TD_BAND_HIGH);
+	assert_float_equal(r.hunting_margin, 67.437466 / 60, 1e-6);
+	assert_int_equal(r.margin_band, TD_BAND_OK);
+	/* written back with its section, and read back the same */
+	len = td_preset_format(&d, back, sizeof(back));
+	assert_non_null(strstr(back, "\n[limits]\n"));
+	assert_non_null(strstr(back, "max_speed_mph = 60\n"));
+	{
+		struct td_design e;
+		assert_int_equal(td_preset_parse(back, (size_t)len, "b", &e, &err), 0);
+		assert_memory_equal(d.lim, e.lim, sizeof(d.lim));
+	}
+	/* default limits: no section written */
+	td_design_default(&d);
+	td_preset_format(&d, back, sizeof(back));
+	assert_null(strstr(back, "[limits]"));
+	td_compute(&d, &r);
+	assert_int_equal(r.margin_band, TD_BAND_LOW); /* 67.4 mph < 80 mph */
+
+	snprintf(text, sizeof(text), "%s\n[limits]\nroll_hz_min = 0.7\n", table1_text());
+	expect_error(text, "roll_hz_min = 0.7 must be less than roll_hz_max = 0.65");
+	snprintf(text, sizeof(text), "%s\n[limits]\nmax_speed = 60\n", table1_text());
+	expect_error(text, "unknown key 'max_speed' in [limits] (known: vertical_hz_min,");
+	snprintf(text, sizeof(text), "%s\n[limits]\nmax_speed_mph = -1\n", table1_text());
+	expect_error(text, "max_speed_mph = -1 is out of range");
+	snprintf(text, sizeof(text), "max_speed_mph = 60\n%s", table1_text());
+	expect_error(text, "t.truck:1: 'max_speed_mph' belongs in the [limits] section");
+	snprintf(text, sizeof(text), "[limits]\n%s", table1_text());
+	expect_error(text, "'car_weight' is a design input: inputs go before [limits]");
+	snprintf(text, sizeof(text), "%s\n[limits]\n[limits]\n", table1_text());
+	expect_error(text, "second [limits] section");
+}
+
+static void
 test_preset_round_trip(void **state)
 {
 	(void)state;
@@ -709,10 +759,14 @@ test_preset_round_trip(void **state)
 			if (i != TD_P_LEVEL_VALVES)
 				a.v[i] *= 1 + (uniform() - 0.5) * 1e-9;
 		snprintf(a.name, 64, "Truck #%d \"é\" = ü", t);
+		if (t % 2)
+			for (int i = 0; i < TD_NLIMIT; i++)
+				a.lim[i] *= 1 + 0.1 * uniform();
 		len = td_preset_format(&a, text, sizeof(text));
 		assert_true(len > 0);
 		assert_int_equal(td_preset_parse(text, (size_t)len, "rt", &b, &err), 0);
 		assert_memory_equal(a.v, b.v, sizeof(a.v));
+		assert_memory_equal(a.lim, b.lim, sizeof(a.lim));
 		assert_string_equal(a.name, b.name);
 	}
 }
@@ -930,12 +984,15 @@ test_csv_row(void **state)
 	td_csv_row(row, &d, &r, NULL);
 	assert_non_null(strstr(row, "71820,12000,4000,50,30,71,29,28,59,82,0.05,3,"
 	    "2550,1693.9,2066,529000,413,761000,1.178"));
-	assert_non_null(strstr(row, ",ok,critical,ok,ok\n"));
+	assert_non_null(strstr(row, ",ok,critical,ok,ok,0.84"));
+	assert_non_null(strstr(row, ",low,1.16"));
+	/* no second root: restabilize_mph is empty */
+	assert_non_null(strstr(row, ",,81.47"));
 	memset(have, 1, sizeof(have));
 	have[0] = 0;
 	td_csv_row(row, &d, NULL, have);
 	assert_true(strncmp(row, ",12000,", 7) == 0);
-	assert_non_null(strstr(row, "761000,,,,,error,error,error,error\n"));
+	assert_non_null(strstr(row, "761000,,,,,error,error,error,error,,error,,,,\n"));
 }
 
 int
@@ -963,6 +1020,7 @@ main(void)
 		cmocka_unit_test(test_sensitivity),
 		cmocka_unit_test(test_preset_parse_good),
 		cmocka_unit_test(test_preset_errors),
+		cmocka_unit_test(test_preset_limits),
 		cmocka_unit_test(test_preset_round_trip),
 		cmocka_unit_test_setup_teardown(test_preset_save, setup_tmp, teardown_tmp),
 		cmocka_unit_test_setup_teardown(test_preset_load_errors, setup_tmp, teardown_tmp),
