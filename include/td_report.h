@@ -9,25 +9,26 @@
 
 /* The results as named fields: the CSV columns after the 18 inputs and
  * the members of "results" in JSON, in this order.
- * X(id, name, SI name, kind) with kind N (number, may be null) or S (text). */
+ * X(id, name, SI name, kind, unit) with kind N (number, may be null) or
+ * S (text). */
 #define TD_RESULT_FIELDS(X) \
-	X(VERTICAL_HZ, "vertical_hz", "vertical_hz", N) \
-	X(ROLL_HZ, "roll_hz", "roll_hz", N) \
-	X(ROLL_CENTER_IN, "roll_center_in", "roll_center_mm", N) \
-	X(HUNTING_MPH, "hunting_mph", "hunting_kmh", N) \
-	X(ROLL_STATUS, "roll_status", "roll_status", S) \
-	X(HUNTING_STATUS, "hunting_status", "hunting_status", S) \
-	X(VERTICAL_BAND, "vertical_band", "vertical_band", S) \
-	X(ROLL_BAND, "roll_band", "roll_band", S) \
-	X(HUNTING_MARGIN, "hunting_margin", "hunting_margin", N) \
-	X(MARGIN_STATUS, "margin_status", "margin_status", S) \
-	X(ONSET_HZ, "onset_hz", "onset_hz", N) \
-	X(WAVELENGTH_FT, "wavelength_ft", "wavelength_m", N) \
-	X(RESTABILIZE_MPH, "restabilize_mph", "restabilize_kmh", N) \
-	X(KINEMATIC_WAVELENGTH_FT, "kinematic_wavelength_ft", "kinematic_wavelength_m", N)
+	X(VERTICAL_HZ, "vertical_hz", "vertical_hz", N, "Hz") \
+	X(ROLL_HZ, "roll_hz", "roll_hz", N, "Hz") \
+	X(ROLL_CENTER_IN, "roll_center_in", "roll_center_mm", N, "in") \
+	X(HUNTING_MPH, "hunting_mph", "hunting_kmh", N, "mph") \
+	X(ROLL_STATUS, "roll_status", "roll_status", S, "") \
+	X(HUNTING_STATUS, "hunting_status", "hunting_status", S, "") \
+	X(VERTICAL_BAND, "vertical_band", "vertical_band", S, "") \
+	X(ROLL_BAND, "roll_band", "roll_band", S, "") \
+	X(HUNTING_MARGIN, "hunting_margin", "hunting_margin", N, "") \
+	X(MARGIN_STATUS, "margin_status", "margin_status", S, "") \
+	X(ONSET_HZ, "onset_hz", "onset_hz", N, "Hz") \
+	X(WAVELENGTH_FT, "wavelength_ft", "wavelength_m", N, "ft") \
+	X(RESTABILIZE_MPH, "restabilize_mph", "restabilize_kmh", N, "mph") \
+	X(KINEMATIC_WAVELENGTH_FT, "kinematic_wavelength_ft", "kinematic_wavelength_m", N, "ft")
 
 enum td_rfield {
-#define TD_X_ENUM(id, name, si, kind) TD_RF_##id,
+#define TD_X_ENUM(id, name, si, kind, unit) TD_RF_##id,
 	TD_RESULT_FIELDS(TD_X_ENUM)
 #undef TD_X_ENUM
 	TD_NRFIELD
@@ -36,6 +37,7 @@ enum td_rfield {
 struct td_rfield_info {
 	const char *name;
 	const char *si_name;
+	const char *unit;
 	int is_text;
 };
 extern const struct td_rfield_info td_rfields[TD_NRFIELD];
@@ -53,10 +55,15 @@ int td_is_result_column(const char *name, size_t len);
 /* source names where the design came from ("built-in", a path). */
 void td_report_text(FILE *f, const struct td_design *d,
     const struct td_results *r, const char *source);
+/* extra, when not NULL, is one more member ("key": value) written
+ * last in the object. */
 void td_report_json(FILE *f, const struct td_design *d,
-    const struct td_results *r);
+    const struct td_results *r, const char *extra);
 /* JSON string literal with every required escape; s is UTF-8. */
 void td_json_string(FILE *f, const char *s);
+/* "key": number (or null when !exists), then sep. */
+void td_json_num(FILE *f, const char *key, double v, int exists,
+    const char *sep);
 
 void td_csv_header(FILE *f);
 /* One CSV line (with '\n') into buf; r == NULL writes an error row: the
@@ -65,6 +72,27 @@ void td_csv_header(FILE *f);
 #define TD_CSV_ROW_MAX 2048
 size_t td_csv_row(char *buf, const struct td_design *d,
     const struct td_results *r, const unsigned char *have_input);
+
+/* The sensitivity table (td_sens.h) as text, CSV (key, change,
+ * vertical_pct, roll_pct, hunting_pct, note) or JSON. */
+struct td_sens_row;
+void td_sens_text(FILE *f, const struct td_design *d,
+    const struct td_sens_row *rows, int n, double step_pct);
+void td_sens_csv(FILE *f, const struct td_sens_row *rows, int n);
+void td_sens_json(FILE *f, const struct td_design *d,
+    const struct td_sens_row *rows, int n, double step_pct);
+
+/* Two designs side by side: the inputs and limits that differ, and every
+ * result with its change and band states. */
+enum td_format { TD_FMT_TEXT, TD_FMT_CSV, TD_FMT_JSON, TD_FMT_MARKDOWN };
+void td_compare_report(FILE *f, enum td_format fmt,
+    const struct td_design *a, const char *src_a,
+    const struct td_design *b, const char *src_b);
+
+/* The design report in Markdown: inputs, results with bands and margin,
+ * the sensitivity table at +-10 %, and the model's assumptions. */
+void td_report_markdown(FILE *f, const struct td_design *d,
+    const struct td_results *r, const char *source);
 
 /* Values in words for text output. */
 const char *td_band_words(enum td_band b);

@@ -23,4 +23,32 @@ int td_sensitivity_at(const struct td_design *base,
     const struct td_results *rb, int id, double value,
     struct td_sens_cell cells[TD_NOUT], char *msg, size_t size);
 
+/* One row of the sensitivity table: an input stepped up or down by a
+ * percentage, or level valves set to another count. */
+struct td_sens_row {
+	int id;
+	char change[16];      /* "+10%", "-10%", "=2" */
+	double value;         /* the stepped input */
+	int invalid;          /* the stepped design is not valid */
+	struct td_sens_cell cell[TD_NOUT];
+	char note[200];       /* why a cell is empty; "" when none is */
+};
+
+#define TD_SENS_MAX_ROWS (2 * TD_NPARAM)
+
+/* The whole table for steps of +-step_pct % (0 < step_pct < 100).
+ * Returns the number of rows, in thesis order. */
+int td_sens_table(const struct td_design *d, const struct td_results *r,
+    double step_pct, struct td_sens_row *rows);
+
+/* The k inputs with the largest effect on the hunting speed, strongest
+ * first (the thesis's "major hunting parameters").  Returns how many. */
+int td_sens_levers(const struct td_sens_row *rows, int n, int *ids, int k);
+
+/* Sorts rows by the size of their effect on output out, largest first;
+ * rows whose cell is empty go last. */
+void td_sens_sort(struct td_sens_row *rows, int n, int out);
+
+extern const char *const td_output_names[TD_NOUT];
+
 #endif

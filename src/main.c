@@ -18,22 +18,30 @@
 #include "td_paths.h"
 #include "td_preset.h"
 #include "td_report.h"
+#include "td_sens.h"
+#include "td_solve.h"
 #include "td_tui.h"
 
-enum mode { MODE_EDITOR, MODE_BATCH, MODE_TABLE, MODE_SWEEP, MODE_SELFTEST };
-enum format { FMT_TEXT, FMT_CSV, FMT_JSON };
+enum mode {
+	MODE_EDITOR, MODE_BATCH, MODE_TABLE, MODE_SWEEP, MODE_SELFTEST,
+	MODE_SENS, MODE_SOLVE, MODE_COMPARE
+};
 
 #define MAX_SETS 256
 
 struct options {
 	enum mode mode;
 	int mode_set;
-	enum format format;
+	enum td_format format;
 	int format_set;
 	const char *write;
 	const char *table;
 	const char *sweep;
 	const char *preset;
+	const char *preset2;   /* --compare B */
+	const char *solve_key;
+	const char *target;
+	double step_pct;
 	const char *sets[MAX_SETS];
 	int nsets;
 	int no_color, no_mouse;
@@ -71,12 +79,18 @@ print_help(void)
 	    "                                many designs: CSV in, CSV out\n"
 	    "  truckdyn --sweep KEY=FROM:TO:N [PRESET]\n"
 	    "                                N designs with KEY from FROM to TO, as CSV\n"
+	    "  truckdyn --sensitivity [--step PCT] [PRESET]\n"
+	    "                                change of each result per input (Table 2)\n"
+	    "  truckdyn --solve KEY --target OUTPUT=VALUE|>=VALUE|<=VALUE [PRESET]\n"
+	    "                                the KEY value that meets the target\n"
+	    "  truckdyn --compare A B        two designs side by side\n"
 	    "  truckdyn --self-test          built-in reference checks\n"
 	    "\n"
 	    "Options:\n"
 	    "  -s, --set KEY=VALUE     override one input (repeatable)\n"
-	    "  -f, --format FMT        text (default), csv or json (--batch)\n"
-	    "  -w, --write FILE        also save the design as a preset (--batch)\n"
+	    "  -f, --format FMT        text (default), csv, json; markdown for --batch\n"
+	    "  -w, --write FILE        also save the design as a preset (--batch, --solve)\n"
+	    "      --step PCT          --sensitivity step, percent (default 10)\n"
 	    "      --no-color          editor: no colours (also NO_COLOR)\n"
 	    "  -M, --no-mouse          editor: do not use the mouse\n"
 	    "  -h, --help              show this help\n"
@@ -102,7 +116,10 @@ set_mode(struct options *o, enum mode m, const char *name)
 static void
 parse_options(int argc, char **argv, struct options *o)
 {
-	enum { OPT_SELFTEST = 1000, OPT_NOCOLOR, OPT_TABLE, OPT_SWEEP };
+	enum {
+		OPT_SELFTEST = 1000, OPT_NOCOLOR, OPT_TABLE, OPT_SWEEP, OPT_SENS,
+		OPT_STEP, OPT_SOLVE, OPT_TARGET, OPT_COMPARE
+	};
 	static const struct option longopts[] = {
 		{ "batch", no_argument, NULL, 'b' },
 		{ "set", required_argument, NULL, 's' },
@@ -111,6 +128,11 @@ parse_options(int argc, char **argv, struct options *o)
 		{ "table", required_argument, NULL, OPT_TABLE },
 		{ "sweep", required_argument, NULL, OPT_SWEEP },
 		{ "self-test", no_argument, NULL, OPT_SELFTEST },
+		{ "sensitivity", no_argument, NULL, OPT_SENS },
+		{ "step", required_argument, NULL, OPT_STEP },
+		{ "solve", required_argument, NULL, OPT_SOLVE },
+		{ "target", required_argument, NULL, OPT_TARGET },
+		{ "compare", no_argument, NULL, OPT_COMPARE },
 		{ "no-color", no_argument, NULL, OPT_NOCOLOR },
 		{ "no-colour", no_argument, NULL, OPT_NOCOLOR },
 		{ "no-mouse", no_argument, NULL, 'M' },
@@ -134,14 +156,16 @@ parse_options(int argc, char **argv, struct options *o)
 			break;
 		case 'f':
 			if (strcmp(optarg, "text") == 0)
-				o->format = FMT_TEXT;
+				o->format = TD_FMT_TEXT;
 			else if (strcmp(optarg, "csv") == 0)
-				o->format = FMT_CSV;
+				o->format = TD_FMT_CSV;
 			else if (strcmp(optarg, "json") == 0)
-				o->format = FMT_JSON;
+				o->format = TD_FMT_JSON;
+			else if (strcmp(optarg, "markdown") == 0)
+				o->format = TD_FMT_MARKDOWN;
 			else
-				usage_error("unknown format '%s' (use text, csv or json)",
-				    optarg);
+				usage_error("unknown format '%s' (use text, csv, json or "
+				    "markdown)", optarg);
 			o->format_set = 1;
 			break;
 		case 'w':
@@ -157,6 +181,25 @@ parse_options(int argc, char **argv, struct options *o)
 			break;
 		case OPT_SELFTEST:
 			set_mode(o, MODE_SELFTEST, "--self-test");
+			break;
+		case OPT_SENS:
+			set_mode(o, MODE_SENS, "--sensitivity");
+			break;
+		case OPT_STEP:
+			if (td_num_parse(optarg, strlen(optarg), &o->step_pct) != TD_NUM_OK ||
+			    !(o->step_pct > 0 && o->step_pct < 100))
+				usage_error("--step takes a percentage greater than 0 and "
+				    "less than 100, got '%s'", optarg);
+			break;
+		case OPT_SOLVE:
+			set_mode(o, MODE_SOLVE, "--solve");
+			o->solve_key = optarg;
+			break;
+		case OPT_TARGET:
+			o->target = optarg;
+			break;
+		case OPT_COMPARE:
+			set_mode(o, MODE_COMPARE, "--compare");
 			break;
 		case OPT_NOCOLOR:
 			o->no_color = 1;
@@ -179,17 +222,33 @@ parse_options(int argc, char **argv, struct options *o)
 	}
 	if (optind < argc)
 		o->preset = argv[optind++];
+	if (o->mode == MODE_COMPARE) {
+		if (optind >= argc)
+			usage_error("%s needs two presets, A and B", "--compare");
+		o->preset2 = argv[optind++];
+	}
 	if (optind < argc)
 		usage_error("unexpected argument '%s' (only one PRESET)", argv[optind]);
+	if (o->step_pct == 0)
+		o->step_pct = 10;
+	else if (o->mode != MODE_SENS)
+		usage_error("%s goes with --sensitivity", "--step");
+	if (o->mode == MODE_SOLVE && !o->target)
+		usage_error("--solve %s needs --target OUTPUT=VALUE, >=VALUE or <=VALUE",
+		    o->solve_key);
+	if (o->target && o->mode != MODE_SOLVE)
+		usage_error("%s goes with --solve", "--target");
+	if (o->format == TD_FMT_MARKDOWN && o->mode != MODE_BATCH)
+		usage_error("%s is a format of --batch only", "markdown");
 
 	if (o->mode == MODE_SELFTEST && (o->preset || o->nsets || o->write))
 		usage_error("%s takes no PRESET, --set or --write", "--self-test");
 	if ((o->mode == MODE_TABLE || o->mode == MODE_SWEEP) && o->format_set &&
-	    o->format != FMT_CSV)
+	    o->format != TD_FMT_CSV)
 		usage_error("%s writes CSV only", o->mode == MODE_TABLE ?
 		    "--table" : "--sweep");
-	if (o->write && o->mode != MODE_BATCH)
-		usage_error("%s goes with --batch", "--write");
+	if (o->write && o->mode != MODE_BATCH && o->mode != MODE_SOLVE)
+		usage_error("%s goes with --batch or --solve", "--write");
 	if (o->format_set && o->mode == MODE_EDITOR)
 		usage_error("%s goes with --batch", "--format");
 }
@@ -248,6 +307,21 @@ finish_output(void)
 	return TD_EX_IOERR;
 }
 
+/* --write: saves the design.  Returns the exit code. */
+static int
+write_design(const struct options *o, const struct td_design *d)
+{
+	struct td_error err;
+
+	if (!o->write)
+		return 0;
+	if (td_preset_save(o->write, d, &err) != 0) {
+		fprintf(stderr, "%s: %s", progname, err.msg);
+		return err.code;
+	}
+	return 0;
+}
+
 static int
 run_batch(const struct options *o)
 {
@@ -260,26 +334,22 @@ run_batch(const struct options *o)
 	load_design(o, &d, source, sizeof(source));
 	td_compute(&d, &r);
 	switch (o->format) {
-	case FMT_JSON:
-		td_report_json(stdout, &d, &r);
+	case TD_FMT_JSON:
+		td_report_json(stdout, &d, &r, NULL);
 		break;
-	case FMT_CSV:
+	case TD_FMT_CSV:
 		td_csv_header(stdout);
 		fwrite(row, 1, td_csv_row(row, &d, &r, NULL), stdout);
+		break;
+	case TD_FMT_MARKDOWN:
+		td_report_markdown(stdout, &d, &r, source);
 		break;
 	default:
 		td_report_text(stdout, &d, &r, source);
 		break;
 	}
 	rc = finish_output();
-	if (rc == 0 && o->write) {
-		struct td_error err;
-		if (td_preset_save(o->write, &d, &err) != 0) {
-			fprintf(stderr, "%s: %s", progname, err.msg);
-			return err.code;
-		}
-	}
-	return rc;
+	return rc ? rc : write_design(o, &d);
 }
 
 static int
@@ -515,6 +585,100 @@ run_sweep(const struct options *o)
 	return errors ? TD_EX_DATAERR : 0;
 }
 
+static int
+run_sensitivity(const struct options *o)
+{
+	struct td_design d;
+	struct td_results r;
+	struct td_sens_row rows[TD_SENS_MAX_ROWS];
+	char source[TD_PATH_MAX];
+	int n;
+
+	load_design(o, &d, source, sizeof(source));
+	td_compute(&d, &r);
+	n = td_sens_table(&d, &r, o->step_pct, rows);
+	if (o->format == TD_FMT_CSV)
+		td_sens_csv(stdout, rows, n);
+	else if (o->format == TD_FMT_JSON)
+		td_sens_json(stdout, &d, rows, n, o->step_pct);
+	else
+		td_sens_text(stdout, &d, rows, n, o->step_pct);
+	return finish_output();
+}
+
+static int
+run_solve(const struct options *o)
+{
+	struct td_design d;
+	struct td_results r;
+	struct td_target t;
+	struct td_solution sol;
+	char source[TD_PATH_MAX], msg[512], tt[128], from[TD_NUM_BUF], to[TD_NUM_BUF];
+	int id = td_param_find(o->solve_key), rc;
+	double old;
+
+	if (id < 0) {
+		td_unknown_key_msg("--solve: ", o->solve_key, strlen(o->solve_key),
+		    msg, sizeof(msg));
+		usage_error("%s", msg);
+	}
+	if (td_arg_target(o->target, &t, msg, sizeof(msg)) != 0)
+		usage_error("%s", msg);
+	load_design(o, &d, source, sizeof(source));
+	td_target_text(&t, tt, sizeof(tt));
+	switch (td_solve(&d, id, &t, &sol)) {
+	case TD_SOLVE_UNREACHABLE:
+	case TD_SOLVE_NO_EFFECT:
+		fprintf(stderr, "%s: %s\n", progname, sol.msg);
+		return TD_EX_FAIL;
+	default:
+		break;
+	}
+	old = d.v[id];
+	d.v[id] = sol.value;
+	td_compute(&d, &r);
+	td_num_format(old, from);
+	td_num_format(sol.value, to);
+	if (o->format == TD_FMT_JSON) {
+		char extra[512], num[TD_NUM_BUF];
+		td_num_format(sol.value, num);
+		snprintf(extra, sizeof(extra), "\"solve\": {\"key\": \"%s\", "
+		    "\"value\": %s, \"target\": \"%s\", \"status\": \"%s\"}",
+		    td_params[id].key, num, tt,
+		    sol.status == TD_SOLVE_ALREADY ? "already met" : "solved");
+		td_report_json(stdout, &d, &r, extra);
+	} else if (o->format == TD_FMT_CSV) {
+		char row[TD_CSV_ROW_MAX];
+		td_csv_header(stdout);
+		fwrite(row, 1, td_csv_row(row, &d, &r, NULL), stdout);
+	} else {
+		if (sol.status == TD_SOLVE_ALREADY)
+			printf("Target %s is already met: %s stays %s %s.\n\n", tt,
+			    td_params[id].key, from, td_params[id].unit);
+		else
+			printf("Target %s: %s %s -> %s %s (%+.2f%%)\n\n", tt,
+			    td_params[id].key, from, to, td_params[id].unit,
+			    old != 0 ? 100 * (sol.value - old) / old : 0.0);
+		td_report_text(stdout, &d, &r, source);
+	}
+	rc = finish_output();
+	return rc ? rc : write_design(o, &d);
+}
+
+static int
+run_compare(const struct options *o)
+{
+	struct options oa = *o, ob = *o;
+	struct td_design a, b;
+	char sa[TD_PATH_MAX], sb[TD_PATH_MAX];
+
+	ob.preset = o->preset2;
+	load_design(&oa, &a, sa, sizeof(sa));
+	load_design(&ob, &b, sb, sizeof(sb));
+	td_compare_report(stdout, o->format, &a, sa, &b, sb);
+	return finish_output();
+}
+
 int
 main(int argc, char **argv)
 {
@@ -534,6 +698,12 @@ main(int argc, char **argv)
 		return run_table(&o);
 	case MODE_SWEEP:
 		return run_sweep(&o);
+	case MODE_SENS:
+		return run_sensitivity(&o);
+	case MODE_SOLVE:
+		return run_solve(&o);
+	case MODE_COMPARE:
+		return run_compare(&o);
 	case MODE_SELFTEST: {
 		int fails = td_self_test(stdout);
 		int rc = finish_output();

@@ -3,11 +3,12 @@
 #include "td_num.h"
 #include "td_report.h"
 
-#define VERSION_NOTE "the linear critical speed of the uncoupled 2-DOF truck model (thesis Eq. 19-24)"
+#define MODEL_NOTE "the linear critical speed of the uncoupled 2-DOF truck model (thesis Eq. 19-24)"
 
 const struct td_rfield_info td_rfields[TD_NRFIELD] = {
-#define TD_X_ROW(id, name_, si, kind) \
-	[TD_RF_##id] = { .name = name_, .si_name = si, .is_text = #kind[0] == 'S' },
+#define TD_X_ROW(id, name_, si, kind, unit_) \
+	[TD_RF_##id] = { .name = name_, .si_name = si, .unit = unit_, \
+	    .is_text = #kind[0] == 'S' },
 	TD_RESULT_FIELDS(TD_X_ROW)
 #undef TD_X_ROW
 };
@@ -163,7 +164,7 @@ td_report_text(FILE *f, const struct td_design *d, const struct td_results *r,
 	if (r->has_kinematic)
 		fprintf(f, " 8. %-44s %14.3f\n", "Kinematic wavelength, rigid truck (ft)",
 		    r->kinematic_wavelength_ft);
-	fprintf(f, "\nThe hunting speed is " VERSION_NOTE ".\n");
+	fprintf(f, "\nThe hunting speed is " MODEL_NOTE ".\n");
 }
 
 void
@@ -197,8 +198,8 @@ td_json_string(FILE *f, const char *s)
 	fputc('"', f);
 }
 
-static void
-json_num(FILE *f, const char *key, double v, int exists, const char *sep)
+void
+td_json_num(FILE *f, const char *key, double v, int exists, const char *sep)
 {
 	char num[TD_NUM_BUF];
 	if (exists) {
@@ -210,7 +211,8 @@ json_num(FILE *f, const char *key, double v, int exists, const char *sep)
 }
 
 void
-td_report_json(FILE *f, const struct td_design *d, const struct td_results *r)
+td_report_json(FILE *f, const struct td_design *d, const struct td_results *r,
+    const char *extra)
 {
 	fputs("{\"name\": ", f);
 	td_json_string(f, d->name);
@@ -218,11 +220,11 @@ td_report_json(FILE *f, const struct td_design *d, const struct td_results *r)
 	td_json_string(f, d->description);
 	fputs(",\n \"inputs\": {", f);
 	for (int i = 0; i < TD_NPARAM; i++)
-		json_num(f, td_params[i].key, d->v[i], 1,
+		td_json_num(f, td_params[i].key, d->v[i], 1,
 		    i + 1 < TD_NPARAM ? ", " : "");
 	fputs("},\n \"limits\": {", f);
 	for (int i = 0; i < TD_NLIMIT; i++)
-		json_num(f, td_limits[i].key, d->lim[i], 1,
+		td_json_num(f, td_limits[i].key, d->lim[i], 1,
 		    i + 1 < TD_NLIMIT ? ", " : "");
 	fputs("},\n \"results\": {", f);
 	for (int i = 0; i < TD_NRFIELD; i++) {
@@ -233,9 +235,12 @@ td_report_json(FILE *f, const struct td_design *d, const struct td_results *r)
 		if (k == 2)
 			fprintf(f, "\"%s\": \"%s\"%s", td_rfields[i].name, text, sep);
 		else
-			json_num(f, td_rfields[i].name, v, k == 1, sep);
+			td_json_num(f, td_rfields[i].name, v, k == 1, sep);
 	}
-	fputs("}}\n", f);
+	fputs("}", f);
+	if (extra)
+		fprintf(f, ",\n %s", extra);
+	fputs("}\n", f);
 }
 
 void

@@ -923,7 +923,7 @@ json_of(const struct td_design *d, const struct td_results *r)
 	FILE *f = open_memstream(&buf, &len);
 	json_error_t jerr;
 	json_t *j;
-	td_report_json(f, d, r);
+	td_report_json(f, d, r, NULL);
 	fclose(f);
 	j = json_loads(buf, 0, &jerr);
 	if (!j)

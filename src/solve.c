@@ -1,0 +1,288 @@
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "td_error.h"
+#include "td_num.h"
+#include "td_physics.h"
+#include "td_report.h"
+#include "td_solve.h"
+
+#define GRID_PER_DECADE 40
+#define GRID_DECADES 12
+#define GRID_MAX (GRID_PER_DECADE * GRID_DECADES + 3)
+
+int
+td_arg_target(const char *arg, struct td_target *t, char *msg, size_t size)
+{
+	const char *op = strpbrk(arg, "<>=");
+	const char *num;
+	size_t klen;
+	double v;
+
+	if (!op || op == arg) {
+		snprintf(msg, size, "--target expects OUTPUT=VALUE, OUTPUT>=VALUE or "
+		    "OUTPUT<=VALUE, got '%.80s'", arg);
+		return TD_EX_USAGE;
+	}
+	klen = (size_t)(op - arg);
+	if (op[0] == '=') {
+		t->op = TD_TGT_EQ;
+		num = op + 1;
+	} else if (op[1] == '=') {
+		t->op = op[0] == '>' ? TD_TGT_GE : TD_TGT_LE;
+		num = op + 2;
+	} else {
+		snprintf(msg, size, "--target: use >= or <=, not '%c', in '%.80s'",
+		    op[0], arg);
+		return TD_EX_USAGE;
+	}
+	t->field = td_result_findn(arg, klen);
+	if (t->field < 0 || td_rfields[t->field].is_text) {
+		char names[512];
+		size_t n = 0;
+		for (int i = 0; i < TD_NRFIELD; i++)
+			if (!td_rfields[i].is_text)
+				n += (size_t)snprintf(names + n, sizeof(names) - n,
+				    "%s%s", n ? ", " : "", td_rfields[i].name);
+		snprintf(msg, size, "--target: unknown output '%.*s' (use %s)",
+		    (int)(klen < 60 ? klen : 60), arg, names);
+		return TD_EX_USAGE;
+	}
+	if (td_num_parse(num, strlen(num), &v) != TD_NUM_OK) {
+		snprintf(msg, size, "--target: '%.40s' is not a number in '%.80s'",
+		    num, arg);
+		return TD_EX_USAGE;
+	}
+	t->value = v;
+	return 0;
+}
+
+void
+td_target_text(const struct td_target *t, char *buf, size_t size)
+{
+	static const char *const ops[] = { "=", ">=", "<=" };
+	char num[TD_NUM_BUF];
+
+	td_num_format(t->value, num);
+	snprintf(buf, size, "%s %s %s", td_rfields[t->field].name, ops[t->op], num);
+}
+
+/* The output at input value x: NaN where the design is not valid or the
+ * output does not exist, +inf for a hunting figure of a truck that is
+ * stable at all speeds. */
+static double
+eval(const struct td_design *base, int id, int field, double x)
+{
+	struct td_design d = *base;
+	struct td_results r;
+	char msg[256];
+	const char *text;
+	double v;
+
+	d.v[id] = x;
+	if (td_param_check(id, x, msg, sizeof(msg)) != 0 ||
+	    td_design_check(&d, msg, sizeof(msg)) != 0)
+		return NAN;
+	td_compute(&d, &r);
+	if (td_result_field(&r, field, &v, &text) == 1)
+		return v;
+	if (r.hunting_status == TD_HUNT_STABLE &&
+	    (field == TD_RF_HUNTING_MPH || field == TD_RF_HUNTING_MARGIN))
+		return INFINITY;
+	return NAN;
+}
+
+static int
+meets(double f, const struct td_target *t)
+{
+	switch (t->op) {
+	case TD_TGT_GE:
+		return f >= t->value;
+	case TD_TGT_LE:
+		return f <= t->value;
+	default:
+		return f == t->value;
+	}
+}
+
+/* g = f - target, with +inf kept as a sign. */
+static double
+gap(double f, const struct td_target *t)
+{
+	return isinf(f) ? f : f - t->value;
+}
+
+static double
+distance(double x, double cur)
+{
+	if (x > 0 && cur > 0)
+		return fabs(log(x / cur));
+	return fabs(x - cur) + 1e300 * (cur > 0);
+}
+
+/* Bisects [a, b] where gap changes sign; returns the end that meets the
+ * target best (for a bound, the end that meets it). */
+static int
+bisect(const struct td_design *d, int id, const struct td_target *t,
+    double a, double fa, double b, double fb, double *x)
+{
+	double ga = gap(fa, t);
+
+	for (int it = 0; it < 300; it++) {
+		double m = (a > 0 && b > 0) ? sqrt(a * b) : 0.5 * (a + b);
+		double fm, gm;
+		if (!(m > a && m < b))
+			break;
+		fm = eval(d, id, t->field, m);
+		if (isnan(fm))
+			return -1; /* a pocket of invalid designs: give up here */
+		gm = gap(fm, t);
+		if (gm == 0) {
+			*x = m;
+			return 0;
+		}
+		if ((gm < 0) == (ga < 0)) {
+			a = m;
+			fa = fm;
+			ga = gm;
+		} else {
+			b = m;
+			fb = fm;
+		}
+		if (b - a <= 1e-15 * fabs(b))
+			break;
+	}
+	if (t->op == TD_TGT_EQ)
+		*x = fabs(gap(fa, t)) <= fabs(gap(fb, t)) ? a : b;
+	else
+		*x = meets(fa, t) ? a : b;
+	return 0;
+}
+
+static void
+describe_unreachable(const struct td_design *d, int id,
+    const struct td_target *t, struct td_solution *s)
+{
+	const struct td_param *p = &td_params[id];
+	const char *unit = td_rfields[t->field].unit;
+	char tt[128], lo[TD_NUM_BUF], hi[TD_NUM_BUF], range[200];
+
+	(void)d;
+	td_target_text(t, tt, sizeof(tt));
+	td_num_format(s->search_lo, lo);
+	td_num_format(s->search_hi, hi);
+	if (s->have_reach)
+		snprintf(range, sizeof(range), "%s ranges from %.6g to %.6g%s%s%s",
+		    td_rfields[t->field].name, s->reach_lo, s->reach_hi,
+		    unit[0] ? " " : "", unit,
+		    s->reach_unbounded ? " and is unbounded (stable at all "
+		    "speeds) for some values" : "");
+	else
+		snprintf(range, sizeof(range), "%s does not exist anywhere there",
+		    td_rfields[t->field].name);
+	snprintf(s->msg, sizeof(s->msg), "%s cannot be reached by changing %s "
+	    "alone: for %s from %s to %s %s, %s", tt, p->key, p->key, lo, hi,
+	    p->unit, range);
+}
+
+enum td_solve_status
+td_solve(const struct td_design *d, int id, const struct td_target *t,
+    struct td_solution *s)
+{
+	const struct td_param *p = &td_params[id];
+	double xs[GRID_MAX], fs[GRID_MAX];
+	double cur = d->v[id], fcur, best_x = 0, best_d = INFINITY;
+	int n = 0, found = 0;
+
+	memset(s, 0, sizeof(*s));
+	fcur = eval(d, id, t->field, cur);
+	if (t->op != TD_TGT_EQ && !isnan(fcur) && meets(fcur, t)) {
+		s->status = TD_SOLVE_ALREADY;
+		s->value = cur;
+		return s->status;
+	}
+
+	/* The grid: every count of a count input; else a logarithmic span
+	 * around the current value, within the valid range, with the current
+	 * value itself and 0 where 0 is allowed. */
+	if (p->kind == TD_INT) {
+		for (double c = p->min; c <= p->max; c++)
+			xs[n++] = c;
+	} else {
+		double scale = cur > 0 ? cur : p->def;
+		double lo = scale / 1e6, hi = scale * 1e6;
+		if (hi > p->max)
+			hi = p->max;
+		if (p->kind == TD_GE0)
+			xs[n++] = 0;
+		for (int i = 0; i <= GRID_PER_DECADE * GRID_DECADES; i++) {
+			double x = i ? lo * pow(10, (double)i / GRID_PER_DECADE) : lo;
+			if (x > hi)
+				break;
+			if (cur > (n ? xs[n - 1] : -1) && cur < x)
+				xs[n++] = cur;
+			xs[n++] = x;
+		}
+		if (xs[n - 1] < hi)
+			xs[n++] = hi;
+	}
+	if (n == 0)
+		return s->status = TD_SOLVE_UNREACHABLE;
+	s->search_lo = xs[0];
+	s->search_hi = xs[n - 1];
+
+	for (int i = 0; i < n; i++) {
+		fs[i] = eval(d, id, t->field, xs[i]);
+		if (isinf(fs[i]))
+			s->reach_unbounded = 1;
+		else if (!isnan(fs[i])) {
+			if (!s->have_reach || fs[i] < s->reach_lo)
+				s->reach_lo = fs[i];
+			if (!s->have_reach || fs[i] > s->reach_hi)
+				s->reach_hi = fs[i];
+			s->have_reach = 1;
+		}
+	}
+
+	if (!s->reach_unbounded && s->have_reach &&
+	    s->reach_hi - s->reach_lo <= 1e-12 * fabs(s->reach_hi)) {
+		char tt[128];
+		td_target_text(t, tt, sizeof(tt));
+		snprintf(s->msg, sizeof(s->msg), "%s does not depend on %s: it stays "
+		    "%.6g %s whatever its value, so %s cannot be met by changing it",
+		    td_rfields[t->field].name, p->key, s->reach_lo,
+		    td_rfields[t->field].unit, tt);
+		s->status = TD_SOLVE_NO_EFFECT;
+		return s->status;
+	}
+
+	for (int i = 0; i < n; i++) {
+		double x;
+		if (isnan(fs[i]))
+			continue;
+		if (gap(fs[i], t) == 0 || (t->op != TD_TGT_EQ && meets(fs[i], t) &&
+		    p->kind == TD_INT)) {
+			x = xs[i];
+		} else if (i + 1 < n && !isnan(fs[i + 1]) && p->kind != TD_INT &&
+		    (gap(fs[i], t) < 0) != (gap(fs[i + 1], t) < 0)) {
+			if (bisect(d, id, t, xs[i], fs[i], xs[i + 1], fs[i + 1], &x) != 0)
+				continue;
+		} else {
+			continue;
+		}
+		if (distance(x, cur) < best_d) {
+			best_d = distance(x, cur);
+			best_x = x;
+			found = 1;
+		}
+	}
+	if (!found) {
+		s->status = TD_SOLVE_UNREACHABLE;
+		describe_unreachable(d, id, t, s);
+		return s->status;
+	}
+	s->status = TD_SOLVE_OK;
+	s->value = best_x;
+	return s->status;
+}
