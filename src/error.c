@@ -33,8 +33,8 @@ td_error_add(struct td_error *err, int code, const char *fmt, ...)
 	if (n < 0)
 		n = 0;
 	if ((size_t)n >= room - 1) {
-		/* Cut: mark it and refuse further lines. */
-		err->len = sizeof(err->msg) - sizeof(more);
+		/* Cut: the note replaces the line that does not fit, and
+		 * further lines are refused. */
 		memcpy(err->msg + err->len, more, sizeof(more));
 		err->len = sizeof(err->msg) - 1;
 		return;
