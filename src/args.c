@@ -1,4 +1,5 @@
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -95,9 +96,17 @@ td_arg_sweep(const char *arg, struct td_sweep *sw, char *msg, size_t size)
 double
 td_sweep_value(const struct td_sweep *sw, unsigned long long i)
 {
+	double t, half;
+
 	if (sw->n == 1 || i == 0)
 		return sw->from;
 	if (i + 1 >= sw->n)
 		return sw->to;
-	return sw->from + (sw->to - sw->from) * ((double)i / (double)(sw->n - 1));
+	t = (double)i / (double)(sw->n - 1);
+	if (isfinite(sw->to - sw->from))
+		return sw->from + (sw->to - sw->from) * t;
+	/* FROM and TO far apart on both sides of zero: their difference
+	 * overflows, half of it does not. */
+	half = sw->to / 2 - sw->from / 2;
+	return (sw->from + half * t) + half * t;
 }
