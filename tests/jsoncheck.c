@@ -2,6 +2,7 @@
  * and prints the members named on the command line ("results.roll_hz"),
  * one per line: numbers with %.17g, strings as they are, null as null. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <jansson.h>
@@ -20,9 +21,11 @@ main(int argc, char **argv)
 		char path[256], *save = NULL;
 		json_t *v = root;
 		snprintf(path, sizeof(path), "%s", argv[i]);
+		/* a.b.2.c: members by name, array elements by index */
 		for (char *k = strtok_r(path, ".", &save); k && v;
 		    k = strtok_r(NULL, ".", &save))
-			v = json_object_get(v, k);
+			v = json_is_array(v) ? json_array_get(v, strtoul(k, NULL, 10)) :
+			    json_object_get(v, k);
 		if (!v) {
 			fprintf(stderr, "jsoncheck: no member %s\n", argv[i]);
 			return 1;
@@ -33,6 +36,8 @@ main(int argc, char **argv)
 			printf("%s\n", json_string_value(v));
 		else if (json_is_null(v))
 			printf("null\n");
+		else if (json_is_array(v))
+			printf("array %zu\n", json_array_size(v));
 		else
 			printf("%s\n", json_is_object(v) ? "object" : "other");
 	}

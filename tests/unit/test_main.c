@@ -21,6 +21,7 @@
 #include "td_preset.h"
 #include "td_report.h"
 #include "td_sens.h"
+#include "td_solve.h"
 
 static uint64_t rng = 88172645463325252ULL;
 
@@ -556,6 +557,147 @@ test_sensitivity(void **state)
 	assert_non_null(strstr(msg, "must be less than"));
 }
 
+/* The +10 % column of the sensitivity table against the notes' Table 2. */
+static void
+test_sens_table(void **state)
+{
+	static const double notes[][3] = {
+		{ -4.65, -5.81, -0.14 }, { 0, 0, -4.86 }, { 0, 0, +0.02 },
+		{ 0, -1.56, 0 }, { 0, 0, -2.75 }, { 0, +6.40, 0 }, { 0, -4.35, 0 },
+		{ 0, 0, +4.88 }, { 0, 0, -0.88 }, { 0, 0, +7.88 }, { 0, 0, -4.82 },
+		{ 0 }, /* level valves: counts, not a percentage */
+		{ +4.88, +2.05, 0 }, { 0, +1.38, 0 }, { 0, +2.44, +4.61 },
+		{ 0, 0, +0.48 }, { 0, 0, +0.18 }, { 0, 0, +0.19 },
+	};
+	struct td_design d;
+	struct td_results r;
+	struct td_sens_row rows[TD_SENS_MAX_ROWS];
+	int n, seen = 0, levers[5];
+	(void)state;
+	td_design_default(&d);
+	td_compute(&d, &r);
+	n = td_sens_table(&d, &r, 10, rows);
+	assert_int_equal(n, 17 * 2 + 2);
+	for (int i = 0; i < n; i++) {
+		if (rows[i].id == TD_P_LEVEL_VALVES) {
+			assert_true(strcmp(rows[i].change, "=2") == 0 ||
+			    strcmp(rows[i].change, "=4") == 0);
+			continue;
+		}
+		if (strcmp(rows[i].change, "+10%") != 0)
+			continue;
+		seen++;
+		for (int o = 0; o < TD_NOUT; o++) {
+			assert_true(rows[i].cell[o].valid);
+			assert_true(fabs(rows[i].cell[o].pct - notes[rows[i].id][o]) <= 0.05);
+		}
+	}
+	assert_int_equal(seen, 17);
+	/* the thesis's five major hunting parameters */
+	assert_int_equal(td_sens_levers(rows, n, levers, 5), 5);
+	assert_int_equal(levers[0], TD_P_WHEEL_BASE);
+	{
+		int want[] = { TD_P_TRUCK_WEIGHT, TD_P_CONING_RATIO,
+		    TD_P_WHEEL_DIAMETER, TD_P_LATERAL_SPRING_RATE };
+		for (int k = 0; k < 4; k++) {
+			int found = 0;
+			for (int j = 1; j < 5; j++)
+				found |= levers[j] == want[k];
+			assert_true(found);
+		}
+	}
+	/* sorting by hunting: the largest effect first, empties last */
+	td_sens_sort(rows, n, TD_OUT_HUNTING);
+	assert_int_equal(rows[0].id, TD_P_WHEEL_BASE);
+	for (int i = 1; i < n; i++)
+		assert_true(fabs(rows[i - 1].cell[2].pct) >= fabs(rows[i].cell[2].pct));
+	/* a step into a region where a result does not exist says why */
+	d.v[TD_P_LEVEL_VALVES] = 2;
+	d.v[TD_P_ROLL_SPRING_RATE] = 440; /* unstable below about 430 */
+	td_compute(&d, &r);
+	assert_int_equal(r.roll_status, TD_ROLL_OK);
+	n = td_sens_table(&d, &r, 10, rows);
+	{
+		int found = 0;
+		for (int i = 0; i < n; i++)
+			if (!rows[i].cell[TD_OUT_ROLL].valid) {
+				assert_non_null(strstr(rows[i].note, "unstable in roll"));
+				found = 1;
+			}
+		assert_true(found);
+	}
+}
+
+static void
+solve_str(const char *key, const char *target, struct td_solution *s,
+    struct td_results *r)
+{
+	struct td_design d;
+	struct td_target t;
+	char msg[512];
+	td_design_default(&d);
+	assert_int_equal(td_arg_target(target, &t, msg, sizeof(msg)), 0);
+	td_solve(&d, td_param_find(key), &t, s);
+	d.v[td_param_find(key)] = s->value;
+	td_compute(&d, r);
+}
+
+static void
+test_solve(void **state)
+{
+	struct td_solution s;
+	struct td_results r;
+	struct td_target t;
+	char msg[512];
+	(void)state;
+	/* the thesis's design example, automated: hunting >= 90 mph */
+	solve_str("lateral_spring_rate", "hunting_mph>=90", &s, &r);
+	assert_int_equal(s.status, TD_SOLVE_OK);
+	assert_true(r.hunting_mph >= 90 && r.hunting_mph - 90 < 0.001);
+	assert_int_equal(r.roll_band, TD_BAND_OK);
+	solve_str("lateral_spring_rate", "hunting_mph=88.22", &s, &r);
+	assert_true(fabs(r.hunting_mph - 88.22) < 0.001);
+	assert_float_equal(s.value, 3600, 0.5);
+	solve_str("truck_weight", "hunting_mph<=60", &s, &r);
+	assert_int_equal(s.status, TD_SOLVE_OK);
+	assert_true(r.hunting_mph <= 60 && 60 - r.hunting_mph < 0.001);
+	/* a reachable roll frequency */
+	solve_str("lateral_spring_rate", "roll_hz=0.6", &s, &r);
+	assert_int_equal(s.status, TD_SOLVE_OK);
+	assert_float_equal(r.roll_hz, 0.6, 1e-9);
+	/* 0.65 Hz is out of reach by the lateral rate alone: tops near 0.63 */
+	solve_str("lateral_spring_rate", "roll_hz=0.65", &s, &r);
+	assert_int_equal(s.status, TD_SOLVE_UNREACHABLE);
+	assert_true(s.have_reach);
+	assert_true(s.reach_hi > 0.63 && s.reach_hi < 0.65);
+	assert_non_null(strstr(s.msg, "roll_hz = 0.65 cannot be reached by changing "
+	    "lateral_spring_rate alone"));
+	/* no effect: never hangs, says so */
+	solve_str("track_gauge", "vertical_hz=1.1", &s, &r);
+	assert_int_equal(s.status, TD_SOLVE_NO_EFFECT);
+	assert_non_null(strstr(s.msg, "vertical_hz does not depend on track_gauge"));
+	/* already met */
+	solve_str("lateral_spring_rate", "hunting_mph>=60", &s, &r);
+	assert_int_equal(s.status, TD_SOLVE_ALREADY);
+	assert_true(s.value == 2066);
+	/* a count input */
+	solve_str("level_valves", "roll_hz>=0.55", &s, &r);
+	assert_int_equal(s.status, TD_SOLVE_OK);
+	assert_true(s.value == 4);
+	/* stable at all speeds counts as meeting a lower bound on speed */
+	solve_str("coning_ratio", "hunting_mph>=1000", &s, &r);
+	assert_int_equal(s.status, TD_SOLVE_OK);
+	assert_true(r.hunting_status == TD_HUNT_STABLE || r.hunting_mph >= 1000);
+	/* the argument parser */
+	assert_int_equal(td_arg_target("roll_hz<=0.6", &t, msg, sizeof(msg)), 0);
+	assert_int_equal(t.op, TD_TGT_LE);
+	assert_int_equal(td_arg_target("roll_hz<0.6", &t, msg, sizeof(msg)), TD_EX_USAGE);
+	assert_int_equal(td_arg_target("roll_band=1", &t, msg, sizeof(msg)), TD_EX_USAGE);
+	assert_non_null(strstr(msg, "unknown output 'roll_band'"));
+	assert_int_equal(td_arg_target("roll_hz=x", &t, msg, sizeof(msg)), TD_EX_USAGE);
+	assert_int_equal(td_arg_target("=1", &t, msg, sizeof(msg)), TD_EX_USAGE);
+}
+
 /* ---- presets ---- */
 
 static const char *
@@ -1018,6 +1160,8 @@ main(void)
 		cmocka_unit_test(test_root_accuracy),
 		cmocka_unit_test(test_extremes),
 		cmocka_unit_test(test_sensitivity),
+		cmocka_unit_test(test_sens_table),
+		cmocka_unit_test(test_solve),
 		cmocka_unit_test(test_preset_parse_good),
 		cmocka_unit_test(test_preset_errors),
 		cmocka_unit_test(test_preset_limits),
