@@ -30,6 +30,10 @@ int td_preset_format(const struct td_design *d, char *buf, size_t size);
  * TD_EX_CANTCREAT or TD_EX_IOERR. */
 int td_preset_save(const char *path, const struct td_design *d,
     struct td_error *err);
+/* Writes data[0..len) to path by the same method, with the same
+ * guarantees and messages; td_preset_save is this on the preset text. */
+int td_atomic_write(const char *path, const char *data, size_t len,
+    struct td_error *err);
 
 /* Checks a name or description value: UTF-8, no control characters,
  * within the length limit.  Returns NULL when fine, else the reason. */

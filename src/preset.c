@@ -434,23 +434,17 @@ write_all(int fd, const char *p, size_t n)
 }
 
 int
-td_preset_save(const char *path, const struct td_design *d,
+td_atomic_write(const char *path, const char *data, size_t len,
     struct td_error *err)
 {
-	char text[16384];
 	char *tmp, *dir, *slash;
 	const char *step;
 	struct stat st;
 	mode_t mode, mask;
-	int len, fd, e;
+	int fd, e;
 	size_t plen = strlen(path);
 
 	td_error_clear(err);
-	len = td_preset_format(d, text, sizeof(text));
-	if (len < 0) {
-		td_error_add(err, TD_EX_SOFTWARE, "%s: preset text too long", path);
-		return -1;
-	}
 	/* The temporary file sits beside the target: rename is atomic only
 	 * within one file system. */
 	tmp = malloc(plen * 2 + 32);
@@ -490,7 +484,7 @@ td_preset_save(const char *path, const struct td_design *d,
 		return -1;
 	}
 	step = "write";
-	if (write_all(fd, text, (size_t)len) != 0)
+	if (write_all(fd, data, len) != 0)
 		goto fail;
 	step = "set permissions on";
 	if (fchmod(fd, mode) != 0)
@@ -527,4 +521,20 @@ fail:
 	    "the old file is unchanged", path, step, strerror(e));
 	free(tmp);
 	return -1;
+}
+
+int
+td_preset_save(const char *path, const struct td_design *d,
+    struct td_error *err)
+{
+	char text[16384];
+	int len;
+
+	td_error_clear(err);
+	len = td_preset_format(d, text, sizeof(text));
+	if (len < 0) {
+		td_error_add(err, TD_EX_SOFTWARE, "%s: preset text too long", path);
+		return -1;
+	}
+	return td_atomic_write(path, text, (size_t)len, err);
 }
