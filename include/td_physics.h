@@ -97,6 +97,29 @@ void td_state_matrix(const struct td_design *d, double v_ins, double a[4][4]);
 int td_eigenvalues(const struct td_design *d, double v_ins,
     double complex ev[4]);
 
+/* One mode of the 2-DOF truck at a speed: an eigenvalue of Eq. 19-20
+ * (1/s) with its damped frequency and damping ratio.  A complex pair is
+ * one mode, listed once with its positive imaginary part. */
+enum td_mode_kind { TD_MODE_HUNTING, TD_MODE_LATERAL, TD_MODE_YAW };
+struct td_mode {
+	enum td_mode_kind kind;
+	double re, im;        /* im >= 0 */
+	double frequency_hz;  /* im / 2 pi */
+	double damping_ratio; /* -re / |lambda| */
+	int oscillatory;      /* a complex pair */
+};
+/* The four eigenvalues at speed v (in/s, > 0) as modes: each complex pair
+ * once and each real root alone.  The least damped oscillatory mode is the
+ * hunting mode (the pair that crosses zero at the critical speed); the
+ * others are named lateral or yaw by the larger part of their eigenvector
+ * (y against the yaw angle times the half wheel base).  Returns the
+ * number of modes (2 to 4), or -1 when the eigen solver failed. */
+int td_modes(const struct td_design *d, double v_ins, struct td_mode *modes);
+const char *td_mode_name(enum td_mode_kind k);
+/* The smallest damping ratio of any mode at speed v (negative when
+ * unstable), or NAN when the eigen solver failed. */
+double td_least_damping(const struct td_design *d, double v_ins);
+
 enum td_band td_band_of(double value, double lo, double hi);
 const char *td_band_name(enum td_band b);
 const char *td_roll_status_name(enum td_roll_status s);

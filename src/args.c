@@ -49,17 +49,51 @@ td_arg_set(const char *arg, int *id, double *value, char *msg, size_t size)
 	return 0;
 }
 
+/* FROM:TO:N of --sweep and --locus; opt names the option in messages,
+ * form is the whole expected form. */
+static int
+parse_range(const char *range, const char *arg, const char *opt,
+    const char *form, struct td_sweep *sw, char *msg, size_t size)
+{
+	const char *c1 = strchr(range, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
+	const char *np;
+	char *end;
+
+	if (!c2 || strchr(c2 + 1, ':')) {
+		snprintf(msg, size, "%s expects %s, got '%.80s'", opt, form, arg);
+		return TD_EX_USAGE;
+	}
+	if (td_num_parse(range, (size_t)(c1 - range), &sw->from) != TD_NUM_OK) {
+		snprintf(msg, size, "%s: FROM is not a number in '%.80s'", opt, arg);
+		return TD_EX_USAGE;
+	}
+	if (td_num_parse(c1 + 1, (size_t)(c2 - c1 - 1), &sw->to) != TD_NUM_OK) {
+		snprintf(msg, size, "%s: TO is not a number in '%.80s'", opt, arg);
+		return TD_EX_USAGE;
+	}
+	np = c2 + 1;
+	errno = 0;
+	sw->n = strtoull(np, &end, 10);
+	if (*np < '0' || *np > '9' || *end || errno || sw->n < 1 ||
+	    sw->n > TD_SWEEP_MAX_N) {
+		snprintf(msg, size, "%s: N must be a whole number from 1 to "
+		    "%llu in '%.80s'", opt, TD_SWEEP_MAX_N, arg);
+		return TD_EX_USAGE;
+	}
+	if (sw->n == 1 && sw->from != sw->to) {
+		snprintf(msg, size, "%s: N = 1 needs FROM equal to TO in '%.80s'",
+		    opt, arg);
+		return TD_EX_USAGE;
+	}
+	return 0;
+}
+
 int
 td_arg_sweep(const char *arg, struct td_sweep *sw, char *msg, size_t size)
 {
-	const char *eq = strchr(arg, '='), *c1 = NULL, *c2 = NULL, *np;
-	char *end;
+	const char *eq = strchr(arg, '=');
 
-	if (eq)
-		c1 = strchr(eq + 1, ':');
-	if (c1)
-		c2 = strchr(c1 + 1, ':');
-	if (!eq || !c2 || strchr(c2 + 1, ':')) {
+	if (!eq) {
 		snprintf(msg, size, "--sweep expects KEY=FROM:TO:N, got '%.80s'", arg);
 		return TD_EX_USAGE;
 	}
@@ -68,26 +102,22 @@ td_arg_sweep(const char *arg, struct td_sweep *sw, char *msg, size_t size)
 		td_unknown_key_msg("--sweep: ", arg, (size_t)(eq - arg), msg, size);
 		return TD_EX_USAGE;
 	}
-	if (td_num_parse(eq + 1, (size_t)(c1 - eq - 1), &sw->from) != TD_NUM_OK) {
-		snprintf(msg, size, "--sweep: FROM is not a number in '%.80s'", arg);
-		return TD_EX_USAGE;
-	}
-	if (td_num_parse(c1 + 1, (size_t)(c2 - c1 - 1), &sw->to) != TD_NUM_OK) {
-		snprintf(msg, size, "--sweep: TO is not a number in '%.80s'", arg);
-		return TD_EX_USAGE;
-	}
-	np = c2 + 1;
-	errno = 0;
-	sw->n = strtoull(np, &end, 10);
-	if (*np < '0' || *np > '9' || *end || errno || sw->n < 1 ||
-	    sw->n > TD_SWEEP_MAX_N) {
-		snprintf(msg, size, "--sweep: N must be a whole number from 1 to "
-		    "%llu in '%.80s'", TD_SWEEP_MAX_N, arg);
-		return TD_EX_USAGE;
-	}
-	if (sw->n == 1 && sw->from != sw->to) {
-		snprintf(msg, size, "--sweep: N = 1 needs FROM equal to TO in '%.80s'",
-		    arg);
+	return parse_range(eq + 1, arg, "--sweep", "KEY=FROM:TO:N", sw, msg, size);
+}
+
+int
+td_arg_locus(const char *arg, struct td_sweep *sw, char *msg, size_t size)
+{
+	int rc = parse_range(arg, arg, "--locus", "FROM:TO:N (speeds in mph)", sw,
+	    msg, size);
+
+	sw->id = -1;
+	if (rc)
+		return rc;
+	if (!(sw->from > 0 && sw->to > 0 && sw->from <= TD_LOCUS_MAX_MPH &&
+	    sw->to <= TD_LOCUS_MAX_MPH)) {
+		snprintf(msg, size, "--locus: speeds must be greater than 0 and at "
+		    "most %g mph, got '%.80s'", TD_LOCUS_MAX_MPH, arg);
 		return TD_EX_USAGE;
 	}
 	return 0;

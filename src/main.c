@@ -16,6 +16,7 @@
 #include "td_error.h"
 #include "td_num.h"
 #include "td_paths.h"
+#include "td_plot.h"
 #include "td_preset.h"
 #include "td_report.h"
 #include "td_sens.h"
@@ -24,7 +25,7 @@
 
 enum mode {
 	MODE_EDITOR, MODE_BATCH, MODE_TABLE, MODE_SWEEP, MODE_SELFTEST,
-	MODE_SENS, MODE_SOLVE, MODE_COMPARE
+	MODE_SENS, MODE_SOLVE, MODE_COMPARE, MODE_LOCUS, MODE_PLOT
 };
 
 #define MAX_SETS 256
@@ -40,6 +41,10 @@ struct options {
 	const char *preset;
 	const char *preset2;   /* --compare B */
 	const char *solve_key;
+	const char *locus;
+	const char *plot_dir;
+	const char *plot_input;
+	const char *plot_output;
 	const char *target;
 	double step_pct;
 	const char *sets[MAX_SETS];
@@ -84,6 +89,11 @@ print_help(void)
 	    "  truckdyn --solve KEY --target OUTPUT=VALUE|>=VALUE|<=VALUE [PRESET]\n"
 	    "                                the KEY value that meets the target\n"
 	    "  truckdyn --compare A B        two designs side by side\n"
+	    "  truckdyn --locus FROM:TO:N [PRESET]\n"
+	    "                                eigenvalues at N speeds (mph), as CSV\n"
+	    "  truckdyn --plot DIR [--plot-input KEY] [--plot-output RESULT] [PRESET]\n"
+	    "                                SVG plots: damping against speed, and\n"
+	    "                                RESULT against KEY\n"
 	    "  truckdyn --self-test          built-in reference checks\n"
 	    "\n"
 	    "Options:\n"
@@ -118,7 +128,8 @@ parse_options(int argc, char **argv, struct options *o)
 {
 	enum {
 		OPT_SELFTEST = 1000, OPT_NOCOLOR, OPT_TABLE, OPT_SWEEP, OPT_SENS,
-		OPT_STEP, OPT_SOLVE, OPT_TARGET, OPT_COMPARE
+		OPT_STEP, OPT_SOLVE, OPT_TARGET, OPT_COMPARE, OPT_LOCUS, OPT_PLOT,
+		OPT_PLOT_INPUT, OPT_PLOT_OUTPUT
 	};
 	static const struct option longopts[] = {
 		{ "batch", no_argument, NULL, 'b' },
@@ -133,6 +144,10 @@ parse_options(int argc, char **argv, struct options *o)
 		{ "solve", required_argument, NULL, OPT_SOLVE },
 		{ "target", required_argument, NULL, OPT_TARGET },
 		{ "compare", no_argument, NULL, OPT_COMPARE },
+		{ "locus", required_argument, NULL, OPT_LOCUS },
+		{ "plot", required_argument, NULL, OPT_PLOT },
+		{ "plot-input", required_argument, NULL, OPT_PLOT_INPUT },
+		{ "plot-output", required_argument, NULL, OPT_PLOT_OUTPUT },
 		{ "no-color", no_argument, NULL, OPT_NOCOLOR },
 		{ "no-colour", no_argument, NULL, OPT_NOCOLOR },
 		{ "no-mouse", no_argument, NULL, 'M' },
@@ -201,6 +216,20 @@ parse_options(int argc, char **argv, struct options *o)
 		case OPT_COMPARE:
 			set_mode(o, MODE_COMPARE, "--compare");
 			break;
+		case OPT_LOCUS:
+			set_mode(o, MODE_LOCUS, "--locus");
+			o->locus = optarg;
+			break;
+		case OPT_PLOT:
+			set_mode(o, MODE_PLOT, "--plot");
+			o->plot_dir = optarg;
+			break;
+		case OPT_PLOT_INPUT:
+			o->plot_input = optarg;
+			break;
+		case OPT_PLOT_OUTPUT:
+			o->plot_output = optarg;
+			break;
 		case OPT_NOCOLOR:
 			o->no_color = 1;
 			break;
@@ -236,6 +265,11 @@ parse_options(int argc, char **argv, struct options *o)
 	if (o->mode == MODE_SOLVE && !o->target)
 		usage_error("--solve %s needs --target OUTPUT=VALUE, >=VALUE or <=VALUE",
 		    o->solve_key);
+	if ((o->plot_input || o->plot_output) && o->mode != MODE_PLOT)
+		usage_error("%s goes with --plot", o->plot_input ? "--plot-input" :
+		    "--plot-output");
+	if (o->mode == MODE_PLOT && o->format_set)
+		usage_error("%s writes SVG files; --format does not apply", "--plot");
 	if (o->target && o->mode != MODE_SOLVE)
 		usage_error("%s goes with --solve", "--target");
 	if (o->format == TD_FMT_MARKDOWN && o->mode != MODE_BATCH)
@@ -243,10 +277,10 @@ parse_options(int argc, char **argv, struct options *o)
 
 	if (o->mode == MODE_SELFTEST && (o->preset || o->nsets || o->write))
 		usage_error("%s takes no PRESET, --set or --write", "--self-test");
-	if ((o->mode == MODE_TABLE || o->mode == MODE_SWEEP) && o->format_set &&
-	    o->format != TD_FMT_CSV)
+	if ((o->mode == MODE_TABLE || o->mode == MODE_SWEEP ||
+	    o->mode == MODE_LOCUS) && o->format_set && o->format != TD_FMT_CSV)
 		usage_error("%s writes CSV only", o->mode == MODE_TABLE ?
-		    "--table" : "--sweep");
+		    "--table" : o->mode == MODE_SWEEP ? "--sweep" : "--locus");
 	if (o->write && o->mode != MODE_BATCH && o->mode != MODE_SOLVE)
 		usage_error("%s goes with --batch or --solve", "--write");
 	if (o->format_set && o->mode == MODE_EDITOR)
@@ -665,6 +699,117 @@ run_solve(const struct options *o)
 	return rc ? rc : write_design(o, &d);
 }
 
+/* --locus FROM:TO:N: the eigenvalues over speed, one row each. */
+static int
+run_locus(const struct options *o)
+{
+	struct td_design d;
+	struct td_sweep sw;
+	char source[TD_PATH_MAX], msg[512];
+	int errors = 0;
+
+	if (td_arg_locus(o->locus, &sw, msg, sizeof(msg)) != 0)
+		usage_error("%s", msg);
+	load_design(o, &d, source, sizeof(source));
+	fputs("speed_mph,mode,real,imag,frequency_hz,damping_ratio\n", stdout);
+	for (unsigned long long i = 0; i < sw.n && !ferror(stdout); i++) {
+		double mph = td_sweep_value(&sw, i);
+		struct td_mode m[4];
+		char sp[TD_NUM_BUF];
+		int n = td_modes(&d, mph / TD_MPH_PER_INS, m);
+		td_num_format(mph, sp);
+		if (n < 0) {
+			fprintf(stderr, "%s: --locus: the eigenvalues at %s mph could "
+			    "not be computed\n", progname, sp);
+			errors++;
+			continue;
+		}
+		for (int k = 0; k < n; k++)
+			for (int sign = 1; sign >= (m[k].oscillatory ? -1 : 1); sign -= 2) {
+				char re[TD_NUM_BUF], im[TD_NUM_BUF], f[TD_NUM_BUF];
+				char z[TD_NUM_BUF];
+				td_num_format(m[k].re, re);
+				td_num_format(sign * m[k].im, im);
+				td_num_format(m[k].frequency_hz, f);
+				td_num_format(m[k].damping_ratio, z);
+				printf("%s,%s,%s,%s,%s,%s\n", sp, td_mode_name(m[k].kind),
+				    re, im, f, z);
+			}
+	}
+	{
+		int rc = finish_output();
+		return rc ? rc : errors ? TD_EX_SOFTWARE : 0;
+	}
+}
+
+/* Writes one plot as DIR/NAME.svg, atomically.  Returns the exit code. */
+static int
+write_plot(const char *dir, const char *name, const struct td_plot *p)
+{
+	char path[TD_PATH_MAX], *buf = NULL;
+	size_t len = 0;
+	struct td_error err;
+	FILE *f;
+	int rc;
+
+	if ((size_t)snprintf(path, sizeof(path), "%s/%s.svg", dir, name) >=
+	    sizeof(path)) {
+		fprintf(stderr, "%s: --plot: path too long\n", progname);
+		return TD_EX_CANTCREAT;
+	}
+	f = open_memstream(&buf, &len);
+	if (!f) {
+		fprintf(stderr, "%s: out of memory\n", progname);
+		return TD_EX_SOFTWARE;
+	}
+	td_plot_svg(f, p);
+	fclose(f);
+	rc = td_atomic_write(path, buf, len, &err);
+	free(buf);
+	if (rc != 0) {
+		fprintf(stderr, "%s: %s", progname, err.msg);
+		return err.code;
+	}
+	printf("%s\n", path);
+	return 0;
+}
+
+/* --plot DIR: the damping plot and one result against one input. */
+static int
+run_plot(const struct options *o)
+{
+	static struct td_plot p;
+	struct td_design d;
+	struct td_results r;
+	char source[TD_PATH_MAX], name[128], msg[512];
+	const char *in = o->plot_input ? o->plot_input : "lateral_spring_rate";
+	const char *out = o->plot_output ? o->plot_output : "hunting_mph";
+	int id = td_param_find(in), field = td_result_findn(out, strlen(out)), rc;
+
+	if (id < 0) {
+		td_unknown_key_msg("--plot-input: ", in, strlen(in), msg, sizeof(msg));
+		usage_error("%s", msg);
+	}
+	if (field < 0 || td_rfields[field].is_text)
+		usage_error("--plot-output: '%s' is not a numeric result (such as "
+		    "vertical_hz, roll_hz, roll_center_in, hunting_mph)", out);
+	load_design(o, &d, source, sizeof(source));
+	td_compute(&d, &r);
+	if (td_mkdirs(o->plot_dir) != 0) {
+		fprintf(stderr, "%s: %s: cannot create the folder: %s\n", progname,
+		    o->plot_dir, strerror(errno));
+		return TD_EX_CANTCREAT;
+	}
+	td_plot_damping(&d, &r, 241, &p);
+	if ((rc = write_plot(o->plot_dir, "damping", &p)) != 0)
+		return rc;
+	td_plot_output(&d, id, field, 241, &p);
+	snprintf(name, sizeof(name), "%s-vs-%s", out, in);
+	if ((rc = write_plot(o->plot_dir, name, &p)) != 0)
+		return rc;
+	return finish_output();
+}
+
 static int
 run_compare(const struct options *o)
 {
@@ -704,6 +849,10 @@ main(int argc, char **argv)
 		return run_solve(&o);
 	case MODE_COMPARE:
 		return run_compare(&o);
+	case MODE_LOCUS:
+		return run_locus(&o);
+	case MODE_PLOT:
+		return run_plot(&o);
 	case MODE_SELFTEST: {
 		int fails = td_self_test(stdout);
 		int rc = finish_output();

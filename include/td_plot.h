@@ -1,0 +1,58 @@
+/* Plots of a design: the damping of its least damped mode against speed,
+ * and any result against any input.  The data and the axes are computed
+ * here; the editor draws them in the terminal and td_plot_svg() writes
+ * them as SVG. */
+#ifndef TD_PLOT_H
+#define TD_PLOT_H
+
+#include <stdio.h>
+
+#include "td_params.h"
+#include "td_physics.h"
+
+#define TD_PLOT_MAX 401
+#define TD_PLOT_LINES 4
+#define TD_PLOT_TICKS 16
+
+struct td_plot_line {
+	double at;
+	char label[48];
+};
+
+struct td_plot {
+	char title[TD_NAME_MAX + 64];
+	char xlabel[64], ylabel[64];
+	int n;
+	double x[TD_PLOT_MAX], y[TD_PLOT_MAX]; /* y NAN: no value there */
+	int nh, nv;
+	struct td_plot_line hline[TD_PLOT_LINES]; /* bands, zero damping */
+	struct td_plot_line vline[TD_PLOT_LINES]; /* critical, maximum speed */
+	int has_mark;                              /* the current design */
+	double mark_x, mark_y;
+	/* axes, from td_plot_axes() */
+	double xmin, xmax, ymin, ymax;
+	int nxt, nyt;
+	double xt[TD_PLOT_TICKS], yt[TD_PLOT_TICKS];
+};
+
+/* Damping ratio of the least damped mode from 0 to 1.5 times the
+ * critical speed (0 to 200 mph when there is none), in n points (at most
+ * TD_PLOT_MAX), marking the critical and the maximum operating speed. */
+void td_plot_damping(const struct td_design *d, const struct td_results *r,
+    int n, struct td_plot *p);
+/* Result field (td_rfield, numeric) against input id from half to twice
+ * its value (0 to twice its Table 1 value when it is 0; every count of a
+ * count input), with the band limits drawn and the current value marked. */
+void td_plot_output(const struct td_design *d, int id, int field, int n,
+    struct td_plot *p);
+
+/* Ticks at 1, 2 or 5 times a power of ten covering [lo, hi], at most max;
+ * widens lo and hi to the outer ticks.  Returns the count. */
+int td_nice_ticks(double *lo, double *hi, int max, double *ticks);
+/* Sets the axis ranges and ticks from the data and lines. */
+void td_plot_axes(struct td_plot *p, int max_xticks, int max_yticks);
+
+/* The plot as a standalone SVG document. */
+void td_plot_svg(FILE *f, const struct td_plot *p);
+
+#endif

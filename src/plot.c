@@ -1,0 +1,342 @@
+/* Plot data, axes and SVG output. */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "td_num.h"
+#include "td_plot.h"
+#include "td_report.h"
+
+static void add_line(struct td_plot_line *lines, int *n, double at,
+    const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+
+static void
+add_line(struct td_plot_line *lines, int *n, double at, const char *fmt, ...)
+{
+	va_list ap;
+
+	if (*n >= TD_PLOT_LINES || !isfinite(at))
+		return;
+	lines[*n].at = at;
+	va_start(ap, fmt);
+	vsnprintf(lines[*n].label, sizeof(lines[*n].label), fmt, ap);
+	va_end(ap);
+	(*n)++;
+}
+
+void
+td_plot_damping(const struct td_design *d, const struct td_results *r, int n,
+    struct td_plot *p)
+{
+	double top = r->hunting_status == TD_HUNT_CRITICAL ?
+	    1.5 * r->hunting_mph : 200;
+
+	memset(p, 0, sizeof(*p));
+	if (n > TD_PLOT_MAX)
+		n = TD_PLOT_MAX;
+	if (n < 2)
+		n = 2;
+	snprintf(p->title, sizeof(p->title), "%s: least damped mode against speed",
+	    d->name[0] ? d->name : "design");
+	snprintf(p->xlabel, sizeof(p->xlabel), "speed (mph)");
+	snprintf(p->ylabel, sizeof(p->ylabel), "damping ratio");
+	p->n = n;
+	/* The model divides by the speed: start a small step above zero. */
+	for (int i = 0; i < n; i++) {
+		double mph = top * (i + 0.5 * (i == 0)) / (n - 1);
+		if (i == 0)
+			mph = top / (n - 1) / 2;
+		p->x[i] = mph;
+		p->y[i] = td_least_damping(d, mph / TD_MPH_PER_INS);
+	}
+	add_line(p->hline, &p->nh, 0, "zero damping");
+	if (r->hunting_status == TD_HUNT_CRITICAL)
+		add_line(p->vline, &p->nv, r->hunting_mph, "critical %.1f mph",
+		    r->hunting_mph);
+	add_line(p->vline, &p->nv, d->lim[TD_L_MAX_SPEED_MPH], "maximum %g mph",
+	    d->lim[TD_L_MAX_SPEED_MPH]);
+	td_plot_axes(p, 8, 6);
+}
+
+/* The output at input value x, NAN where there is none. */
+static double
+output_at(const struct td_design *base, int id, int field, double x)
+{
+	struct td_design d = *base;
+	struct td_results r;
+	const char *s;
+	char msg[200];
+	double v;
+
+	d.v[id] = x;
+	if (td_param_check(id, x, msg, sizeof(msg)) != 0 ||
+	    td_design_check(&d, msg, sizeof(msg)) != 0)
+		return NAN;
+	td_compute(&d, &r);
+	return td_result_field(&r, field, &v, &s) == 1 ? v : NAN;
+}
+
+void
+td_plot_output(const struct td_design *d, int id, int field, int n,
+    struct td_plot *p)
+{
+	const struct td_param *prm = &td_params[id];
+	const char *unit = td_rfields[field].unit;
+	double cur = d->v[id], lo, hi;
+
+	memset(p, 0, sizeof(*p));
+	if (n > TD_PLOT_MAX)
+		n = TD_PLOT_MAX;
+	if (n < 2)
+		n = 2;
+	if (prm->kind == TD_INT) {
+		lo = prm->min;
+		hi = prm->max;
+		n = (int)(hi - lo) + 1;
+	} else if (cur > 0) {
+		lo = cur / 2;
+		hi = cur * 2;
+	} else {
+		lo = 0;
+		hi = 2 * prm->def;
+	}
+	if (hi > prm->max)
+		hi = prm->max;
+	snprintf(p->title, sizeof(p->title), "%s: %s against %s",
+	    d->name[0] ? d->name : "design", td_rfields[field].name, prm->key);
+	snprintf(p->xlabel, sizeof(p->xlabel), "%s (%s)", prm->key, prm->unit);
+	snprintf(p->ylabel, sizeof(p->ylabel), "%s%s%s%s", td_rfields[field].name,
+	    unit[0] ? " (" : "", unit, unit[0] ? ")" : "");
+	p->n = n;
+	for (int i = 0; i < n; i++) {
+		p->x[i] = lo + (hi - lo) * i / (n - 1);
+		p->y[i] = output_at(d, id, field, p->x[i]);
+	}
+	switch (field) {
+	case TD_RF_VERTICAL_HZ:
+		add_line(p->hline, &p->nh, d->lim[TD_L_VERTICAL_HZ_MIN], "band %g Hz",
+		    d->lim[TD_L_VERTICAL_HZ_MIN]);
+		add_line(p->hline, &p->nh, d->lim[TD_L_VERTICAL_HZ_MAX], "band %g Hz",
+		    d->lim[TD_L_VERTICAL_HZ_MAX]);
+		break;
+	case TD_RF_ROLL_HZ:
+		add_line(p->hline, &p->nh, d->lim[TD_L_ROLL_HZ_MIN], "band %g Hz",
+		    d->lim[TD_L_ROLL_HZ_MIN]);
+		add_line(p->hline, &p->nh, d->lim[TD_L_ROLL_HZ_MAX], "band %g Hz",
+		    d->lim[TD_L_ROLL_HZ_MAX]);
+		break;
+	case TD_RF_HUNTING_MPH:
+		add_line(p->hline, &p->nh, d->lim[TD_L_MAX_SPEED_MPH],
+		    "maximum %g mph", d->lim[TD_L_MAX_SPEED_MPH]);
+		break;
+	case TD_RF_HUNTING_MARGIN:
+		add_line(p->hline, &p->nh, d->lim[TD_L_REQUIRED_MARGIN],
+		    "required %g", d->lim[TD_L_REQUIRED_MARGIN]);
+		break;
+	default:
+		break;
+	}
+	p->mark_x = cur;
+	p->mark_y = output_at(d, id, field, cur);
+	p->has_mark = !isnan(p->mark_y);
+	td_plot_axes(p, 8, 6);
+}
+
+int
+td_nice_ticks(double *lo, double *hi, int max, double *ticks)
+{
+	static const double steps[] = { 1, 2, 5, 10 };
+	double span, mag, step = 1;
+	int n = 0;
+
+	if (max < 2)
+		max = 2;
+	if (max > TD_PLOT_TICKS)
+		max = TD_PLOT_TICKS;
+	if (!(*hi > *lo)) {
+		double pad = *lo != 0 ? fabs(*lo) * 0.1 : 1;
+		*lo -= pad;
+		*hi += pad;
+	}
+	span = *hi - *lo;
+	mag = pow(10, floor(log10(span / (max - 1))));
+	for (size_t i = 0; i < sizeof(steps) / sizeof(steps[0]); i++) {
+		step = steps[i] * mag;
+		if (floor(*hi / step) - ceil(*lo / step) + 1 <= max - 0 &&
+		    ceil(*hi / step) - floor(*lo / step) + 1 <= max)
+			break;
+	}
+	*lo = floor(*lo / step) * step;
+	*hi = ceil(*hi / step) * step;
+	for (double t = *lo; t <= *hi + step * 1e-9 && n < TD_PLOT_TICKS; t += step)
+		ticks[n++] = fabs(t) < step * 1e-9 ? 0 : t;
+	return n;
+}
+
+void
+td_plot_axes(struct td_plot *p, int max_xticks, int max_yticks)
+{
+	double ylo = INFINITY, yhi = -INFINITY;
+
+	p->xmin = p->x[0];
+	p->xmax = p->x[p->n - 1];
+	for (int i = 0; i < p->nv; i++) {
+		if (p->vline[i].at > p->xmax)
+			p->xmax = p->vline[i].at;
+	}
+	for (int i = 0; i < p->n; i++)
+		if (isfinite(p->y[i])) {
+			if (p->y[i] < ylo)
+				ylo = p->y[i];
+			if (p->y[i] > yhi)
+				yhi = p->y[i];
+		}
+	for (int i = 0; i < p->nh; i++) {
+		if (p->hline[i].at < ylo)
+			ylo = p->hline[i].at;
+		if (p->hline[i].at > yhi)
+			yhi = p->hline[i].at;
+	}
+	if (!isfinite(ylo)) {
+		ylo = 0;
+		yhi = 1;
+	}
+	p->nxt = td_nice_ticks(&p->xmin, &p->xmax, max_xticks, p->xt);
+	p->nyt = td_nice_ticks(&ylo, &yhi, max_yticks, p->yt);
+	p->ymin = ylo;
+	p->ymax = yhi;
+}
+
+/* ---- SVG ---- */
+
+#define W 720
+#define H 440
+#define ML 80
+#define MR 30
+#define MT 50
+#define MB 60
+
+static void
+xml_text(FILE *f, const char *s)
+{
+	for (; *s; s++) {
+		switch (*s) {
+		case '<':
+			fputs("&lt;", f);
+			break;
+		case '>':
+			fputs("&gt;", f);
+			break;
+		case '&':
+			fputs("&amp;", f);
+			break;
+		case '"':
+			fputs("&quot;", f);
+			break;
+		default:
+			fputc(*s, f);
+		}
+	}
+}
+
+static double
+sx(const struct td_plot *p, double x)
+{
+	return ML + (x - p->xmin) / (p->xmax - p->xmin) * (W - ML - MR);
+}
+
+static double
+sy(const struct td_plot *p, double y)
+{
+	return H - MB - (y - p->ymin) / (p->ymax - p->ymin) * (H - MT - MB);
+}
+
+static void
+tick_label(char *buf, double v)
+{
+	td_num_format(fabs(v) < 1e-12 ? 0 : v, buf);
+	if (strlen(buf) > 10)
+		snprintf(buf, TD_NUM_BUF, "%.4g", v);
+}
+
+void
+td_plot_svg(FILE *f, const struct td_plot *p)
+{
+	int pen = 0;
+
+	fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+	    "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" "
+	    "viewBox=\"0 0 %d %d\" font-family=\"sans-serif\" font-size=\"12\">\n",
+	    W, H, W, H);
+	fputs("<title>", f);
+	xml_text(f, p->title);
+	fputs("</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n", f);
+	fprintf(f, "<text x=\"%d\" y=\"24\" font-size=\"15\">", ML);
+	xml_text(f, p->title);
+	fputs("</text>\n", f);
+	/* axes, ticks and grid */
+	fprintf(f, "<g stroke=\"#ccc\" stroke-width=\"1\">\n");
+	for (int i = 0; i < p->nxt; i++)
+		fprintf(f, "<line x1=\"%.1f\" y1=\"%d\" x2=\"%.1f\" y2=\"%d\"/>\n",
+		    sx(p, p->xt[i]), MT, sx(p, p->xt[i]), H - MB);
+	for (int i = 0; i < p->nyt; i++)
+		fprintf(f, "<line x1=\"%d\" y1=\"%.1f\" x2=\"%d\" y2=\"%.1f\"/>\n", ML,
+		    sy(p, p->yt[i]), W - MR, sy(p, p->yt[i]));
+	fputs("</g>\n", f);
+	fprintf(f, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"none\" "
+	    "stroke=\"black\"/>\n", ML, MT, W - ML - MR, H - MT - MB);
+	for (int i = 0; i < p->nxt; i++) {
+		char t[TD_NUM_BUF];
+		tick_label(t, p->xt[i]);
+		fprintf(f, "<text x=\"%.1f\" y=\"%d\" text-anchor=\"middle\">%s</text>\n",
+		    sx(p, p->xt[i]), H - MB + 18, t);
+	}
+	for (int i = 0; i < p->nyt; i++) {
+		char t[TD_NUM_BUF];
+		tick_label(t, p->yt[i]);
+		fprintf(f, "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\">%s</text>\n",
+		    ML - 6, sy(p, p->yt[i]) + 4, t);
+	}
+	fprintf(f, "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">", (ML + W - MR) / 2,
+	    H - 16);
+	xml_text(f, p->xlabel);
+	fprintf(f, "</text>\n<text transform=\"translate(20 %d) rotate(-90)\" "
+	    "text-anchor=\"middle\">", (MT + H - MB) / 2);
+	xml_text(f, p->ylabel);
+	fputs("</text>\n", f);
+	/* reference lines */
+	for (int i = 0; i < p->nh; i++) {
+		double y = sy(p, p->hline[i].at);
+		fprintf(f, "<line x1=\"%d\" y1=\"%.1f\" x2=\"%d\" y2=\"%.1f\" "
+		    "stroke=\"#c00\" stroke-dasharray=\"6 4\"/>\n<text x=\"%d\" "
+		    "y=\"%.1f\" fill=\"#c00\" text-anchor=\"end\">", ML, y, W - MR, y,
+		    W - MR - 4, y - 4);
+		xml_text(f, p->hline[i].label);
+		fputs("</text>\n", f);
+	}
+	for (int i = 0; i < p->nv; i++) {
+		double x = sx(p, p->vline[i].at);
+		fprintf(f, "<line x1=\"%.1f\" y1=\"%d\" x2=\"%.1f\" y2=\"%d\" "
+		    "stroke=\"#06c\" stroke-dasharray=\"6 4\"/>\n<text x=\"%.1f\" "
+		    "y=\"%d\" fill=\"#06c\">", x, MT, x, H - MB, x + 4, MT + 14 + 14 * i);
+		xml_text(f, p->vline[i].label);
+		fputs("</text>\n", f);
+	}
+	/* the curve; gaps where there is no value */
+	fputs("<path fill=\"none\" stroke=\"black\" stroke-width=\"2\" d=\"", f);
+	for (int i = 0; i < p->n; i++) {
+		if (!isfinite(p->y[i])) {
+			pen = 0;
+			continue;
+		}
+		fprintf(f, "%s%.2f %.2f", pen ? " L" : (i ? " M" : "M"), sx(p, p->x[i]),
+		    sy(p, p->y[i]));
+		pen = 1;
+	}
+	fputs("\"/>\n", f);
+	if (p->has_mark)
+		fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"5\" fill=\"#c60\"/>\n",
+		    sx(p, p->mark_x), sy(p, p->mark_y));
+	fputs("</svg>\n", f);
+}
