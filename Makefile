@@ -49,6 +49,7 @@ UNIT_BIN = $(BUILD)/unit-tests
 BENCH_BIN = $(BUILD)/bench
 
 .PHONY: all deps test-deps run check unit e2e sanitize bench install uninstall clean
+.PHONY: fuzz fuzz-lib fuzz-regress
 
 all: deps $(BIN)
 
@@ -115,6 +116,7 @@ check: test-deps all $(UNIT_BIN) $(JSONCHECK)
 	$(EDITOR_TESTS)
 	$(SCREEN_TESTS)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/tmux.sh
+	$(MAKE) --no-print-directory fuzz-regress
 # The editor's tests, built before the recipe above runs.
 check: $(EDITOR_TESTS) $(SCREEN_TESTS)
 
@@ -131,6 +133,38 @@ bench: all $(BENCH_BIN)
 	@sh .ci/deps bench
 	$(BENCH_BIN)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/sweep.sh
+
+# Fuzzing with libFuzzer (clang): each target of tests/fuzz/ runs for
+# FUZZ_SECONDS; a crash, leak or sanitizer report fails.  The library is
+# built apart with the fuzzer's coverage; its preset folder is relative,
+# so that the editor target stays in its temporary folder.
+FUZZ_TARGETS = preset csv_row args roundtrip lineedit editor
+FUZZ_SECONDS ?= 60
+FUZZ_CC   ?= clang
+FUZZ_SAN   = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+FUZZ_LIB   = build/fuzz/lib/libtruckdyn.a
+FUZZ_BINS  = $(FUZZ_TARGETS:%=build/fuzz/fuzz_%)
+fuzz-lib:
+	@$(MAKE) --no-print-directory BUILD=build/fuzz/lib CC=$(FUZZ_CC) \
+		PRESETDIR=fuzz-system-presets \
+		CFLAGS="-O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link" $(FUZZ_LIB)
+$(FUZZ_BINS): build/fuzz/fuzz_%: tests/fuzz/fuzz_%.c fuzz-lib
+	$(FUZZ_CC) $(ALL_CFLAGS) -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $< \
+		$(FUZZ_LIB) $(GSL_LIBS) -lm
+fuzz: $(FUZZ_BINS)
+	sh tests/fuzz/run.sh $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
+# The regression inputs and the seeds, replayed through each target by
+# a plain driver built with $(CC): no clang needed.
+REPLAY_BINS = $(FUZZ_TARGETS:%=$(BUILD)/replay_%)
+$(REPLAY_BINS): $(BUILD)/replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< tests/fuzz/replay.c $(LIB_A) $(GSL_LIBS) -lm
+fuzz-regress: $(REPLAY_BINS)
+	@for t in $(FUZZ_TARGETS); do \
+		set -- tests/fuzz/corpus/$$t; \
+		[ -d tests/fuzz/regress/$$t ] && set -- "$$@" tests/fuzz/regress/$$t; \
+		$(BUILD)/replay_$$t "$$@" || exit 1; \
+	done
 
 install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANPREFIX)/man1 \
