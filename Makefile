@@ -117,8 +117,10 @@ check: test-deps all $(UNIT_BIN) $(JSONCHECK)
 	$(SCREEN_TESTS)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/tmux.sh
 	$(MAKE) --no-print-directory fuzz-regress
+	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/faults.sh
 # The editor's tests, built before the recipe above runs.
 check: $(EDITOR_TESTS) $(SCREEN_TESTS)
+check: $(FAULT_SHIM)
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
 SAN_FLAGS = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
@@ -165,6 +167,13 @@ fuzz-regress: $(REPLAY_BINS)
 		[ -d tests/fuzz/regress/$$t ] && set -- "$$@" tests/fuzz/regress/$$t; \
 		$(BUILD)/replay_$$t "$$@" || exit 1; \
 	done
+
+# Faults while saving: an LD_PRELOAD shim for tests/faults.sh.
+# Built without the sanitizers even in the sanitizer build.
+FAULT_SHIM = build/faults/shim.so
+$(FAULT_SHIM): tests/faults/shim.c
+	@mkdir -p build/faults
+	$(CC) -std=c11 $(WARN) -O2 -g -fPIC -shared -o $@ tests/faults/shim.c -ldl
 
 install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANPREFIX)/man1 \
