@@ -135,6 +135,7 @@ bench: all $(BENCH_BIN)
 	@sh .ci/deps bench
 	$(BENCH_BIN)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/sweep.sh
+	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/load.sh
 
 # Fuzzing with libFuzzer (clang): each target of tests/fuzz/ runs for
 # FUZZ_SECONDS; a crash, leak or sanitizer report fails.  The library is
