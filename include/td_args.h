@@ -12,6 +12,10 @@
  * msg says why, without the program name. */
 int td_arg_set(const char *arg, int *id, double *value, char *msg,
     size_t size);
+/* The same with a bare number taken in units bare; *value is in the
+ * thesis's units. */
+int td_arg_set_in(const char *arg, enum td_units bare, int *id, double *value,
+    char *msg, size_t size);
 
 /* KEY=FROM:TO:N for --sweep. */
 struct td_sweep {

@@ -8,35 +8,39 @@
 
 #include <stddef.h>
 
+#include "td_units.h"
+
 /* Lower bound kinds. */
 #define TD_GT0 0 /* value > 0 */
 #define TD_GE0 1 /* value >= 0 */
 #define TD_INT 2 /* integer in [min, max] */
 
-/* X(id, item, key, label, symbol, unit, default, lower kind, min, max)
- * Units are the thesis's; ranges keep the model finite (see truckdyn-preset(5)). */
+/* X(id, item, key, label, symbol, unit, default, lower kind, min, max,
+ *   dimension, SI unit)
+ * Units, defaults and ranges are the thesis's (US customary); ranges keep
+ * the model finite (see truckdyn-preset(5)). */
 #define TD_PARAMS(X) \
-	X(CAR_WEIGHT, 1, "car_weight", "Total car weight", "Wc", "lb", 71820, TD_GT0, 0, 1e12) \
-	X(TRUCK_WEIGHT, 2, "truck_weight", "Total truck weight", "Wt", "lb/truck", 12000, TD_GT0, 0, 1e12) \
-	X(UNSPRUNG_WEIGHT, 3, "unsprung_weight", "Truck unsprung weight", "Wu", "lb/truck", 4000, TD_GT0, 0, 1e12) \
-	X(CAR_ROLL_RADIUS, 4, "car_roll_radius", "Car roll radius of gyration", "rho_c", "in", 50, TD_GT0, 0, 1e9) \
-	X(TRUCK_YAW_RADIUS, 5, "truck_yaw_radius", "Truck yaw radius of gyration", "rho_t", "in", 30, TD_GT0, 0, 1e9) \
-	X(VERTICAL_SPRING_SPACING, 6, "vertical_spring_spacing", "Vertical spring spacing", "2Ls", "in", 71, TD_GT0, 0, 1e9) \
-	X(CG_TO_LATERAL_SPRING, 7, "cg_to_lateral_spring", "Car C.G. to lateral spring", "h", "in", 29, TD_GT0, 0, 1e9) \
-	X(WHEEL_DIAMETER, 8, "wheel_diameter", "Wheel diameter", "d", "in", 28, TD_GT0, 0, 1e9) \
-	X(TRACK_GAUGE, 9, "track_gauge", "Track gauge", "2a", "in", 59, TD_GT0, 0, 1e9) \
-	X(WHEEL_BASE, 10, "wheel_base", "Truck wheel base", "2b", "in", 82, TD_GT0, 0, 1e9) \
-	X(CONING_RATIO, 11, "coning_ratio", "Wheel coning ratio", "lambda", "in/in", 0.05, TD_GE0, 0, 1e5) \
-	X(LEVEL_VALVES, 12, "level_valves", "Level valves per car", "n", "count", 3, TD_INT, 2, 4) \
-	X(VERTICAL_SPRING_RATE, 13, "vertical_spring_rate", "Vertical spring rate", "Kv", "lb/in/spring", 2550, TD_GT0, 0, 1e12) \
-	X(ROLL_SPRING_RATE, 14, "roll_spring_rate", "Roll vertical spring rate", "Kr", "lb/in/spring", 1693.9, TD_GT0, 0, 1e12) \
-	X(LATERAL_SPRING_RATE, 15, "lateral_spring_rate", "Lateral spring rate", "Ky", "lb/in/truck", 2066, TD_GT0, 0, 1e12) \
-	X(YAW_SPRING_RATE, 16, "yaw_spring_rate", "Yaw spring rate", "Ktheta", "in-lb/rad/truck", 529000, TD_GE0, 0, 1e18) \
-	X(LATERAL_DAMPING, 17, "lateral_damping", "Lateral damper constant", "Dy", "lb-sec/in/truck", 413, TD_GE0, 0, 1e12) \
-	X(YAW_DAMPING, 18, "yaw_damping", "Yaw damper constant", "Dtheta", "in-lb-sec/rad/truck", 761000, TD_GE0, 0, 1e18)
+	X(CAR_WEIGHT, 1, "car_weight", "Total car weight", "Wc", "lb", 71820, TD_GT0, 0, 1e12, TD_DIM_WEIGHT, "kg") \
+	X(TRUCK_WEIGHT, 2, "truck_weight", "Total truck weight", "Wt", "lb/truck", 12000, TD_GT0, 0, 1e12, TD_DIM_WEIGHT, "kg/truck") \
+	X(UNSPRUNG_WEIGHT, 3, "unsprung_weight", "Truck unsprung weight", "Wu", "lb/truck", 4000, TD_GT0, 0, 1e12, TD_DIM_WEIGHT, "kg/truck") \
+	X(CAR_ROLL_RADIUS, 4, "car_roll_radius", "Car roll radius of gyration", "rho_c", "in", 50, TD_GT0, 0, 1e9, TD_DIM_LENGTH, "mm") \
+	X(TRUCK_YAW_RADIUS, 5, "truck_yaw_radius", "Truck yaw radius of gyration", "rho_t", "in", 30, TD_GT0, 0, 1e9, TD_DIM_LENGTH, "mm") \
+	X(VERTICAL_SPRING_SPACING, 6, "vertical_spring_spacing", "Vertical spring spacing", "2Ls", "in", 71, TD_GT0, 0, 1e9, TD_DIM_LENGTH, "mm") \
+	X(CG_TO_LATERAL_SPRING, 7, "cg_to_lateral_spring", "Car C.G. to lateral spring", "h", "in", 29, TD_GT0, 0, 1e9, TD_DIM_LENGTH, "mm") \
+	X(WHEEL_DIAMETER, 8, "wheel_diameter", "Wheel diameter", "d", "in", 28, TD_GT0, 0, 1e9, TD_DIM_LENGTH, "mm") \
+	X(TRACK_GAUGE, 9, "track_gauge", "Track gauge", "2a", "in", 59, TD_GT0, 0, 1e9, TD_DIM_LENGTH, "mm") \
+	X(WHEEL_BASE, 10, "wheel_base", "Truck wheel base", "2b", "in", 82, TD_GT0, 0, 1e9, TD_DIM_LENGTH, "mm") \
+	X(CONING_RATIO, 11, "coning_ratio", "Wheel coning ratio", "lambda", "in/in", 0.05, TD_GE0, 0, 1e5, TD_DIM_RATIO, "mm/mm") \
+	X(LEVEL_VALVES, 12, "level_valves", "Level valves per car", "n", "count", 3, TD_INT, 2, 4, TD_DIM_NONE, "count") \
+	X(VERTICAL_SPRING_RATE, 13, "vertical_spring_rate", "Vertical spring rate", "Kv", "lb/in/spring", 2550, TD_GT0, 0, 1e12, TD_DIM_LIN_STIFF, "N/mm/spring") \
+	X(ROLL_SPRING_RATE, 14, "roll_spring_rate", "Roll vertical spring rate", "Kr", "lb/in/spring", 1693.9, TD_GT0, 0, 1e12, TD_DIM_LIN_STIFF, "N/mm/spring") \
+	X(LATERAL_SPRING_RATE, 15, "lateral_spring_rate", "Lateral spring rate", "Ky", "lb/in/truck", 2066, TD_GT0, 0, 1e12, TD_DIM_LIN_STIFF, "N/mm/truck") \
+	X(YAW_SPRING_RATE, 16, "yaw_spring_rate", "Yaw spring rate", "Ktheta", "in-lb/rad/truck", 529000, TD_GE0, 0, 1e18, TD_DIM_ROT_STIFF, "N·m/rad/truck") \
+	X(LATERAL_DAMPING, 17, "lateral_damping", "Lateral damper constant", "Dy", "lb-sec/in/truck", 413, TD_GE0, 0, 1e12, TD_DIM_LIN_DAMP, "N·s/mm/truck") \
+	X(YAW_DAMPING, 18, "yaw_damping", "Yaw damper constant", "Dtheta", "in-lb-sec/rad/truck", 761000, TD_GE0, 0, 1e18, TD_DIM_ROT_DAMP, "N·m·s/rad/truck")
 
 enum td_param_id {
-#define TD_X_ENUM(id, item, key, label, sym, unit, def, kind, lo, hi) TD_P_##id,
+#define TD_X_ENUM(id, item, key, label, sym, unit, def, kind, lo, hi, dim, si) TD_P_##id,
 	TD_PARAMS(TD_X_ENUM)
 #undef TD_X_ENUM
 	TD_NPARAM
@@ -52,6 +56,8 @@ struct td_param {
 	double def;     /* Table 1 value */
 	double min;
 	double max;
+	enum td_dim dim;
+	const char *si_unit;
 };
 
 extern const struct td_param td_params[TD_NPARAM];
@@ -59,17 +65,17 @@ extern const struct td_param td_params[TD_NPARAM];
 /* The design limits: the bands the results are checked against and the
  * operating speed the hunting speed must clear.  They live in the
  * optional [limits] section of a preset.
- * X(id, key, label, unit, default, min, max) */
+ * X(id, key, label, unit, default, min, max, dimension, SI unit) */
 #define TD_LIMITS(X) \
-	X(VERTICAL_HZ_MIN, "vertical_hz_min", "Vertical band, lower limit", "Hz", 1.0, 0, 1e3) \
-	X(VERTICAL_HZ_MAX, "vertical_hz_max", "Vertical band, upper limit", "Hz", 1.2, 0, 1e3) \
-	X(ROLL_HZ_MIN, "roll_hz_min", "Roll band, lower limit", "Hz", 0.45, 0, 1e3) \
-	X(ROLL_HZ_MAX, "roll_hz_max", "Roll band, upper limit", "Hz", 0.65, 0, 1e3) \
-	X(MAX_SPEED_MPH, "max_speed_mph", "Maximum operating speed", "mph", 80, 0, 1e4) \
-	X(REQUIRED_MARGIN, "required_margin", "Required hunting margin", "ratio", 1.0, 0, 1e3)
+	X(VERTICAL_HZ_MIN, "vertical_hz_min", "Vertical band, lower limit", "Hz", 1.0, 0, 1e3, TD_DIM_FREQ, "Hz") \
+	X(VERTICAL_HZ_MAX, "vertical_hz_max", "Vertical band, upper limit", "Hz", 1.2, 0, 1e3, TD_DIM_FREQ, "Hz") \
+	X(ROLL_HZ_MIN, "roll_hz_min", "Roll band, lower limit", "Hz", 0.45, 0, 1e3, TD_DIM_FREQ, "Hz") \
+	X(ROLL_HZ_MAX, "roll_hz_max", "Roll band, upper limit", "Hz", 0.65, 0, 1e3, TD_DIM_FREQ, "Hz") \
+	X(MAX_SPEED_MPH, "max_speed_mph", "Maximum operating speed", "mph", 80, 0, 1e4, TD_DIM_SPEED, "km/h") \
+	X(REQUIRED_MARGIN, "required_margin", "Required hunting margin", "ratio", 1.0, 0, 1e3, TD_DIM_NONE, "ratio")
 
 enum td_limit_id {
-#define TD_X_ENUM(id, key, label, unit, def, lo, hi) TD_L_##id,
+#define TD_X_ENUM(id, key, label, unit, def, lo, hi, dim, si) TD_L_##id,
 	TD_LIMITS(TD_X_ENUM)
 #undef TD_X_ENUM
 	TD_NLIMIT
@@ -82,6 +88,8 @@ struct td_limit {
 	double def;
 	double min; /* exclusive */
 	double max;
+	enum td_dim dim;
+	const char *si_unit;
 };
 
 extern const struct td_limit td_limits[TD_NLIMIT];
@@ -92,14 +100,22 @@ extern const struct td_limit td_limits[TD_NLIMIT];
 /* A truck design: the 18 inputs and its optional name and description
  * (UTF-8, one line each, no control characters). */
 struct td_design {
+	/* always in the thesis's units; units says how to show and save */
 	double v[TD_NPARAM];
 	double lim[TD_NLIMIT];
+	enum td_units units;
 	char name[TD_NAME_MAX];
 	char description[TD_DESC_MAX];
 };
 
 /* The built-in design: the thesis's Table 1 truck, default limits. */
 void td_design_default(struct td_design *d);
+
+/* Changes the units a design is shown and saved in.  Each value is
+ * rounded to 12 significant digits in the new units (far below any
+ * meaningful precision), so that it is written as a short decimal that
+ * reads back exactly. */
+void td_design_set_units(struct td_design *d, enum td_units u);
 
 /* Index of a limit key, or -1. */
 int td_limit_findn(const char *key, size_t len);
@@ -123,10 +139,24 @@ const char *td_param_suggest(const char *key);
 /* Checks one value against the declaration.  Returns 0 when valid; else
  * writes "KEY = VALUE is ...; allowed: RANGE" into msg and returns -1. */
 int td_param_check(int id, double value, char *msg, size_t size);
-/* Parses text[0..len) as the value of input id and checks it.  Returns 0
- * and *out, or -1 with "KEY = 'TEXT': reason; allowed: RANGE" in msg. */
+/* Parses text[0..len) as the value of input id and checks it: a number
+ * with an optional unit suffix of the right dimension, US customary or
+ * SI ("711.2 mm", "32577 kg", "N*m/rad"); a bare number is in the
+ * thesis's units.  *out is in the thesis's units.  Returns 0 and *out, or
+ * -1 with "KEY = 'TEXT': reason; allowed: RANGE" in msg. */
 int td_param_parse(int id, const char *text, size_t len, double *out,
     char *msg, size_t size);
+/* The same, with a bare number taken in units bare (the editor's and
+ * --table's own units). */
+int td_param_parse_in(int id, const char *text, size_t len,
+    enum td_units bare, double *out, char *msg, size_t size);
+/* The unit of input id in a unit system ("lb/in/truck", "N/mm/truck"). */
+const char *td_param_unit(int id, enum td_units u);
+/* A limit's key in units u: max_speed_mph is max_speed_kmh in SI output. */
+const char *td_limit_name(int id, enum td_units u);
+/* A limit's value parsed the same way. */
+int td_limit_parse_in(int id, const char *text, size_t len,
+    enum td_units bare, double *out, char *msg, size_t size);
 /* The allowed range in words, for messages and the help screen. */
 void td_param_range(int id, char *buf, size_t size);
 /* Checks every input and limit, and the rules that join them (the

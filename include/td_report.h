@@ -9,26 +9,26 @@
 
 /* The results as named fields: the CSV columns after the 18 inputs and
  * the members of "results" in JSON, in this order.
- * X(id, name, SI name, kind, unit) with kind N (number, may be null) or
- * S (text). */
+ * X(id, name, SI name, kind, unit, dimension) with kind N (number, may be
+ * null) or S (text). */
 #define TD_RESULT_FIELDS(X) \
-	X(VERTICAL_HZ, "vertical_hz", "vertical_hz", N, "Hz") \
-	X(ROLL_HZ, "roll_hz", "roll_hz", N, "Hz") \
-	X(ROLL_CENTER_IN, "roll_center_in", "roll_center_mm", N, "in") \
-	X(HUNTING_MPH, "hunting_mph", "hunting_kmh", N, "mph") \
-	X(ROLL_STATUS, "roll_status", "roll_status", S, "") \
-	X(HUNTING_STATUS, "hunting_status", "hunting_status", S, "") \
-	X(VERTICAL_BAND, "vertical_band", "vertical_band", S, "") \
-	X(ROLL_BAND, "roll_band", "roll_band", S, "") \
-	X(HUNTING_MARGIN, "hunting_margin", "hunting_margin", N, "") \
-	X(MARGIN_STATUS, "margin_status", "margin_status", S, "") \
-	X(ONSET_HZ, "onset_hz", "onset_hz", N, "Hz") \
-	X(WAVELENGTH_FT, "wavelength_ft", "wavelength_m", N, "ft") \
-	X(RESTABILIZE_MPH, "restabilize_mph", "restabilize_kmh", N, "mph") \
-	X(KINEMATIC_WAVELENGTH_FT, "kinematic_wavelength_ft", "kinematic_wavelength_m", N, "ft")
+	X(VERTICAL_HZ, "vertical_hz", "vertical_hz", N, "Hz", FREQ) \
+	X(ROLL_HZ, "roll_hz", "roll_hz", N, "Hz", FREQ) \
+	X(ROLL_CENTER_IN, "roll_center_in", "roll_center_mm", N, "in", LENGTH) \
+	X(HUNTING_MPH, "hunting_mph", "hunting_kmh", N, "mph", SPEED) \
+	X(ROLL_STATUS, "roll_status", "roll_status", S, "", NONE) \
+	X(HUNTING_STATUS, "hunting_status", "hunting_status", S, "", NONE) \
+	X(VERTICAL_BAND, "vertical_band", "vertical_band", S, "", NONE) \
+	X(ROLL_BAND, "roll_band", "roll_band", S, "", NONE) \
+	X(HUNTING_MARGIN, "hunting_margin", "hunting_margin", N, "", NONE) \
+	X(MARGIN_STATUS, "margin_status", "margin_status", S, "", NONE) \
+	X(ONSET_HZ, "onset_hz", "onset_hz", N, "Hz", FREQ) \
+	X(WAVELENGTH_FT, "wavelength_ft", "wavelength_m", N, "ft", FEET) \
+	X(RESTABILIZE_MPH, "restabilize_mph", "restabilize_kmh", N, "mph", SPEED) \
+	X(KINEMATIC_WAVELENGTH_FT, "kinematic_wavelength_ft", "kinematic_wavelength_m", N, "ft", FEET)
 
 enum td_rfield {
-#define TD_X_ENUM(id, name, si, kind, unit) TD_RF_##id,
+#define TD_X_ENUM(id, name, si, kind, unit, dim) TD_RF_##id,
 	TD_RESULT_FIELDS(TD_X_ENUM)
 #undef TD_X_ENUM
 	TD_NRFIELD
@@ -39,6 +39,7 @@ struct td_rfield_info {
 	const char *si_name;
 	const char *unit;
 	int is_text;
+	enum td_dim dim;
 };
 extern const struct td_rfield_info td_rfields[TD_NRFIELD];
 
@@ -46,13 +47,24 @@ extern const struct td_rfield_info td_rfields[TD_NRFIELD];
  * the number does not exist (null in JSON, an empty CSV cell). */
 int td_result_field(const struct td_results *r, int f, double *v,
     const char **s);
+/* The same in units u (hunting_kmh in km/h, ...). */
+int td_result_field_in(const struct td_results *r, int f, enum td_units u,
+    double *v, const char **s);
+/* The field's name and unit in units u. */
+const char *td_rfield_name(int f, enum td_units u);
+const char *td_rfield_unit(int f, enum td_units u);
+
 /* The result field of that (US customary) name, or -1. */
 int td_result_findn(const char *name, size_t len);
 
 /* Non-zero when name is one of the result columns. */
 int td_is_result_column(const char *name, size_t len);
 
-/* source names where the design came from ("built-in", a path). */
+/* Every report below shows the design in its units (d->units): the
+ * inputs, the limits and the results; JSON says which in "units", and an
+ * SI CSV header names each input's unit ("car_weight (kg)") and uses the
+ * SI result names.
+ * source names where the design came from ("built-in", a path). */
 void td_report_text(FILE *f, const struct td_design *d,
     const struct td_results *r, const char *source);
 /* extra, when not NULL, is one more member ("key": value) written
@@ -65,7 +77,7 @@ void td_json_string(FILE *f, const char *s);
 void td_json_num(FILE *f, const char *key, double v, int exists,
     const char *sep);
 
-void td_csv_header(FILE *f);
+void td_csv_header(FILE *f, enum td_units u);
 /* One CSV line (with '\n') into buf; r == NULL writes an error row: the
  * inputs that are known (have_input[i] != 0), empty results and the status
  * "error".  Returns the length; buf holds TD_CSV_ROW_MAX bytes. */

@@ -8,6 +8,7 @@
 #include "td_physics.h"
 #include "td_report.h"
 #include "td_sens.h"
+#include "td_units.h"
 
 #define LEVERS 5
 
@@ -143,12 +144,14 @@ td_compare_report(FILE *f, enum td_format fmt, const struct td_design *a,
     const char *src_a, const struct td_design *b, const char *src_b)
 {
 	struct td_results ra, rb;
+	enum td_units u = a->units;
 	int first = 1, ndiff = 0;
 
 	td_compute(a, &ra);
 	td_compute(b, &rb);
 	if (fmt == TD_FMT_JSON) {
-		fputs("{\"a\": {\"name\": ", f);
+		fprintf(f, "{\"units\": \"%s\",\n \"a\": {\"name\": ",
+		    td_units_name(u));
 		td_json_string(f, a->name);
 		fputs(", \"source\": ", f);
 		td_json_string(f, src_a);
@@ -168,10 +171,12 @@ td_compare_report(FILE *f, enum td_format fmt, const struct td_design *a,
 	for (int pass = 0; pass < 2; pass++) {
 		int count = pass ? TD_NLIMIT : TD_NPARAM;
 		for (int i = 0; i < count; i++) {
-			double va = pass ? a->lim[i] : a->v[i];
-			double vb = pass ? b->lim[i] : b->v[i];
-			const char *key = pass ? td_limits[i].key : td_params[i].key;
-			const char *unit = pass ? td_limits[i].unit : td_params[i].unit;
+			enum td_dim dim = pass ? td_limits[i].dim : td_params[i].dim;
+			double va = td_to_units(pass ? a->lim[i] : a->v[i], dim, u);
+			double vb = td_to_units(pass ? b->lim[i] : b->v[i], dim, u);
+			const char *key = pass ? td_limit_name(i, u) : td_params[i].key;
+			const char *unit = pass ? (u == TD_UNITS_SI ? td_limits[i].si_unit :
+			    td_limits[i].unit) : td_param_unit(i, u);
 			char na[TD_NUM_BUF], nb[TD_NUM_BUF], nd[TD_NUM_BUF];
 			double pc = pct_change(va, vb);
 			if (va == vb)
@@ -217,16 +222,16 @@ td_compare_report(FILE *f, enum td_format fmt, const struct td_design *a,
 	for (int i = 0; i < TD_NRFIELD; i++) {
 		const char *ta, *tb;
 		double va, vb;
-		int ka = td_result_field(&ra, i, &va, &ta);
-		int kb = td_result_field(&rb, i, &vb, &tb);
+		int ka = td_result_field_in(&ra, i, u, &va, &ta);
+		int kb = td_result_field_in(&rb, i, u, &vb, &tb);
+		const char *fname = td_rfield_name(i, u);
 		int both = ka == 1 && kb == 1;
 		double pc = both ? pct_change(va, vb) : NAN;
 		char na[TD_NUM_BUF], nb[TD_NUM_BUF];
 		if (td_rfields[i].is_text)
 			continue;
 		if (fmt == TD_FMT_JSON) {
-			fprintf(f, "%s\n  {\"name\": \"%s\", ", first ? "" : ",",
-			    td_rfields[i].name);
+			fprintf(f, "%s\n  {\"name\": \"%s\", ", first ? "" : ",", fname);
 			td_json_num(f, "a", va, ka == 1, ", ");
 			td_json_num(f, "b", vb, kb == 1, ", ");
 			td_json_num(f, "delta", vb - va, both, ", ");
@@ -236,7 +241,7 @@ td_compare_report(FILE *f, enum td_format fmt, const struct td_design *a,
 		} else if (fmt == TD_FMT_CSV) {
 			num_or(na, va, ka == 1, "");
 			num_or(nb, vb, kb == 1, "");
-			fprintf(f, "result,%s,%s,%s,", td_rfields[i].name, na, nb);
+			fprintf(f, "result,%s,%s,%s,", fname, na, nb);
 			if (both) {
 				char nd[TD_NUM_BUF];
 				td_num_format(vb - va, nd);
@@ -264,9 +269,9 @@ td_compare_report(FILE *f, enum td_format fmt, const struct td_design *a,
 				if (!isnan(pc))
 					snprintf(sp, sizeof(sp), "%+.2f%%", pc);
 			}
-			snprintf(lab, sizeof(lab), "%s%s%s%s", td_rfields[i].name,
-			    td_rfields[i].unit[0] ? " (" : "", td_rfields[i].unit,
-			    td_rfields[i].unit[0] ? ")" : "");
+			snprintf(lab, sizeof(lab), "%s%s%s%s", fname,
+			    td_rfield_unit(i, u)[0] ? " (" : "", td_rfield_unit(i, u),
+			    td_rfield_unit(i, u)[0] ? ")" : "");
 			fprintf(f, "  %-32s %11s %13s %11s %10s  %s%s%s\n", lab, sa, sb,
 			    sd, sp, field_state(&ra, i),
 			    field_state(&ra, i)[0] ? " -> " : "", field_state(&rb, i));
@@ -312,9 +317,13 @@ td_report_markdown(FILE *f, const struct td_design *d, const struct td_results *
 	fputs("| # | Input | Key | Value | Unit |\n|---:|---|---|---:|---|\n", f);
 	for (int i = 0; i < TD_NPARAM; i++) {
 		const struct td_param *p = &td_params[i];
-		td_num_format(d->v[i], num);
+		if (d->units == TD_UNITS_US || td_dim_factor(p->dim) == 1)
+			td_num_format(d->v[i], num);
+		else
+			snprintf(num, sizeof(num), "%.7g",
+			    td_to_units(d->v[i], p->dim, d->units));
 		fprintf(f, "| %d | %s | `%s` | %s | %s |\n", p->item, p->label, p->key,
-		    num, p->unit);
+		    num, td_param_unit(i, d->units));
 	}
 
 	fputs("\n## Results\n\n| Result | Value | Limits | State |\n|---|---:|---|---|\n", f);
@@ -329,12 +338,15 @@ td_report_markdown(FILE *f, const struct td_design *d, const struct td_results *
 		fprintf(f, "| Roll natural frequency (Hz) | none | %g–%g Hz | "
 		    "unstable in roll |\n", d->lim[TD_L_ROLL_HZ_MIN],
 		    d->lim[TD_L_ROLL_HZ_MAX]);
-	fprintf(f, "| Distance, car C.G. to roll centre (in) | %.3f | | |\n",
-	    r->roll_center_in);
+	fprintf(f, "| Distance, car C.G. to roll centre (%s) | %.3f | | |\n",
+	    td_dim_unit(TD_DIM_LENGTH, d->units),
+	    td_to_units(r->roll_center_in, TD_DIM_LENGTH, d->units));
 	if (r->hunting_status == TD_HUNT_CRITICAL) {
-		fprintf(f, "| Hunting speed, linear critical speed (mph) | %.3f | "
-		    "above %g mph | %s |\n", r->hunting_mph,
-		    d->lim[TD_L_MAX_SPEED_MPH],
+		const char *su = td_dim_unit(TD_DIM_SPEED, d->units);
+		fprintf(f, "| Hunting speed, linear critical speed (%s) | %.3f | "
+		    "above %g %s | %s |\n", su,
+		    td_to_units(r->hunting_mph, TD_DIM_SPEED, d->units),
+		    td_to_units(d->lim[TD_L_MAX_SPEED_MPH], TD_DIM_SPEED, d->units), su,
 		    r->margin_band == TD_BAND_OK ? "ok" : "low");
 		fprintf(f, "| Hunting margin (critical / maximum speed) | %.3f | "
 		    "at least %g | %s |\n", r->hunting_margin,

@@ -29,6 +29,13 @@ td_unknown_key_msg(const char *what, const char *key, size_t len, char *msg,
 int
 td_arg_set(const char *arg, int *id, double *value, char *msg, size_t size)
 {
+	return td_arg_set_in(arg, TD_UNITS_US, id, value, msg, size);
+}
+
+int
+td_arg_set_in(const char *arg, enum td_units bare, int *id, double *value,
+    char *msg, size_t size)
+{
 	const char *eq = strchr(arg, '=');
 	char why[400];
 
@@ -41,7 +48,7 @@ td_arg_set(const char *arg, int *id, double *value, char *msg, size_t size)
 		td_unknown_key_msg("--set: ", arg, (size_t)(eq - arg), msg, size);
 		return TD_EX_USAGE;
 	}
-	if (td_param_parse(*id, eq + 1, strlen(eq + 1), value, why,
+	if (td_param_parse_in(*id, eq + 1, strlen(eq + 1), bare, value, why,
 	    sizeof(why)) != 0) {
 		snprintf(msg, size, "--set %s", why);
 		return TD_EX_DATAERR;

@@ -50,6 +50,8 @@ struct options {
 	const char *sets[MAX_SETS];
 	int nsets;
 	int no_color, no_mouse;
+	enum td_units units;  /* of output, and of bare numbers on the line */
+	int units_set;
 };
 
 static const char *progname = "truckdyn";
@@ -129,7 +131,7 @@ parse_options(int argc, char **argv, struct options *o)
 	enum {
 		OPT_SELFTEST = 1000, OPT_NOCOLOR, OPT_TABLE, OPT_SWEEP, OPT_SENS,
 		OPT_STEP, OPT_SOLVE, OPT_TARGET, OPT_COMPARE, OPT_LOCUS, OPT_PLOT,
-		OPT_PLOT_INPUT, OPT_PLOT_OUTPUT
+		OPT_PLOT_INPUT, OPT_PLOT_OUTPUT, OPT_UNITS
 	};
 	static const struct option longopts[] = {
 		{ "batch", no_argument, NULL, 'b' },
@@ -146,6 +148,7 @@ parse_options(int argc, char **argv, struct options *o)
 		{ "compare", no_argument, NULL, OPT_COMPARE },
 		{ "locus", required_argument, NULL, OPT_LOCUS },
 		{ "plot", required_argument, NULL, OPT_PLOT },
+		{ "units", required_argument, NULL, OPT_UNITS },
 		{ "plot-input", required_argument, NULL, OPT_PLOT_INPUT },
 		{ "plot-output", required_argument, NULL, OPT_PLOT_OUTPUT },
 		{ "no-color", no_argument, NULL, OPT_NOCOLOR },
@@ -223,6 +226,11 @@ parse_options(int argc, char **argv, struct options *o)
 		case OPT_PLOT:
 			set_mode(o, MODE_PLOT, "--plot");
 			o->plot_dir = optarg;
+			break;
+		case OPT_UNITS:
+			if (td_units_parse(optarg, strlen(optarg), &o->units) != 0)
+				usage_error("--units takes si or us, got '%s'", optarg);
+			o->units_set = 1;
 			break;
 		case OPT_PLOT_INPUT:
 			o->plot_input = optarg;
@@ -314,7 +322,7 @@ load_design(const struct options *o, struct td_design *d, char *source,
 	for (int i = 0; i < o->nsets; i++) {
 		int id, rc;
 		double v;
-		rc = td_arg_set(o->sets[i], &id, &v, msg, sizeof(msg));
+		rc = td_arg_set_in(o->sets[i], o->units, &id, &v, msg, sizeof(msg));
 		if (rc == TD_EX_USAGE)
 			usage_error("%s", msg);
 		if (rc != 0) {
@@ -341,15 +349,33 @@ finish_output(void)
 	return TD_EX_IOERR;
 }
 
-/* --write: saves the design.  Returns the exit code. */
-static int
-write_design(const struct options *o, const struct td_design *d)
+/* The units results are shown in: --units, else the thesis's units for
+ * machine-readable output (so its names and units are the documented
+ * ones) and the preset's own units for people. */
+static void
+show_units(const struct options *o, struct td_design *d)
 {
+	if (o->units_set)
+		d->units = o->units;
+	else if (o->format == TD_FMT_CSV || o->format == TD_FMT_JSON)
+		d->units = TD_UNITS_US;
+}
+
+/* --write: saves the design in --units, else in the preset's own units.
+ * Returns the exit code. */
+static int
+write_design(const struct options *o, const struct td_design *shown,
+    enum td_units file_units)
+{
+	struct td_design d = *shown;
 	struct td_error err;
 
 	if (!o->write)
 		return 0;
-	if (td_preset_save(o->write, d, &err) != 0) {
+	d.units = file_units;
+	if (o->units_set)
+		td_design_set_units(&d, o->units);
+	if (td_preset_save(o->write, &d, &err) != 0) {
 		fprintf(stderr, "%s: %s", progname, err.msg);
 		return err.code;
 	}
@@ -363,16 +389,19 @@ run_batch(const struct options *o)
 	struct td_results r;
 	char source[TD_PATH_MAX];
 	char row[TD_CSV_ROW_MAX];
+	enum td_units file_units;
 	int rc;
 
 	load_design(o, &d, source, sizeof(source));
+	file_units = d.units;
 	td_compute(&d, &r);
+	show_units(o, &d);
 	switch (o->format) {
 	case TD_FMT_JSON:
 		td_report_json(stdout, &d, &r, NULL);
 		break;
 	case TD_FMT_CSV:
-		td_csv_header(stdout);
+		td_csv_header(stdout, d.units);
 		fwrite(row, 1, td_csv_row(row, &d, &r, NULL), stdout);
 		break;
 	case TD_FMT_MARKDOWN:
@@ -383,7 +412,7 @@ run_batch(const struct options *o)
 		break;
 	}
 	rc = finish_output();
-	return rc ? rc : write_design(o, &d);
+	return rc ? rc : write_design(o, &d, file_units);
 }
 
 static int
@@ -397,8 +426,9 @@ write_row(const struct td_design *d, const struct td_results *r,
 
 /* One data row of --table.  Returns 0 when valid. */
 static int
-table_row(const struct td_design *base, const int *col_id, int ncol,
-    char *line, size_t len, const char *fname, long lineno)
+table_row(const struct td_design *base, const int *col_id,
+    const enum td_units *col_units, int ncol, char *line, size_t len,
+    const char *fname, long lineno)
 {
 	struct td_cell cells[TD_CSV_MAX_CELLS];
 	struct td_design d = *base;
@@ -428,8 +458,8 @@ table_row(const struct td_design *base, const int *col_id, int ncol,
 		double v;
 		if (id < 0)
 			continue;
-		if (td_param_parse(id, cells[c].p, cells[c].len, &v, msg,
-		    sizeof(msg)) != 0) {
+		if (td_param_parse_in(id, cells[c].p, cells[c].len, col_units[c], &v,
+		    msg, sizeof(msg)) != 0) {
 			fprintf(stderr, "%s:%ld: %s\n", fname, lineno, msg);
 			have[id] = 0;
 			bad = 1;
@@ -464,6 +494,7 @@ run_table(const struct options *o)
 	char source[TD_PATH_MAX];
 	struct td_cell cells[TD_CSV_MAX_CELLS];
 	int col_id[TD_CSV_MAX_CELLS];
+	enum td_units col_units[TD_CSV_MAX_CELLS];
 	const char *fname = strcmp(o->table, "-") == 0 ? "<stdin>" : o->table;
 	FILE *in;
 	char *line = NULL;
@@ -473,6 +504,7 @@ run_table(const struct options *o)
 	int ncol, errors = 0, rc;
 
 	load_design(o, &base, source, sizeof(source));
+	base.units = o->units;
 	if (strcmp(o->table, "-") == 0) {
 		in = stdin;
 	} else {
@@ -529,6 +561,34 @@ run_table(const struct options *o)
 				p++, l--;
 			while (l && (p[l - 1] == ' ' || p[l - 1] == '\t'))
 				l--;
+			col_units[c] = o->units;
+			{
+				/* "key (unit)": the column's values are in that unit */
+				const char *par = memchr(p, '(', l);
+				if (par && p[l - 1] == ')') {
+					size_t kl = (size_t)(par - p);
+					enum td_dim dim;
+					int id;
+					while (kl && (p[kl - 1] == ' ' || p[kl - 1] == '\t'))
+						kl--;
+					id = td_param_findn(p, kl);
+					if (id >= 0 && (td_unit_lookup(par + 1,
+					    (size_t)(p + l - 1 - par - 1), &dim,
+					    &col_units[c]) != 0 || dim != td_params[id].dim)) {
+						fprintf(stderr, "%s:%ld: column '%.*s': %s takes "
+						    "%s or %s\n", fname, lineno, (int)(l < 60 ? l : 60),
+						    p, td_params[id].key,
+						    td_dim_unit(td_params[id].dim, TD_UNITS_US),
+						    td_dim_unit(td_params[id].dim, TD_UNITS_SI));
+						free(line);
+						if (in != stdin)
+							fclose(in);
+						return TD_EX_DATAERR;
+					}
+					if (id >= 0)
+						l = kl;
+				}
+			}
 			col_id[c] = td_param_findn(p, l);
 			if (col_id[c] >= 0 && !seen[col_id[c]]) {
 				seen[col_id[c]] = c + 1;
@@ -553,14 +613,14 @@ run_table(const struct options *o)
 		}
 	}
 
-	td_csv_header(stdout);
+	td_csv_header(stdout, base.units);
 	while ((len = getline(&line, &cap, in)) >= 0) {
 		lineno++;
 		strip_eol(line, &len);
 		if (len == 0)
 			continue;
-		if (table_row(&base, col_id, ncol, line, (size_t)len, fname,
-		    lineno) != 0)
+		if (table_row(&base, col_id, col_units, ncol, line, (size_t)len,
+		    fname, lineno) != 0)
 			errors++;
 		if (ferror(stdout))
 			break;
@@ -591,9 +651,11 @@ run_sweep(const struct options *o)
 	if (td_arg_sweep(o->sweep, &sw, msg, sizeof(msg)) != 0)
 		usage_error("%s", msg);
 	load_design(o, &base, source, sizeof(source));
-	td_csv_header(stdout);
+	base.units = o->units;
+	td_csv_header(stdout, base.units);
 	for (unsigned long long i = 0; i < sw.n; i++) {
-		double v = td_sweep_value(&sw, i);
+		double v = td_from_units(td_sweep_value(&sw, i),
+		    td_params[sw.id].dim, o->units);
 		d = base;
 		d.v[sw.id] = v;
 		if (td_param_check(sw.id, v, msg, sizeof(msg)) != 0 ||
@@ -630,6 +692,7 @@ run_sensitivity(const struct options *o)
 
 	load_design(o, &d, source, sizeof(source));
 	td_compute(&d, &r);
+	show_units(o, &d);
 	n = td_sens_table(&d, &r, o->step_pct, rows);
 	if (o->format == TD_FMT_CSV)
 		td_sens_csv(stdout, rows, n);
@@ -649,6 +712,7 @@ run_solve(const struct options *o)
 	struct td_solution sol;
 	char source[TD_PATH_MAX], msg[512], tt[128], from[TD_NUM_BUF], to[TD_NUM_BUF];
 	int id = td_param_find(o->solve_key), rc;
+	enum td_units file_units;
 	double old;
 
 	if (id < 0) {
@@ -659,6 +723,7 @@ run_solve(const struct options *o)
 	if (td_arg_target(o->target, &t, msg, sizeof(msg)) != 0)
 		usage_error("%s", msg);
 	load_design(o, &d, source, sizeof(source));
+	file_units = d.units;
 	td_target_text(&t, tt, sizeof(tt));
 	switch (td_solve(&d, id, &t, &sol)) {
 	case TD_SOLVE_UNREACHABLE:
@@ -671,8 +736,16 @@ run_solve(const struct options *o)
 	old = d.v[id];
 	d.v[id] = sol.value;
 	td_compute(&d, &r);
-	td_num_format(old, from);
-	td_num_format(sol.value, to);
+	show_units(o, &d);
+	/* in the units shown */
+	snprintf(from, sizeof(from), "%.10g", td_to_units(old, td_params[id].dim, d.units));
+	snprintf(to, sizeof(to), "%.10g", td_to_units(sol.value, td_params[id].dim,
+	    d.units));
+	if (d.units == TD_UNITS_SI) {
+		snprintf(tt, sizeof(tt), "%s %s %.10g", td_rfield_name(t.field, d.units),
+		    t.op == TD_TGT_EQ ? "=" : t.op == TD_TGT_GE ? ">=" : "<=",
+		    td_to_units(t.value, td_rfields[t.field].dim, d.units));
+	}
 	if (o->format == TD_FMT_JSON) {
 		char extra[512], num[TD_NUM_BUF];
 		td_num_format(sol.value, num);
@@ -683,20 +756,20 @@ run_solve(const struct options *o)
 		td_report_json(stdout, &d, &r, extra);
 	} else if (o->format == TD_FMT_CSV) {
 		char row[TD_CSV_ROW_MAX];
-		td_csv_header(stdout);
+		td_csv_header(stdout, d.units);
 		fwrite(row, 1, td_csv_row(row, &d, &r, NULL), stdout);
 	} else {
 		if (sol.status == TD_SOLVE_ALREADY)
 			printf("Target %s is already met: %s stays %s %s.\n\n", tt,
-			    td_params[id].key, from, td_params[id].unit);
+			    td_params[id].key, from, td_param_unit(id, d.units));
 		else
 			printf("Target %s: %s %s -> %s %s (%+.2f%%)\n\n", tt,
-			    td_params[id].key, from, to, td_params[id].unit,
+			    td_params[id].key, from, to, td_param_unit(id, d.units),
 			    old != 0 ? 100 * (sol.value - old) / old : 0.0);
 		td_report_text(stdout, &d, &r, source);
 	}
 	rc = finish_output();
-	return rc ? rc : write_design(o, &d);
+	return rc ? rc : write_design(o, &d, file_units);
 }
 
 /* --locus FROM:TO:N: the eigenvalues over speed, one row each. */
@@ -820,6 +893,8 @@ run_compare(const struct options *o)
 	ob.preset = o->preset2;
 	load_design(&oa, &a, sa, sizeof(sa));
 	load_design(&ob, &b, sb, sizeof(sb));
+	show_units(o, &a);
+	show_units(o, &b);
 	td_compare_report(stdout, o->format, &a, sa, &b, sb);
 	return finish_output();
 }

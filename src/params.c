@@ -2,21 +2,24 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "td_units.h"
+
 #include "td_num.h"
 #include "td_params.h"
 
 const struct td_param td_params[TD_NPARAM] = {
-#define TD_X_ROW(id, item_, key_, label_, sym, unit_, def_, kind_, lo, hi) \
+#define TD_X_ROW(id, item_, key_, label_, sym, unit_, def_, kind_, lo, hi, dim_, si) \
 	[TD_P_##id] = { .key = key_, .label = label_, .symbol = sym, .unit = unit_, \
-	    .item = item_, .kind = kind_, .def = def_, .min = lo, .max = hi },
+	    .item = item_, .kind = kind_, .def = def_, .min = lo, .max = hi, \
+	    .dim = dim_, .si_unit = si },
 	TD_PARAMS(TD_X_ROW)
 #undef TD_X_ROW
 };
 
 const struct td_limit td_limits[TD_NLIMIT] = {
-#define TD_X_ROW(id, key_, label_, unit_, def_, lo, hi) \
+#define TD_X_ROW(id, key_, label_, unit_, def_, lo, hi, dim_, si) \
 	[TD_L_##id] = { .key = key_, .label = label_, .unit = unit_, \
-	    .def = def_, .min = lo, .max = hi },
+	    .def = def_, .min = lo, .max = hi, .dim = dim_, .si_unit = si },
 	TD_LIMITS(TD_X_ROW)
 #undef TD_X_ROW
 };
@@ -78,20 +81,6 @@ td_limit_check(int id, double value, char *msg, size_t size)
 	return -1;
 }
 
-int
-td_limit_parse(int id, const char *text, size_t len, double *out, char *msg,
-    size_t size)
-{
-	enum td_num_status st = td_num_parse(text, len, out);
-
-	if (st != TD_NUM_OK) {
-		snprintf(msg, size, "%s = '%.*s': %s; allowed: greater than 0",
-		    td_limits[id].key, (int)(len < 40 ? len : 40), text,
-		    td_num_strerror(st));
-		return -1;
-	}
-	return td_limit_check(id, *out, msg, size);
-}
 
 int
 td_param_find(const char *key)
@@ -251,24 +240,243 @@ td_design_check(const struct td_design *d, char *msg, size_t size)
 	return 0;
 }
 
+
+const char *
+td_param_unit(int id, enum td_units u)
+{
+	return u == TD_UNITS_SI ? td_params[id].si_unit : td_params[id].unit;
+}
+
+/* A printable copy of at most 40 bytes of the text, for messages. */
+static void
+shown(char *out, const char *text, size_t len)
+{
+	size_t n = len < 40 ? len : 40;
+	for (size_t i = 0; i < n; i++) {
+		unsigned char c = (unsigned char)text[i];
+		out[i] = (c >= 0x20 && c < 0x7f) || c >= 0x80 ? (char)c : '?';
+	}
+	strcpy(out + n, len > n ? "..." : "");
+}
+
+/* Splits "NUMBER [UNIT]": the number's end by the decimal grammar. */
+static size_t
+number_end(const char *s, size_t len)
+{
+	size_t i = 0, digits = 0;
+
+	while (i < len && (s[i] == ' ' || s[i] == '\t'))
+		i++;
+	if (i < len && (s[i] == '+' || s[i] == '-'))
+		i++;
+	while (i < len && s[i] >= '0' && s[i] <= '9')
+		i++, digits++;
+	if (i < len && s[i] == '.')
+		for (i++; i < len && s[i] >= '0' && s[i] <= '9'; i++)
+			digits++;
+	if (digits && i < len && (s[i] == 'e' || s[i] == 'E')) {
+		size_t j = i + 1;
+		if (j < len && (s[j] == '+' || s[j] == '-'))
+			j++;
+		if (j < len && s[j] >= '0' && s[j] <= '9') {
+			while (j < len && s[j] >= '0' && s[j] <= '9')
+				j++;
+			i = j;
+		}
+	}
+	return digits ? i : len; /* no number: let the parser say why */
+}
+
+/* The value of a key of dimension dim: number, optional unit.  Writes
+ * the reason into why on failure. */
+static int
+value_parse(const char *key, enum td_dim dim, const char *text, size_t len,
+    enum td_units bare, double *out, enum td_units *given, char *why,
+    size_t size)
+{
+	size_t ne = number_end(text, len), se = len, ss = ne;
+	enum td_num_status st;
+	enum td_units u = bare;
+	double v;
+
+	while (ss < se && (text[ss] == ' ' || text[ss] == '\t'))
+		ss++;
+	while (se > ss && (text[se - 1] == ' ' || text[se - 1] == '\t'))
+		se--;
+	st = td_num_parse(text, ne, &v);
+	if (st != TD_NUM_OK) {
+		snprintf(why, size, "%s", td_num_strerror(st));
+		return -1;
+	}
+	if (ss < se) {
+		enum td_dim ud;
+		char suf[48];
+		/* a unit starts with a letter and holds no digit: anything else
+		 * after the number ("1693,9", "0x3b", "5 # note") is a bad number */
+		int unitlike = (text[ss] >= 'a' && text[ss] <= 'z') ||
+		    (text[ss] >= 'A' && text[ss] <= 'Z');
+		for (size_t i = ss; i < se; i++)
+			if (text[i] >= '0' && text[i] <= '9')
+				unitlike = 0;
+		if (!unitlike) {
+			snprintf(why, size, "%s", td_num_strerror(TD_NUM_BAD));
+			return -1;
+		}
+		shown(suf, text + ss, se - ss);
+		if (td_unit_lookup(text + ss, se - ss, &ud, &u) != 0) {
+			snprintf(why, size, "unknown unit '%s'", suf);
+			if (dim != TD_DIM_NONE)
+				snprintf(why + strlen(why), size - strlen(why),
+				    "; %s takes %s or %s", key, td_dim_unit(dim, TD_UNITS_US),
+				    td_dim_unit(dim, TD_UNITS_SI));
+			else
+				snprintf(why + strlen(why), size - strlen(why),
+				    "; %s takes a plain number", key);
+			return -1;
+		}
+		if (ud != dim) {
+			if (dim == TD_DIM_NONE)
+				snprintf(why, size, "'%s' is a unit of %s, but %s is a "
+				    "plain number", suf, td_dim_what(ud), key);
+			else
+				snprintf(why, size, "'%s' is a unit of %s, but %s is %s: "
+				    "use %s or %s", suf, td_dim_what(ud), key,
+				    td_dim_what(dim), td_dim_unit(dim, TD_UNITS_US),
+				    td_dim_unit(dim, TD_UNITS_SI));
+			return -1;
+		}
+	}
+	*given = u;
+	*out = td_from_units(v, dim, u);
+	if (!isfinite(*out)) {
+		snprintf(why, size, "%s", td_num_strerror(TD_NUM_OVERFLOW));
+		return -1;
+	}
+	return 0;
+}
+
+/* The allowed range of input id in units u, for messages. */
+static void
+range_in(int id, enum td_units u, char *buf, size_t size)
+{
+	const struct td_param *p = &td_params[id];
+	char hi[TD_NUM_BUF];
+
+	if (u == TD_UNITS_US || p->kind == TD_INT) {
+		td_param_range(id, buf, size);
+		return;
+	}
+	snprintf(hi, sizeof(hi), "%.4g", p->max * td_dim_factor(p->dim));
+	if (p->kind == TD_GE0)
+		snprintf(buf, size, "0 to %s %s", hi, p->si_unit);
+	else
+		snprintf(buf, size, "greater than 0, up to %s %s", hi, p->si_unit);
+}
+
+int
+td_param_parse_in(int id, const char *text, size_t len, enum td_units bare,
+    double *out, char *msg, size_t size)
+{
+	const struct td_param *p = &td_params[id];
+	char why[200], range[128], txt[48];
+	enum td_units given;
+
+	shown(txt, text, len);
+	if (value_parse(p->key, p->dim, text, len, bare, out, &given, why,
+	    sizeof(why)) != 0) {
+		range_in(id, bare, range, sizeof(range));
+		snprintf(msg, size, "%s = '%s': %s; allowed: %s", p->key, txt, why,
+		    range);
+		return -1;
+	}
+	if (given == TD_UNITS_US)
+		return td_param_check(id, *out, msg, size);
+	if (td_param_check(id, *out, msg, size) != 0) {
+		range_in(id, TD_UNITS_SI, range, sizeof(range));
+		snprintf(msg, size, "%s = %s is out of range; allowed: %s", p->key,
+		    txt, range);
+		return -1;
+	}
+	return 0;
+}
+
 int
 td_param_parse(int id, const char *text, size_t len, double *out, char *msg,
     size_t size)
 {
-	enum td_num_status st = td_num_parse(text, len, out);
+	return td_param_parse_in(id, text, len, TD_UNITS_US, out, msg, size);
+}
 
-	if (st != TD_NUM_OK) {
-		char range[128], shown[44];
-		size_t n = len < 40 ? len : 40;
-		for (size_t i = 0; i < n; i++) {
-			unsigned char c = (unsigned char)text[i];
-			shown[i] = (c >= 0x20 && c < 0x7f) ? (char)c : '?';
-		}
-		strcpy(shown + n, len > n ? "..." : "");
-		td_param_range(id, range, sizeof(range));
-		snprintf(msg, size, "%s = '%s': %s; allowed: %s",
-		    td_params[id].key, shown, td_num_strerror(st), range);
+int
+td_limit_parse_in(int id, const char *text, size_t len, enum td_units bare,
+    double *out, char *msg, size_t size)
+{
+	const struct td_limit *l = &td_limits[id];
+	char why[200], txt[48];
+	enum td_units given;
+
+	shown(txt, text, len);
+	if (value_parse(l->key, l->dim, text, len, bare, out, &given, why,
+	    sizeof(why)) != 0) {
+		snprintf(msg, size, "%s = '%s': %s; allowed: greater than 0",
+		    l->key, txt, why);
 		return -1;
 	}
-	return td_param_check(id, *out, msg, size);
+	return td_limit_check(id, *out, msg, size);
+}
+
+int
+td_limit_parse(int id, const char *text, size_t len, double *out, char *msg,
+    size_t size)
+{
+	return td_limit_parse_in(id, text, len, TD_UNITS_US, out, msg, size);
+}
+
+/* x rounded to 12 significant digits in units u of dimension dim, back in
+ * the thesis's units. */
+static double
+round_in(double x, enum td_dim dim, enum td_units u)
+{
+	char buf[40];
+	double y;
+	int n;
+
+	if (x == 0 || td_dim_factor(dim) == 1)
+		return x;
+	n = snprintf(buf, sizeof(buf), "%.12e", td_to_units(x, dim, u));
+	if (td_num_parse(buf, (size_t)n, &y) != TD_NUM_OK)
+		return x;
+	y = td_from_units(y, dim, u);
+	return isfinite(y) ? y : x;
+}
+
+void
+td_design_set_units(struct td_design *d, enum td_units u)
+{
+	char msg[256];
+
+	if (d->units == u)
+		return;
+	d->units = u;
+	for (int i = 0; i < TD_NPARAM; i++) {
+		double y = round_in(d->v[i], td_params[i].dim, u);
+		if (td_param_check(i, y, msg, sizeof(msg)) == 0)
+			d->v[i] = y;
+	}
+	for (int i = 0; i < TD_NLIMIT; i++) {
+		double y = round_in(d->lim[i], td_limits[i].dim, u);
+		if (td_limit_check(i, y, msg, sizeof(msg)) == 0)
+			d->lim[i] = y;
+	}
+	/* rounding must not break a rule that joins two inputs */
+	if (!(d->v[TD_P_UNSPRUNG_WEIGHT] < d->v[TD_P_TRUCK_WEIGHT]))
+		d->v[TD_P_UNSPRUNG_WEIGHT] = nextafter(d->v[TD_P_TRUCK_WEIGHT], 0);
+}
+
+const char *
+td_limit_name(int id, enum td_units u)
+{
+	if (u == TD_UNITS_SI && id == TD_L_MAX_SPEED_MPH)
+		return "max_speed_kmh";
+	return td_limits[id].key;
 }

@@ -8,6 +8,7 @@
 
 #include "td_num.h"
 #include "td_preset.h"
+#include "td_units.h"
 
 static int
 is_space(char c)
@@ -93,7 +94,7 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
     struct td_design *d, struct td_error *err)
 {
 	int seen[TD_NPARAM] = { 0 }, lseen[TD_NLIMIT] = { 0 };
-	int in_limits = 0, limits_line = 0;
+	int in_limits = 0, limits_line = 0, units_line = 0;
 	int name_line = 0, desc_line = 0, nkeys = 0, unsprung_line = 0;
 	const char *p = buf, *end = buf + len;
 	int line = 0;
@@ -166,6 +167,22 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 			continue;
 		}
 
+		if (ke - kb == 5 && memcmp(kb, "units", 5) == 0 && !in_limits) {
+			if (units_line) {
+				td_error_add(err, TD_EX_DATAERR,
+				    "%s:%d: duplicate key 'units' (first set on line %d)",
+				    fname, line, units_line);
+				continue;
+			}
+			units_line = line;
+			if (td_units_parse(vb, (size_t)(ve - vb), &d->units) != 0) {
+				echo(shown, sizeof(shown), vb, ve);
+				td_error_add(err, TD_EX_DATAERR,
+				    "%s:%d: units = '%s': use si or us", fname, line,
+				    shown);
+			}
+			continue;
+		}
 		if ((ke - kb == 4 && memcmp(kb, "name", 4) == 0) ||
 		    (ke - kb == 11 && memcmp(kb, "description", 11) == 0)) {
 			int is_name = ke - kb == 4;
@@ -365,9 +382,29 @@ td_preset_load(const char *path, struct td_design *d, struct td_error *err)
 	return rc;
 }
 
+/* One value as the writer puts it: in the design's units when that
+ * reads back exactly, else in the thesis's units with their suffix. */
+static void
+format_value(double us, enum td_dim dim, enum td_units u, char *buf, size_t size)
+{
+	char num[TD_NUM_BUF];
+
+	if (u == TD_UNITS_US || dim == TD_DIM_NONE || dim == TD_DIM_RATIO ||
+	    dim == TD_DIM_FREQ) {
+		td_num_format(us, num);
+		snprintf(buf, size, "%s", num);
+	} else if (td_format_in(us, dim, u, num)) {
+		snprintf(buf, size, "%s %s", num, td_dim_unit(dim, u));
+	} else {
+		td_num_format(us, num);
+		snprintf(buf, size, "%s %s", num, td_dim_unit(dim, TD_UNITS_US));
+	}
+}
+
 int
 td_preset_format(const struct td_design *d, char *buf, size_t size)
 {
+	enum td_units u = d->units;
 	size_t n = 0;
 	int w;
 
@@ -379,27 +416,32 @@ td_preset_format(const struct td_design *d, char *buf, size_t size)
 } while (0)
 
 	PUT("# truckdyn preset; the format is described in truckdyn-preset(5).\n");
-	PUT("# Units are the thesis's: lb, in, s.\n");
+	if (u == TD_UNITS_SI)
+		PUT("# Values are SI with their units; a bare number would be in the "
+		    "thesis's units.\nunits = si\n");
+	else
+		PUT("# Units are the thesis's: lb, in, s.\n");
 	if (d->name[0])
 		PUT("name = %s\n", d->name);
 	if (d->description[0])
 		PUT("description = %s\n", d->description);
 	for (int i = 0; i < TD_NPARAM; i++) {
 		const struct td_param *p = &td_params[i];
-		char num[TD_NUM_BUF];
-		td_num_format(d->v[i], num);
+		char val[64];
+		format_value(d->v[i], p->dim, u, val, sizeof(val));
 		PUT("\n# %d. %s, %s (%s)\n%s = %s\n", p->item, p->label,
-		    p->symbol, p->unit, p->key, num);
+		    p->symbol, td_param_unit(i, u), p->key, val);
 	}
 	/* The section only when a limit differs from its default, so that
 	 * files without one stay as they were. */
 	if (!td_limits_default(d)) {
 		PUT("\n[limits]\n");
 		for (int i = 0; i < TD_NLIMIT; i++) {
-			char num[TD_NUM_BUF];
-			td_num_format(d->lim[i], num);
+			char val[64];
+			format_value(d->lim[i], td_limits[i].dim, u, val, sizeof(val));
 			PUT("# %s (%s)\n%s = %s\n", td_limits[i].label,
-			    td_limits[i].unit, td_limits[i].key, num);
+			    u == TD_UNITS_SI ? td_limits[i].si_unit : td_limits[i].unit,
+			    td_limits[i].key, val);
 		}
 	}
 #undef PUT

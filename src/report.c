@@ -6,9 +6,9 @@
 #define MODEL_NOTE "the linear critical speed of the uncoupled 2-DOF truck model (thesis Eq. 19-24)"
 
 const struct td_rfield_info td_rfields[TD_NRFIELD] = {
-#define TD_X_ROW(id, name_, si, kind, unit_) \
+#define TD_X_ROW(id, name_, si, kind, unit_, dim_) \
 	[TD_RF_##id] = { .name = name_, .si_name = si, .unit = unit_, \
-	    .is_text = #kind[0] == 'S' },
+	    .is_text = #kind[0] == 'S', .dim = TD_DIM_##dim_ },
 	TD_RESULT_FIELDS(TD_X_ROW)
 #undef TD_X_ROW
 };
@@ -68,6 +68,29 @@ td_result_field(const struct td_results *r, int f, double *v, const char **s)
 }
 
 int
+td_result_field_in(const struct td_results *r, int f, enum td_units u,
+    double *v, const char **s)
+{
+	int k = td_result_field(r, f, v, s);
+	if (k == 1)
+		*v = td_to_units(*v, td_rfields[f].dim, u);
+	return k;
+}
+
+const char *
+td_rfield_name(int f, enum td_units u)
+{
+	return u == TD_UNITS_SI ? td_rfields[f].si_name : td_rfields[f].name;
+}
+
+const char *
+td_rfield_unit(int f, enum td_units u)
+{
+	return u == TD_UNITS_SI && td_rfields[f].dim != TD_DIM_NONE ?
+	    td_dim_unit(td_rfields[f].dim, u) : td_rfields[f].unit;
+}
+
+int
 td_result_findn(const char *name, size_t len)
 {
 	for (int i = 0; i < TD_NRFIELD; i++)
@@ -105,22 +128,41 @@ td_band_words(enum td_band b)
 	return "?";
 }
 
+/* A number for people: exact in the thesis's units, 7 digits in SI. */
+static void
+show_value(double us, enum td_dim dim, enum td_units u, char *buf)
+{
+	if (u == TD_UNITS_US || td_dim_factor(dim) == 1)
+		td_num_format(us, buf);
+	else
+		snprintf(buf, TD_NUM_BUF, "%.7g", td_to_units(us, dim, u));
+}
+
 void
 td_report_text(FILE *f, const struct td_design *d, const struct td_results *r,
     const char *source)
 {
+	enum td_units u = d->units;
+	const char *len_u = td_dim_unit(TD_DIM_LENGTH, u);
+	const char *spd_u = td_dim_unit(TD_DIM_SPEED, u);
+	const char *ft_u = td_dim_unit(TD_DIM_FEET, u);
+	double spd = td_to_units(1, TD_DIM_SPEED, u);
 	char num[TD_NUM_BUF], label[96];
 
 	fprintf(f, "%s\n", d->name[0] ? d->name : "(unnamed design)");
 	if (d->description[0])
 		fprintf(f, "%s\n", d->description);
-	fprintf(f, "Source: %s\n\n", source);
+	fprintf(f, "Source: %s\n", source);
+	if (u == TD_UNITS_SI)
+		fprintf(f, "Units: SI (the model computes in the thesis's units; "
+		    "weights are shown as masses)\n");
+	fputc('\n', f);
 
 	fprintf(f, "DESIGN DATA%51s\n", "VALUE");
 	for (int i = 0; i < TD_NPARAM; i++) {
 		const struct td_param *p = &td_params[i];
-		snprintf(label, sizeof(label), "%s (%s)", p->label, p->unit);
-		td_num_format(d->v[i], num);
+		snprintf(label, sizeof(label), "%s (%s)", p->label, td_param_unit(i, u));
+		show_value(d->v[i], p->dim, u, num);
 		fprintf(f, "%2d. %-44s %14s  %s\n", p->item, label, num, p->key);
 	}
 
@@ -138,32 +180,40 @@ td_report_text(FILE *f, const struct td_design *d, const struct td_results *r,
 		fprintf(f, " 2. %-44s %14s  %s\n",
 		    "Roll natural frequency (Hz)", "none",
 		    "UNSTABLE: unstable in roll (no positive roll stiffness)");
-	fprintf(f, " 3. %-44s %14.3f\n", "Distance, car C.G. to roll centre (in)",
-	    r->roll_center_in);
+	snprintf(label, sizeof(label), "Distance, car C.G. to roll centre (%s)", len_u);
+	fprintf(f, " 3. %-44s %14.3f\n", label,
+	    td_to_units(r->roll_center_in, TD_DIM_LENGTH, u));
+	snprintf(label, sizeof(label), "Hunting speed (%s)", spd_u);
 	if (r->hunting_status == TD_HUNT_CRITICAL) {
-		fprintf(f, " 4. %-44s %14.3f  linear critical speed\n",
-		    "Hunting speed (mph)", r->hunting_mph);
-		if (r->has_restabilize)
-			fprintf(f, "    %-44s %14.3f  unstable from %.3f to %.3f mph\n",
-			    "Stable again above (mph)", r->restabilize_mph,
-			    r->hunting_mph, r->restabilize_mph);
-		snprintf(label, sizeof(label), "Hunting margin (speed / %g mph)",
-		    d->lim[TD_L_MAX_SPEED_MPH]);
+		fprintf(f, " 4. %-44s %14.3f  linear critical speed\n", label,
+		    r->hunting_mph * spd);
+		if (r->has_restabilize) {
+			snprintf(label, sizeof(label), "Stable again above (%s)", spd_u);
+			fprintf(f, "    %-44s %14.3f  unstable from %.3f to %.3f %s\n",
+			    label, r->restabilize_mph * spd, r->hunting_mph * spd,
+			    r->restabilize_mph * spd, spd_u);
+		}
+		snprintf(label, sizeof(label), "Hunting margin (speed / %g %s)",
+		    d->lim[TD_L_MAX_SPEED_MPH] * spd, spd_u);
 		fprintf(f, " 5. %-44s %14.3f  %s (required %.2f)\n", label,
 		    r->hunting_margin, td_band_words(r->margin_band),
 		    d->lim[TD_L_REQUIRED_MARGIN]);
 		fprintf(f, " 6. %-44s %14.3f\n", "Hunting frequency at onset (Hz)",
 		    r->onset_hz);
-		fprintf(f, " 7. %-44s %14.3f\n", "Hunting wavelength at onset (ft)",
-		    r->wavelength_ft);
+		snprintf(label, sizeof(label), "Hunting wavelength at onset (%s)", ft_u);
+		fprintf(f, " 7. %-44s %14.3f\n", label,
+		    td_to_units(r->wavelength_ft, TD_DIM_FEET, u));
 	} else {
-		fprintf(f, " 4. %-44s %14s  %s\n", "Hunting speed (mph)", "none",
+		fprintf(f, " 4. %-44s %14s  %s\n", label, "none",
 		    "stable at all speeds (linear model)");
 		fprintf(f, " 5. %-44s %14s  ok\n", "Hunting margin", "none");
 	}
-	if (r->has_kinematic)
-		fprintf(f, " 8. %-44s %14.3f\n", "Kinematic wavelength, rigid truck (ft)",
-		    r->kinematic_wavelength_ft);
+	if (r->has_kinematic) {
+		snprintf(label, sizeof(label), "Kinematic wavelength, rigid truck (%s)",
+		    ft_u);
+		fprintf(f, " 8. %-44s %14.3f\n", label,
+		    td_to_units(r->kinematic_wavelength_ft, TD_DIM_FEET, u));
+	}
 	fprintf(f, "\nThe hunting speed is " MODEL_NOTE ".\n");
 }
 
@@ -218,24 +268,30 @@ td_report_json(FILE *f, const struct td_design *d, const struct td_results *r,
 	td_json_string(f, d->name);
 	fputs(", \"description\": ", f);
 	td_json_string(f, d->description);
+	fprintf(f, ", \"units\": \"%s\"", td_units_name(d->units));
 	fputs(",\n \"inputs\": {", f);
-	for (int i = 0; i < TD_NPARAM; i++)
-		td_json_num(f, td_params[i].key, d->v[i], 1,
+	for (int i = 0; i < TD_NPARAM; i++) {
+		char num[TD_NUM_BUF];
+		td_format_in(d->v[i], td_params[i].dim, d->units, num);
+		fprintf(f, "\"%s\": %s%s", td_params[i].key, num,
 		    i + 1 < TD_NPARAM ? ", " : "");
+	}
 	fputs("},\n \"limits\": {", f);
 	for (int i = 0; i < TD_NLIMIT; i++)
-		td_json_num(f, td_limits[i].key, d->lim[i], 1,
+		td_json_num(f, td_limit_name(i, d->units),
+		    td_to_units(d->lim[i], td_limits[i].dim, d->units), 1,
 		    i + 1 < TD_NLIMIT ? ", " : "");
 	fputs("},\n \"results\": {", f);
 	for (int i = 0; i < TD_NRFIELD; i++) {
 		const char *sep = i + 1 < TD_NRFIELD ? ", " : "";
+		const char *name = td_rfield_name(i, d->units);
 		const char *text;
 		double v;
-		int k = td_result_field(r, i, &v, &text);
+		int k = td_result_field_in(r, i, d->units, &v, &text);
 		if (k == 2)
-			fprintf(f, "\"%s\": \"%s\"%s", td_rfields[i].name, text, sep);
+			fprintf(f, "\"%s\": \"%s\"%s", name, text, sep);
 		else
-			td_json_num(f, td_rfields[i].name, v, k == 1, sep);
+			td_json_num(f, name, v, k == 1, sep);
 	}
 	fputs("}", f);
 	if (extra)
@@ -244,17 +300,22 @@ td_report_json(FILE *f, const struct td_design *d, const struct td_results *r,
 }
 
 void
-td_csv_header(FILE *f)
+td_csv_header(FILE *f, enum td_units u)
 {
-	char line[1024];
+	char line[2048];
 	size_t n = 0;
 
+	/* In SI every input column names its unit, as --table reads it. */
 	for (int i = 0; i < TD_NPARAM; i++)
-		n += (size_t)snprintf(line + n, sizeof(line) - n, "%s,",
-		    td_params[i].key);
+		if (u == TD_UNITS_SI && td_dim_factor(td_params[i].dim) != 1)
+			n += (size_t)snprintf(line + n, sizeof(line) - n, "%s (%s),",
+			    td_params[i].key, td_dim_unit(td_params[i].dim, u));
+		else
+			n += (size_t)snprintf(line + n, sizeof(line) - n, "%s,",
+			    td_params[i].key);
 	for (int i = 0; i < TD_NRFIELD; i++)
 		n += (size_t)snprintf(line + n, sizeof(line) - n, "%s%c",
-		    td_rfields[i].name, i + 1 < TD_NRFIELD ? ',' : '\n');
+		    td_rfield_name(i, u), i + 1 < TD_NRFIELD ? ',' : '\n');
 	fwrite(line, 1, n, f);
 }
 
@@ -279,14 +340,21 @@ td_csv_row(char *buf, const struct td_design *d, const struct td_results *r,
 	size_t n = 0;
 
 	for (int i = 0; i < TD_NPARAM; i++) {
-		if (r || !have_input || have_input[i])
-			n = put_num(buf, n, d->v[i]);
+		if (r || !have_input || have_input[i]) {
+			if (d->units == TD_UNITS_US)
+				n = put_num(buf, n, d->v[i]);
+			else {
+				/* an SI decimal that reads back as this value */
+				td_format_in(d->v[i], td_params[i].dim, d->units, buf + n);
+				n += strlen(buf + n);
+			}
+		}
 		buf[n++] = ',';
 	}
 	for (int i = 0; i < TD_NRFIELD; i++) {
 		const char *text;
 		double v;
-		int k = r ? td_result_field(r, i, &v, &text) : 0;
+		int k = r ? td_result_field_in(r, i, d->units, &v, &text) : 0;
 		if (!r && td_rfields[i].is_text)
 			n = put_str(buf, n, "error");
 		else if (k == 2)

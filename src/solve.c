@@ -19,6 +19,7 @@ td_arg_target(const char *arg, struct td_target *t, char *msg, size_t size)
 	const char *num;
 	size_t klen;
 	double v;
+	int si;
 
 	if (!op || op == arg) {
 		snprintf(msg, size, "--target expects OUTPUT=VALUE, OUTPUT>=VALUE or "
@@ -38,6 +39,14 @@ td_arg_target(const char *arg, struct td_target *t, char *msg, size_t size)
 		return TD_EX_USAGE;
 	}
 	t->field = td_result_findn(arg, klen);
+	si = 0;
+	if (t->field < 0)
+		for (int i = 0; i < TD_NRFIELD; i++)
+			if (strlen(td_rfields[i].si_name) == klen &&
+			    memcmp(td_rfields[i].si_name, arg, klen) == 0) {
+				t->field = i;
+				si = 1;
+			}
 	if (t->field < 0 || td_rfields[t->field].is_text) {
 		char names[512];
 		size_t n = 0;
@@ -54,7 +63,8 @@ td_arg_target(const char *arg, struct td_target *t, char *msg, size_t size)
 		    num, arg);
 		return TD_EX_USAGE;
 	}
-	t->value = v;
+	/* hunting_kmh = 145: the target is kept in the thesis's units */
+	t->value = si ? td_from_units(v, td_rfields[t->field].dim, TD_UNITS_SI) : v;
 	return 0;
 }
 
