@@ -10,7 +10,8 @@
 
 #define GRID_PER_DECADE 40
 #define GRID_DECADES 12
-#define GRID_MAX (GRID_PER_DECADE * GRID_DECADES + 3)
+/* the grid, 0, the current value and the top of the range */
+#define GRID_MAX (GRID_PER_DECADE * GRID_DECADES + 4)
 
 int
 td_arg_target(const char *arg, struct td_target *t, char *msg, size_t size)
