@@ -25,6 +25,9 @@ check_accepted(const struct td_design *d, const struct td_error *err)
 	for (int i = 0; i < TD_NPARAM; i++)
 		if (td_param_check(i, d->v[i], msg, sizeof(msg)) != 0)
 			abort();
+	for (int i = 0; i < TD_NLIMIT; i++)
+		if (td_limit_check(i, d->lim[i], msg, sizeof(msg)) != 0)
+			abort();
 	if (td_design_check(d, msg, sizeof(msg)) != 0)
 		abort();
 	if (!memchr(d->name, '\0', sizeof(d->name)) ||

@@ -1,7 +1,7 @@
 /* Fuzz target: write then read.  Any input the preset reader accepts is
- * written with td_preset_format and read again; the 18 values (bit for
- * bit), the name and the description must come back identical, and a
- * second write must give the same text. */
+ * written with td_preset_format and read again; the 18 values and the
+ * design limits (bit for bit), the name and the description must come
+ * back identical, and a second write must give the same text. */
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,7 +31,8 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		abort(); /* a design that was read could not be saved */
 	if (td_preset_parse(text, (size_t)n, "out.truck", &b, &err) != 0)
 		abort(); /* what was written does not read back */
-	if (memcmp(a.v, b.v, sizeof(a.v)) != 0)
+	if (memcmp(a.v, b.v, sizeof(a.v)) != 0 ||
+	    memcmp(a.lim, b.lim, sizeof(a.lim)) != 0)
 		abort();
 	if (strcmp(a.name, b.name) != 0 ||
 	    strcmp(a.description, b.description) != 0)
