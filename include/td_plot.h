@@ -35,7 +35,8 @@ struct td_plot {
 	double xt[TD_PLOT_TICKS], yt[TD_PLOT_TICKS];
 };
 
-/* Damping ratio of the least damped mode from 0 to 1.5 times the
+/* Both plots are in the design's units (d->units).
+ * Damping ratio of the least damped mode from 0 to 1.5 times the
  * critical speed (0 to 200 mph when there is none), in n points (at most
  * TD_PLOT_MAX), marking the critical and the maximum operating speed. */
 void td_plot_damping(const struct td_design *d, const struct td_results *r,

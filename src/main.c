@@ -868,6 +868,8 @@ run_plot(const struct options *o)
 		    "vertical_hz, roll_hz, roll_center_in, hunting_mph)", out);
 	load_design(o, &d, source, sizeof(source));
 	td_compute(&d, &r);
+	if (o->units_set)
+		d.units = o->units;
 	if (td_mkdirs(o->plot_dir) != 0) {
 		fprintf(stderr, "%s: %s: cannot create the folder: %s\n", progname,
 		    o->plot_dir, strerror(errno));

@@ -39,23 +39,24 @@ td_plot_damping(const struct td_design *d, const struct td_results *r, int n,
 		n = 2;
 	snprintf(p->title, sizeof(p->title), "%s: least damped mode against speed",
 	    d->name[0] ? d->name : "design");
-	snprintf(p->xlabel, sizeof(p->xlabel), "speed (mph)");
+	const char *su = td_dim_unit(TD_DIM_SPEED, d->units);
+	double k = td_to_units(1, TD_DIM_SPEED, d->units);
+
+	snprintf(p->xlabel, sizeof(p->xlabel), "speed (%s)", su);
 	snprintf(p->ylabel, sizeof(p->ylabel), "damping ratio");
 	p->n = n;
 	/* The model divides by the speed: start a small step above zero. */
 	for (int i = 0; i < n; i++) {
-		double mph = top * (i + 0.5 * (i == 0)) / (n - 1);
-		if (i == 0)
-			mph = top / (n - 1) / 2;
-		p->x[i] = mph;
+		double mph = i ? top * i / (n - 1) : top / (n - 1) / 2;
+		p->x[i] = mph * k;
 		p->y[i] = td_least_damping(d, mph / TD_MPH_PER_INS);
 	}
 	add_line(p->hline, &p->nh, 0, "zero damping");
 	if (r->hunting_status == TD_HUNT_CRITICAL)
-		add_line(p->vline, &p->nv, r->hunting_mph, "critical %.1f mph",
-		    r->hunting_mph);
-	add_line(p->vline, &p->nv, d->lim[TD_L_MAX_SPEED_MPH], "maximum %g mph",
-	    d->lim[TD_L_MAX_SPEED_MPH]);
+		add_line(p->vline, &p->nv, r->hunting_mph * k, "critical %.1f %s",
+		    r->hunting_mph * k, su);
+	add_line(p->vline, &p->nv, d->lim[TD_L_MAX_SPEED_MPH] * k,
+	    "maximum %.4g %s", d->lim[TD_L_MAX_SPEED_MPH] * k, su);
 	td_plot_axes(p, 8, 6);
 }
 
@@ -82,7 +83,9 @@ td_plot_output(const struct td_design *d, int id, int field, int n,
     struct td_plot *p)
 {
 	const struct td_param *prm = &td_params[id];
-	const char *unit = td_rfields[field].unit;
+	enum td_units u = d->units;
+	const char *unit = td_rfield_unit(field, u);
+	enum td_dim ydim = td_rfields[field].dim;
 	double cur = d->v[id], lo, hi;
 
 	memset(p, 0, sizeof(*p));
@@ -104,14 +107,16 @@ td_plot_output(const struct td_design *d, int id, int field, int n,
 	if (hi > prm->max)
 		hi = prm->max;
 	snprintf(p->title, sizeof(p->title), "%s: %s against %s",
-	    d->name[0] ? d->name : "design", td_rfields[field].name, prm->key);
-	snprintf(p->xlabel, sizeof(p->xlabel), "%s (%s)", prm->key, prm->unit);
-	snprintf(p->ylabel, sizeof(p->ylabel), "%s%s%s%s", td_rfields[field].name,
+	    d->name[0] ? d->name : "design", td_rfield_name(field, u), prm->key);
+	snprintf(p->xlabel, sizeof(p->xlabel), "%s (%s)", prm->key,
+	    td_param_unit(id, u));
+	snprintf(p->ylabel, sizeof(p->ylabel), "%s%s%s%s", td_rfield_name(field, u),
 	    unit[0] ? " (" : "", unit, unit[0] ? ")" : "");
 	p->n = n;
 	for (int i = 0; i < n; i++) {
-		p->x[i] = lo + (hi - lo) * i / (n - 1);
-		p->y[i] = output_at(d, id, field, p->x[i]);
+		double x = lo + (hi - lo) * i / (n - 1);
+		p->x[i] = td_to_units(x, prm->dim, u);
+		p->y[i] = td_to_units(output_at(d, id, field, x), ydim, u);
 	}
 	switch (field) {
 	case TD_RF_VERTICAL_HZ:
@@ -127,8 +132,11 @@ td_plot_output(const struct td_design *d, int id, int field, int n,
 		    d->lim[TD_L_ROLL_HZ_MAX]);
 		break;
 	case TD_RF_HUNTING_MPH:
-		add_line(p->hline, &p->nh, d->lim[TD_L_MAX_SPEED_MPH],
-		    "maximum %g mph", d->lim[TD_L_MAX_SPEED_MPH]);
+		add_line(p->hline, &p->nh,
+		    td_to_units(d->lim[TD_L_MAX_SPEED_MPH], TD_DIM_SPEED, u),
+		    "maximum %.4g %s",
+		    td_to_units(d->lim[TD_L_MAX_SPEED_MPH], TD_DIM_SPEED, u),
+		    td_dim_unit(TD_DIM_SPEED, u));
 		break;
 	case TD_RF_HUNTING_MARGIN:
 		add_line(p->hline, &p->nh, d->lim[TD_L_REQUIRED_MARGIN],
@@ -137,8 +145,8 @@ td_plot_output(const struct td_design *d, int id, int field, int n,
 	default:
 		break;
 	}
-	p->mark_x = cur;
-	p->mark_y = output_at(d, id, field, cur);
+	p->mark_x = td_to_units(cur, prm->dim, u);
+	p->mark_y = td_to_units(output_at(d, id, field, cur), ydim, u);
 	p->has_mark = !isnan(p->mark_y);
 	td_plot_axes(p, 8, 6);
 }
