@@ -7,7 +7,7 @@
 #include "td_error.h"
 #include "td_params.h"
 
-#define TD_PRESET_MAX_BYTES (1024 * 1024)
+#define TD_PRESET_MAX_BYTES 1048576 /* 1 MiB */
 #define TD_PRESET_MAX_LINE 4096
 
 /* Parses a whole preset held in memory.  fname is used in messages only.

@@ -400,10 +400,12 @@ run_batch(const struct options *o)
 	case TD_FMT_JSON:
 		td_report_json(stdout, &d, &r, NULL);
 		break;
-	case TD_FMT_CSV:
+	case TD_FMT_CSV: {
+		size_t len = td_csv_row(row, &d, &r, NULL);
 		td_csv_header(stdout, d.units);
-		fwrite(row, 1, td_csv_row(row, &d, &r, NULL), stdout);
+		fwrite(row, 1, len, stdout);
 		break;
+	}
 	case TD_FMT_MARKDOWN:
 		td_report_markdown(stdout, &d, &r, source);
 		break;
@@ -756,8 +758,9 @@ run_solve(const struct options *o)
 		td_report_json(stdout, &d, &r, extra);
 	} else if (o->format == TD_FMT_CSV) {
 		char row[TD_CSV_ROW_MAX];
+		size_t len = td_csv_row(row, &d, &r, NULL);
 		td_csv_header(stdout, d.units);
-		fwrite(row, 1, td_csv_row(row, &d, &r, NULL), stdout);
+		fwrite(row, 1, len, stdout);
 	} else {
 		if (sol.status == TD_SOLVE_ALREADY)
 			printf("Target %s is already met: %s stays %s %s.\n\n", tt,
@@ -854,12 +857,13 @@ run_plot(const struct options *o)
 	static struct td_plot p;
 	struct td_design d;
 	struct td_results r;
-	char source[TD_PATH_MAX], name[128], msg[512];
+	char source[TD_PATH_MAX], name[128];
 	const char *in = o->plot_input ? o->plot_input : "lateral_spring_rate";
 	const char *out = o->plot_output ? o->plot_output : "hunting_mph";
 	int id = td_param_find(in), field = td_result_findn(out, strlen(out)), rc;
 
 	if (id < 0) {
+		char msg[512];
 		td_unknown_key_msg("--plot-input: ", in, strlen(in), msg, sizeof(msg));
 		usage_error("%s", msg);
 	}
@@ -904,11 +908,11 @@ run_compare(const struct options *o)
 int
 main(int argc, char **argv)
 {
-	static char outbuf[1 << 16];
 	struct options o;
 
 	parse_options(argc, argv, &o);
 	if (o.mode != MODE_EDITOR) {
+		static char outbuf[1 << 16];
 		/* A closed pipe shows as EPIPE and ends the run quietly. */
 		signal(SIGPIPE, SIG_IGN);
 		setvbuf(stdout, outbuf, _IOFBF, sizeof(outbuf));

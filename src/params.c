@@ -251,12 +251,13 @@ td_param_unit(int id, enum td_units u)
 static void
 shown(char *out, const char *text, size_t len)
 {
-	size_t n = len < 40 ? len : 40;
-	for (size_t i = 0; i < n; i++) {
-		unsigned char c = (unsigned char)text[i];
-		out[i] = (c >= 0x20 && c < 0x7f) || c >= 0x80 ? (char)c : '?';
+	size_t n = 0;
+
+	while (n < len && n < 40) {
+		unsigned char c = (unsigned char)text[n];
+		out[n++] = (c >= 0x20 && c < 0x7f) || c >= 0x80 ? (char)c : '?';
 	}
-	strcpy(out + n, len > n ? "..." : "");
+	strcpy(out + n, n < len ? "..." : "");
 }
 
 /* Splits "NUMBER [UNIT]": the number's end by the decimal grammar. */

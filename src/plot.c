@@ -177,8 +177,12 @@ td_nice_ticks(double *lo, double *hi, int max, double *ticks)
 	}
 	*lo = floor(*lo / step) * step;
 	*hi = ceil(*hi / step) * step;
-	for (double t = *lo; t <= *hi + step * 1e-9 && n < TD_PLOT_TICKS; t += step)
+	for (int k = 0; n < TD_PLOT_TICKS; k++) {
+		double t = *lo + k * step;
+		if (t > *hi + step * 1e-9)
+			break;
 		ticks[n++] = fabs(t) < step * 1e-9 ? 0 : t;
+	}
 	return n;
 }
 

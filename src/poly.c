@@ -105,8 +105,9 @@ td_poly_roots(const double *c, int deg, double lo, double hi, double *roots)
 		return nroot;
 	}
 
+	/* c[0..deg] is the caller's; the analyzer cannot see its length */
 	for (int i = 1; i <= deg; i++)
-		dc[i - 1] = i * c[i];
+		dc[i - 1] = i * c[i]; // NOLINT(clang-analyzer-core.UndefinedBinaryOperatorResult)
 	/* Turning points split (lo, hi) into monotone pieces. */
 	ncut = td_poly_roots(dc, deg - 1, lo, hi, cut);
 	cut[ncut++] = hi;
@@ -181,7 +182,7 @@ positive_root_bound(const double *c, int deg)
 int
 td_poly_positive_roots(const double *c, int deg, double *roots)
 {
-	double bound, f0;
+	double f0;
 	int changes;
 
 	deg = true_degree(c, deg);
@@ -201,7 +202,7 @@ td_poly_positive_roots(const double *c, int deg, double *roots)
 		/* With a guess the bound only guards the bracket, and is found
 		 * only if a step leaves it.  Without one, the search starts at
 		 * the bound, so take the tighter one. */
-		bound = isnan(guess) ? positive_root_bound(c, deg) : INFINITY;
+		double bound = isnan(guess) ? positive_root_bound(c, deg) : INFINITY;
 		roots[0] = bracketed_root(c, deg, 0.0, bound, f0, guess);
 		return 1;
 	}

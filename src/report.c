@@ -251,8 +251,8 @@ td_json_string(FILE *f, const char *s)
 void
 td_json_num(FILE *f, const char *key, double v, int exists, const char *sep)
 {
-	char num[TD_NUM_BUF];
 	if (exists) {
+		char num[TD_NUM_BUF];
 		td_num_format(v, num);
 		fprintf(f, "\"%s\": %s%s", key, num, sep);
 	} else {
@@ -323,7 +323,7 @@ static size_t
 put_str(char *buf, size_t n, const char *s)
 {
 	size_t l = strlen(s);
-	memcpy(buf + n, s, l);
+	memcpy(buf + n, s, l + 1); /* with its NUL; the caller goes on after it */
 	return n + l;
 }
 

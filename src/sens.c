@@ -100,7 +100,8 @@ td_sens_table(const struct td_design *d, const struct td_results *r,
 	for (int id = 0; id < TD_NPARAM; id++) {
 		const struct td_param *p = &td_params[id];
 		if (p->kind == TD_INT) {
-			for (double c = p->min; c <= p->max; c++) {
+			for (int k = (int)p->min; k <= (int)p->max; k++) {
+				double c = k;
 				if (c == d->v[id])
 					continue;
 				snprintf(rows[n].change, sizeof(rows[n].change), "=%g", c);

@@ -218,8 +218,8 @@ td_solve(const struct td_design *d, int id, const struct td_target *t,
 	 * around the current value, within the valid range, with the current
 	 * value itself and 0 where 0 is allowed. */
 	if (p->kind == TD_INT) {
-		for (double c = p->min; c <= p->max; c++)
-			xs[n++] = c;
+		for (int k = (int)p->min; k <= (int)p->max; k++)
+			xs[n++] = k;
 	} else {
 		double scale = cur > 0 ? cur : p->def;
 		double lo = scale / 1e6, hi = scale * 1e6;
@@ -235,7 +235,7 @@ td_solve(const struct td_design *d, int id, const struct td_target *t,
 				xs[n++] = cur;
 			xs[n++] = x;
 		}
-		if (xs[n - 1] < hi)
+		if (n > 0 && xs[n - 1] < hi)
 			xs[n++] = hi;
 	}
 	if (n == 0)

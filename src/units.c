@@ -152,9 +152,10 @@ td_format_in(double us, enum td_dim dim, enum td_units u, char *buf)
 	y = y0;
 	for (int k = 0; k < 4; k++)
 		y = nextafter(y, -INFINITY);
-	for (int k = -4; k <= 4; k++, y = nextafter(y, INFINITY)) {
+	for (int k = -4; k <= 4; k++) {
 		size_t len = td_num_format(y, cand);
 		double back;
+		y = nextafter(y, INFINITY);
 		if (td_num_parse(cand, len, &back) != TD_NUM_OK ||
 		    back / dims[dim].factor != us)
 			continue;
