@@ -84,6 +84,13 @@ void td_csv_header(FILE *f, enum td_units u);
 #define TD_CSV_ROW_MAX 2048
 size_t td_csv_row(char *buf, const struct td_design *d,
     const struct td_results *r, const unsigned char *have_input);
+/* The same, with the text of some inputs given (fixed[i][0] != '\0'):
+ * --sweep formats the inputs it holds constant once, not on every row. */
+size_t td_csv_row_fixed(char *buf, const struct td_design *d,
+    const struct td_results *r, const unsigned char *have_input,
+    char (*fixed)[32]);
+/* The text of input i as td_csv_row writes it. */
+size_t td_csv_input(char *buf, const struct td_design *d, int i);
 
 /* The sensitivity table (td_sens.h) as text, CSV (key, change,
  * vertical_pct, roll_pct, hunting_pct, note) or JSON. */

@@ -418,12 +418,19 @@ run_batch(const struct options *o)
 }
 
 static int
+write_row_fixed(const struct td_design *d, const struct td_results *r,
+    const unsigned char *have, char (*fixed)[TD_NUM_BUF])
+{
+	char row[TD_CSV_ROW_MAX];
+	size_t n = td_csv_row_fixed(row, d, r, have, fixed);
+	return fwrite(row, 1, n, stdout) == n ? 0 : -1;
+}
+
+static int
 write_row(const struct td_design *d, const struct td_results *r,
     const unsigned char *have)
 {
-	char row[TD_CSV_ROW_MAX];
-	size_t n = td_csv_row(row, d, r, have);
-	return fwrite(row, 1, n, stdout) == n ? 0 : -1;
+	return write_row_fixed(d, r, have, NULL);
 }
 
 /* One data row of --table.  Returns 0 when valid. */
@@ -648,6 +655,7 @@ run_sweep(const struct options *o)
 	struct td_results r;
 	struct td_sweep sw;
 	char source[TD_PATH_MAX], msg[512];
+	char fixed[TD_NPARAM][TD_NUM_BUF];
 	int errors = 0, rc;
 
 	if (td_arg_sweep(o->sweep, &sw, msg, sizeof(msg)) != 0)
@@ -655,6 +663,12 @@ run_sweep(const struct options *o)
 	load_design(o, &base, source, sizeof(source));
 	base.units = o->units;
 	td_csv_header(stdout, base.units);
+	/* every input but the swept one is the same on each row */
+	for (int i = 0; i < TD_NPARAM; i++)
+		if (i == sw.id)
+			fixed[i][0] = '\0';
+		else
+			td_csv_input(fixed[i], &base, i);
 	for (unsigned long long i = 0; i < sw.n; i++) {
 		double v = td_from_units(td_sweep_value(&sw, i),
 		    td_params[sw.id].dim, o->units);
@@ -672,7 +686,7 @@ run_sweep(const struct options *o)
 			errors++;
 		} else {
 			td_compute(&d, &r);
-			write_row(&d, &r, NULL);
+			write_row_fixed(&d, &r, NULL, fixed);
 		}
 		if (ferror(stdout))
 			break;

@@ -178,6 +178,108 @@ format_slow(double x, char *buf)
 	return strlen(buf);
 }
 
+/* (whole + frac) / unit rounded to the nearest integer, where whole +
+ * frac is an exact product (frac the small remainder): rounding the
+ * exact value once, never a rounded one again. */
+static uint64_t
+round_digits(uint64_t whole, double frac, uint64_t unit)
+{
+	/* whole is a multiple of up to 16 above 2^53, so frac can exceed a
+	 * unit of the last digit: carry it first, then round what is left */
+	uint64_t q = whole / unit;
+	double t = (double)(whole % unit) + frac, carry;
+
+	if (unit == 1)
+		return (uint64_t)((int64_t)whole + (int64_t)llround(frac));
+	carry = floor(t / (double)unit);
+	q = (uint64_t)((int64_t)q + (int64_t)carry);
+	t -= carry * (double)unit;
+	if (t > (double)unit / 2 || (t == (double)unit / 2 && (q & 1)))
+		q++;
+	return q;
+}
+
+/* Writes a (>= 1e-4, < 1e17) with the fewest significant digits that
+ * read back: the exact decimal expansion rounded to 16 or 17 digits, or
+ * to fewer when those still read back. */
+static size_t
+format_digits(double a, int neg, char *buf)
+{
+	static const uint64_t p10[] = {
+		1, 10, 100, 1000, 10000, 100000, 1000000, 10000000,
+		100000000, 1000000000, 10000000000ULL, 100000000000ULL,
+		1000000000000ULL, 10000000000000ULL, 100000000000000ULL,
+		1000000000000000ULL, 10000000000000000ULL
+	};
+	int e2, k, lo_len, hi_len, ok_len;
+	uint64_t whole = 0;
+	double frac = 0;
+
+	/* The decimal exponent from the binary one; the loop corrects it.
+	 * The product a * 10^k is exact as hi + lo (fma), and hi >= 1e16 >
+	 * 2^53 is an integer: n17 is correctly rounded, and 17 digits always
+	 * read back. */
+	frexp(a, &e2);
+	k = 16 - (int)floor((e2 - 1) * 0.30102999566398119521);
+	for (;;) {
+		double hi, lo;
+		if (k < 0 || k > 22)
+			return 0;
+		hi = a * pow10tab[k];
+		lo = fma(a, pow10tab[k], -hi);
+		if (hi < 1e16) {
+			k++;
+			continue;
+		}
+		if (hi >= 1e17) {
+			k--;
+			continue;
+		}
+		whole = (uint64_t)hi;
+		frac = lo;
+		break;
+	}
+	/* Shorter roundings of those digits: len digits with k - (17 - len)
+	 * fraction digits read back when n / 10^that == a, a test that is
+	 * exact only while n < 2^53, else the text is read back.  Fewer
+	 * digits fail before more do, so bisect.  Most results need 16 or
+	 * 17 digits: look there first. */
+	lo_len = 1;
+	hi_len = 17;
+	ok_len = 17;
+	for (int probe = 0; lo_len < hi_len; probe++) {
+		static const int first[] = { 16, 15 };
+		int len = probe < 2 ? first[probe] : (lo_len + hi_len) / 2;
+		int drop, kl;
+		uint64_t n;
+		if (len < lo_len || len >= hi_len)
+			len = (lo_len + hi_len) / 2;
+		drop = 17 - len;
+		kl = k - drop;
+		n = round_digits(whole, frac, p10[drop]);
+		if (kl < 0 || kl > 22 || n >= 9007199254740992ULL) {
+			/* beyond the exact test (only 16 digits with a leading
+			 * 9007 or more): read the text back */
+			char t[TD_NUM_BUF];
+			double back;
+			size_t tl = emit(t, 0, n, kl < 0 ? 0 : kl);
+			hi_len = len;
+			if (kl >= 0 && td_num_parse(t, tl, &back) == TD_NUM_OK &&
+			    back == a)
+				ok_len = len;
+		} else if ((double)n / pow10tab[kl] == a) {
+			hi_len = len;
+			ok_len = len;
+		} else {
+			lo_len = len + 1;
+		}
+	}
+	{
+		int drop = 17 - ok_len;
+		return emit(buf, neg, round_digits(whole, frac, p10[drop]), k - drop);
+	}
+}
+
 size_t
 td_num_format(double x, char *buf)
 {
@@ -192,40 +294,20 @@ td_num_format(double x, char *buf)
 	if (a < 1e-4 || a >= 1e17) /* where %g too would use an exponent */
 		return format_slow(x, buf);
 
-	/* Fewest fraction digits k such that n / 10^k == a.  Both n and 10^k
-	 * are exact doubles, and division and strtod both round correctly, so
-	 * the text "n * 10^-k" reads back as exactly a. */
-	for (int k = 0; k <= 22; k++) {
-		double y = a * pow10tab[k];
-		double n;
+	/* Values with few decimals (most inputs): the fewest fraction digits
+	 * k such that n / 10^k == a.  n and 10^k are exact doubles, and
+	 * division and strtod both round correctly, so "n * 10^-k" reads
+	 * back as exactly a. */
+	for (int k = 0; k <= 3; k++) {
+		double y = a * pow10tab[k], n;
 		if (y >= 9007199254740992.0) /* 2^53 */
 			break;
 		n = nearbyint(y);
 		if (n / pow10tab[k] == a)
 			return emit(buf, neg, (uint64_t)n, k);
 	}
-
-	/* Otherwise 17 significant digits, correctly rounded: the product
-	 * a * 10^k is exact as hi + lo, and hi >= 2^53 is an integer. */
 	{
-		int k = 16 - (int)floor(log10(a));
-		for (;;) {
-			double hi, lo;
-			int64_t n;
-			if (k < 0 || k > 22)
-				return format_slow(x, buf);
-			hi = a * pow10tab[k];
-			lo = fma(a, pow10tab[k], -hi);
-			if (hi < 1e16) {
-				k++;
-				continue;
-			}
-			if (hi >= 1e17) {
-				k--;
-				continue;
-			}
-			n = (int64_t)hi + (int64_t)llround(lo);
-			return emit(buf, neg, (uint64_t)n, k);
-		}
+		size_t n = format_digits(a, neg, buf);
+		return n ? n : format_slow(x, buf);
 	}
 }

@@ -334,20 +334,35 @@ put_num(char *buf, size_t n, double v)
 }
 
 size_t
+td_csv_input(char *buf, const struct td_design *d, int i)
+{
+	if (d->units == TD_UNITS_US)
+		return td_num_format(d->v[i], buf);
+	/* an SI decimal that reads back as this value */
+	td_format_in(d->v[i], td_params[i].dim, d->units, buf);
+	return strlen(buf);
+}
+
+size_t
 td_csv_row(char *buf, const struct td_design *d, const struct td_results *r,
     const unsigned char *have_input)
+{
+	return td_csv_row_fixed(buf, d, r, have_input, NULL);
+}
+
+size_t
+td_csv_row_fixed(char *buf, const struct td_design *d,
+    const struct td_results *r, const unsigned char *have_input,
+    char (*fixed)[32])
 {
 	size_t n = 0;
 
 	for (int i = 0; i < TD_NPARAM; i++) {
 		if (r || !have_input || have_input[i]) {
-			if (d->units == TD_UNITS_US)
-				n = put_num(buf, n, d->v[i]);
-			else {
-				/* an SI decimal that reads back as this value */
-				td_format_in(d->v[i], td_params[i].dim, d->units, buf + n);
-				n += strlen(buf + n);
-			}
+			if (fixed && fixed[i][0])
+				n = put_str(buf, n, fixed[i]);
+			else
+				n += td_csv_input(buf + n, d, i);
 		}
 		buf[n++] = ',';
 	}

@@ -139,6 +139,27 @@ test_num_format_round_trip(void **state)
 		assert_true(strtod(buf, NULL) == x || (x == 0 && strtod(buf, NULL) == 0));
 		snprintf(ref, sizeof(ref), "%.17g", x);
 		assert_true(strlen(buf) <= strlen(ref));
+		/* and as few significant digits as any text that reads back */
+		if (i % 10 == 0 && x != 0) {
+			int want = 17, got = 0;
+			for (int p = 1; p <= 17; p++) {
+				snprintf(ref, sizeof(ref), "%.*e", p - 1, x);
+				if (strtod(ref, NULL) == x) {
+					want = p;
+					break;
+				}
+			}
+			for (const char *c = buf; *c && *c != 'e'; c++)
+				if (*c >= '0' && *c <= '9' && (got || *c != '0'))
+					got++;
+			/* trailing zeros of an integer are not significant */
+			for (const char *c = buf + strlen(buf); c > buf && !strchr(buf, '.') &&
+			    !strchr(buf, 'e') && c[-1] == '0' && got > 1; c--)
+				got--;
+			if (got > want)
+				fail_msg("%.17g written as %s: %d digits, %d would do", x, buf,
+				    got, want);
+		}
 	}
 }
 
