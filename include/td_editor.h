@@ -10,10 +10,13 @@
 #include <sys/types.h>
 #include <time.h>
 
+#include "td_error.h"
 #include "td_lineedit.h"
 #include "td_params.h"
 #include "td_paths.h"
 #include "td_physics.h"
+#include "td_sens.h"
+#include "td_solve.h"
 #include "td_undo.h"
 
 /* Keys that are not characters sit above Unicode. */
@@ -22,7 +25,7 @@ enum td_key {
 	TD_K_END, TD_K_PGUP, TD_K_PGDN, TD_K_BACKSPACE, TD_K_DELETE,
 	TD_K_ENTER, TD_K_ESC, TD_K_TAB,
 	TD_K_F1, TD_K_F2, TD_K_F3, TD_K_F4, TD_K_F5, TD_K_F6, TD_K_F7,
-	TD_K_F8, TD_K_F9, TD_K_F10
+	TD_K_F8, TD_K_F9, TD_K_F10, TD_K_BTAB
 };
 #define TD_CTRL(c) ((c) & 0x1f)
 
@@ -39,13 +42,18 @@ enum td_ed_mode {
 	TD_ED_PROMPT,  /* typing a path (save as) */
 	TD_ED_ASK,     /* a yes/no(/cancel) question on the message line */
 	TD_ED_PICKER,  /* choosing a preset to open */
+	TD_ED_GOAL,    /* the goal-seek dialog */
 	TD_ED_HELP     /* the key list */
 };
+
+/* The rows of the table: the 18 inputs, then the design limits. */
+#define TD_NROWS (TD_NPARAM + TD_NLIMIT)
+#define TD_ROW_LIMIT(i) (TD_NPARAM + (i))
 
 /* Contexts of the key table: where a binding applies. */
 enum td_ctx {
 	TD_CTX_TABLE = 1, TD_CTX_EDIT = 2, TD_CTX_PICKER = 4, TD_CTX_ASK = 8,
-	TD_CTX_PROMPT = 16, TD_CTX_HELP = 32
+	TD_CTX_PROMPT = 16, TD_CTX_HELP = 32, TD_CTX_GOAL = 64
 };
 
 enum td_action {
@@ -56,12 +64,16 @@ enum td_action {
 	TD_A_LE_LEFT, TD_A_LE_RIGHT, TD_A_LE_HOME, TD_A_LE_END,
 	TD_A_LE_BACKSPACE, TD_A_LE_DELETE, TD_A_LE_KILL,
 	TD_A_COMMIT, TD_A_CANCEL, TD_A_YES, TD_A_NO,
-	TD_A_PICK_OPEN, TD_A_CLOSE
+	TD_A_PICK_OPEN, TD_A_CLOSE,
+	TD_A_SENS, TD_A_SENS_SORT, TD_A_SENS_STEP, TD_A_GOAL, TD_A_REF,
+	TD_A_REPORT, TD_A_NEXT_FIELD, TD_A_PREV_FIELD
 };
 
 /* One binding: up to four keys, their names as shown to the user, the
  * action, the contexts, and a key-bar label (NULL: help screen only).
- * The dispatcher, the key bar and the help screen all read this table. */
+ * The dispatcher, the key bar and the help screen all read this table.
+ * When the bar is too narrow, labels of the highest barprio go first
+ * (0: always shown while there is room). */
 struct td_keybind {
 	int keys[4];
 	const char *names;
@@ -70,6 +82,7 @@ struct td_keybind {
 	const char *help;
 	enum td_action action;
 	int ctx;
+	int barprio;
 };
 
 extern const struct td_keybind td_keytable[];
@@ -93,7 +106,51 @@ struct td_file_id {
 	struct timespec mtime;
 };
 
-enum td_ask_kind { TD_ASK_SAVE_CHANGES, TD_ASK_OVERWRITE };
+enum td_ask_kind { TD_ASK_SAVE_CHANGES, TD_ASK_OVERWRITE, TD_ASK_RESTORE };
+enum td_prompt_kind { TD_PROMPT_SAVE_AS, TD_PROMPT_STEP };
+
+/* The outputs a goal can be set on, in the order the dialog offers. */
+#define TD_GOAL_NOUT 5
+extern const int td_goal_outputs[TD_GOAL_NOUT]; /* td_rfield numbers */
+
+/* The goal-seek dialog: its fields and the solution for them. */
+enum td_goal_field { TD_GF_INPUT, TD_GF_OUTPUT, TD_GF_OP, TD_GF_TARGET,
+	TD_GF_COUNT };
+struct td_goal {
+	enum td_goal_field field;    /* the field with the focus */
+	int input;                   /* enum td_param_id */
+	int output;                  /* index in td_goal_outputs */
+	enum td_target_op op;
+	struct td_lineedit text;     /* the target value */
+	size_t text_first;
+	int have_target;             /* text parses: t and s are meaningful */
+	char why[256];              /* when not: what to type */
+	struct td_target t;
+	struct td_solution s;
+	int solved;                  /* s.status OK or ALREADY: d, r hold it */
+	struct td_design d;
+	struct td_results r;
+};
+
+/* The sensitivity panel (the thesis's Table 2, live). */
+#define TD_SENS_LEVERS 5
+#define TD_SENS_STEP_DEFAULT 10.0
+struct td_sens_panel {
+	int open;
+	int sort;                    /* -1: thesis order, else enum td_output */
+	double step;                 /* percent */
+	int top;                     /* first row shown; kept by the screen */
+	int top_for;                 /* the selected row top was set for */
+	/* The table, for the design in "of" (stale when that differs). */
+	int valid;
+	struct td_design of;
+	int of_sort;
+	double of_step;
+	int n;
+	struct td_sens_row rows[TD_SENS_MAX_ROWS];
+	int levers[TD_SENS_LEVERS];
+	int nlevers;
+};
 enum td_pending { TD_PEND_NONE, TD_PEND_QUIT, TD_PEND_OPEN };
 
 #define TD_MSG_MAX 1024
@@ -108,7 +165,7 @@ struct td_editor {
 	struct td_undo undo;
 
 	enum td_ed_mode mode;
-	int row;                     /* selected input, 0..TD_NPARAM-1 */
+	int row;                     /* selected row, 0..TD_NROWS-1 */
 	int top;                     /* first row shown; kept by the screen */
 	int page;                    /* rows shown; set by the screen */
 
@@ -119,10 +176,11 @@ struct td_editor {
 	struct td_design pd;
 	struct td_results pr;
 
-	/* TD_ED_PROMPT: a path. */
+	/* TD_ED_PROMPT: a path, or the sensitivity step. */
 	struct td_lineedit prompt;
 	size_t prompt_first;
 	const char *prompt_label;
+	enum td_prompt_kind prompt_kind;
 
 	/* TD_ED_ASK */
 	enum td_ask_kind ask;
@@ -144,6 +202,18 @@ struct td_editor {
 	/* TD_ED_HELP */
 	enum td_ed_mode help_back;
 	int help_top;
+
+	struct td_goal goal;         /* TD_ED_GOAL */
+	struct td_sens_panel sens;
+
+	/* The reference design the outputs are compared with. */
+	int has_ref;
+	struct td_design ref;
+	struct td_results ref_r;
+
+	/* A recovery file offered at start (TD_ASK_RESTORE). */
+	char rec_path[TD_PATH_MAX];
+	struct td_design rec_design;
 
 	char msg[TD_MSG_MAX];
 	int msg_error;
@@ -189,8 +259,48 @@ void td_editor_close_picker(struct td_editor *ed);
  * when the text changed, 0 when not, -1 when the key is not for it. */
 int td_editor_field_key(struct td_lineedit *le, enum td_action a, int key);
 int td_editor_key_prompt(struct td_editor *ed, enum td_action a, int key);
+/* The prompt for the sensitivity step. */
+int td_editor_key_step(struct td_editor *ed, enum td_action a, int key);
 int td_editor_key_ask(struct td_editor *ed, enum td_action a);
 int td_editor_key_picker(struct td_editor *ed, enum td_action a, int key);
+/* The sensitivity table of the design shown (the preview while one is
+ * typed), sorted as chosen; recomputed only when that design, the step
+ * or the sort changed.  Returns the number of rows. */
+int td_editor_sens(struct td_editor *ed);
+/* Non-zero when the input or limit of row differs from the reference. */
+int td_editor_ref_differs(const struct td_editor *ed, int row);
+/* The value of a row (an input or a limit) in a design. */
+double td_row_value(const struct td_design *d, int row);
+
+/* The goal-seek dialog (editor_goal.c). */
+void td_editor_goal_open(struct td_editor *ed);
+int td_editor_key_goal(struct td_editor *ed, enum td_action a, int key);
+/* Applies one committed value to a row, as one undoable edit. */
+void td_editor_set_row(struct td_editor *ed, int row, double v);
+
+/* The Markdown report (w): written atomically to td_editor_report_path. */
+void td_editor_report(struct td_editor *ed);
+/* NAME.md beside NAME.truck; for the built-in design truckdyn-report.md
+ * in the current folder.  Returns 0, or -1 when the path is too long. */
+int td_editor_report_path(const struct td_editor *ed, char *buf,
+    size_t size);
+
+/* Recovery files (editor_recover.c).  The file for a preset path (NULL:
+ * the built-in design) in td_user_state_dir()/recovery.  Returns 0 or -1
+ * when no state folder is known or the path is too long. */
+int td_recovery_path(const char *preset, char *buf, size_t size);
+/* Writes the committed design to its recovery file when it has unsaved
+ * changes.  Returns 1 when written (where holds the path), 0 when there
+ * was nothing to save, -1 on failure (err says why). */
+int td_editor_write_recovery(const struct td_editor *ed, char *where,
+    size_t size, struct td_error *err);
+/* At start: when a recovery file exists for the editor's file, asks
+ * "Restore unsaved changes from DATE? (y)es (n)o".  Returns 1 when it
+ * asks. */
+int td_editor_offer_recovery(struct td_editor *ed);
+/* The answer to that question. */
+int td_editor_key_restore(struct td_editor *ed, enum td_action a);
+
 /* Records what a file looks like on disk now. */
 void td_file_id_read(const char *path, struct td_file_id *id);
 /* Non-zero when the file on disk is no longer the one recorded. */

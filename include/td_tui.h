@@ -17,6 +17,10 @@ struct td_tui_options {
 	int modified;     /* start marked modified (--set was given) */
 };
 
+/* Whether a terminal type serves the editor (tui_term.c). */
+enum { TD_TERM_OK, TD_TERM_UNKNOWN, TD_TERM_NO_CURSOR };
+int td_tui_term_check(const char *type);
+
 /* Runs the editor on d until the user quits.  Returns the exit code:
  * 0, or 128 + the signal number after SIGTERM or SIGHUP. */
 int td_tui_run(struct td_design *d, const struct td_tui_options *o);
@@ -38,7 +42,7 @@ struct td_tui_look {
 enum td_role {
 	TD_R_NORMAL, TD_R_TITLE, TD_R_HEADER, TD_R_SELECTED, TD_R_BAND,
 	TD_R_OK, TD_R_ERROR, TD_R_PREVIEW, TD_R_KEY, TD_R_EDIT, TD_R_QUESTION,
-	TD_R_COUNT
+	TD_R_LEVER, TD_R_LEVER_SEL, TD_R_COUNT
 };
 
 /* Sets up colour pairs (after the screen is open) and the look. */
@@ -62,6 +66,12 @@ void td_tui_draw_help(struct td_editor *ed);
 void td_tui_draw_picker(struct td_editor *ed);
 void td_tui_draw_small(const struct td_editor *ed);
 void td_tui_draw_keybar(const struct td_editor *ed, int y);
+/* The goal-seek dialog in a pane (tui_screens.c). */
+void td_tui_draw_goal(struct td_editor *ed, int x, int y0, int y1, int w);
+/* Text wrapped at spaces into lines y.. y1-1 of a pane; returns the
+ * next free line. */
+int td_tui_wrap(int y, int y1, int x, int w, const char *s,
+    enum td_role role);
 
 /* A screen with no terminal: newterm() on /dev/null, lines x cols.
  * Returns 0, or -1 when no terminal description could be loaded. */

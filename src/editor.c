@@ -1,6 +1,9 @@
-/* The editor without a terminal: the input table, value editing with a
- * live preview, level-valve stepping, undo and the help screen's state.
- * The file actions are in editor_files.c, the bindings in editor_keys.c. */
+/* The editor without a terminal: the input table and the design limits
+ * below it, value editing with a live preview, level-valve stepping,
+ * undo, the reference design, the sensitivity panel's table and the help
+ * screen's state.  The file actions are in editor_files.c, recovery files
+ * in editor_recover.c, the goal-seek dialog in editor_goal.c and the
+ * bindings in editor_keys.c. */
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
@@ -36,6 +39,10 @@ td_editor_init(struct td_editor *ed, const struct td_design *d,
 	td_undo_init(&ed->undo);
 	ed->mode = TD_ED_TABLE;
 	ed->page = 10;
+	ed->sens.sort = -1;
+	ed->sens.step = TD_SENS_STEP_DEFAULT;
+	ed->goal.output = 2; /* hunting_mph */
+	ed->goal.op = TD_TGT_GE;
 }
 
 void
@@ -49,7 +56,39 @@ int
 td_editor_modified(const struct td_editor *ed)
 {
 	return !ed->saved_known ||
-	    memcmp(ed->d.v, ed->saved.v, sizeof(ed->d.v)) != 0;
+	    memcmp(ed->d.v, ed->saved.v, sizeof(ed->d.v)) != 0 ||
+	    memcmp(ed->d.lim, ed->saved.lim, sizeof(ed->d.lim)) != 0;
+}
+
+double
+td_row_value(const struct td_design *d, int row)
+{
+	return row < TD_NPARAM ? d->v[row] : d->lim[row - TD_NPARAM];
+}
+
+static double *
+row_slot(struct td_design *d, int row)
+{
+	return row < TD_NPARAM ? &d->v[row] : &d->lim[row - TD_NPARAM];
+}
+
+static const char *
+row_key(int row)
+{
+	return row < TD_NPARAM ? td_params[row].key :
+	    td_limits[row - TD_NPARAM].key;
+}
+
+int
+td_editor_ref_differs(const struct td_editor *ed, int row)
+{
+	double a, b;
+
+	if (!ed->has_ref)
+		return 0;
+	a = td_row_value(&ed->d, row);
+	b = td_row_value(&ed->ref, row);
+	return memcmp(&a, &b, sizeof(a)) != 0;
 }
 
 const char *
@@ -61,8 +100,13 @@ td_editor_filename(const struct td_editor *ed)
 static int
 showing_preview(const struct td_editor *ed)
 {
-	return ed->mode == TD_ED_EDIT && ed->preview_ok &&
-	    memcmp(&ed->pd.v[ed->row], &ed->d.v[ed->row], sizeof(double)) != 0;
+	double a, b;
+
+	if (ed->mode != TD_ED_EDIT || !ed->preview_ok)
+		return 0;
+	a = td_row_value(&ed->pd, ed->row);
+	b = td_row_value(&ed->d, ed->row);
+	return memcmp(&a, &b, sizeof(a)) != 0;
 }
 
 const struct td_results *
@@ -95,6 +139,8 @@ td_editor_ctx(const struct td_editor *ed)
 		return TD_CTX_PICKER;
 	case TD_ED_HELP:
 		return TD_CTX_HELP;
+	case TD_ED_GOAL:
+		return TD_CTX_GOAL;
 	default:
 		return TD_CTX_TABLE;
 	}
@@ -113,16 +159,19 @@ update_preview(struct td_editor *ed)
 	ed->msg_error = 0;
 	if (n < 0) {
 		td_editor_msg(ed, 1, "%s: the text is too long",
-		    td_params[ed->row].key);
+		    row_key(ed->row));
 		return;
 	}
-	if (td_param_parse(ed->row, text, (size_t)n, &v, ed->msg,
-	    sizeof(ed->msg)) != 0) {
+	if ((ed->row < TD_NPARAM ?
+	    td_param_parse(ed->row, text, (size_t)n, &v, ed->msg,
+	    sizeof(ed->msg)) :
+	    td_limit_parse(ed->row - TD_NPARAM, text, (size_t)n, &v, ed->msg,
+	    sizeof(ed->msg))) != 0) {
 		ed->msg_error = 1;
 		return;
 	}
 	ed->pd = ed->d;
-	ed->pd.v[ed->row] = v;
+	*row_slot(&ed->pd, ed->row) = v;
 	if (td_design_check(&ed->pd, ed->msg, sizeof(ed->msg)) != 0) {
 		ed->msg_error = 1;
 		return;
@@ -141,28 +190,29 @@ start_edit(struct td_editor *ed, int first)
 		td_le_insert(&ed->le, (wchar_t)first);
 	} else {
 		char num[TD_NUM_BUF];
-		td_num_format(ed->d.v[ed->row], num);
+		td_num_format(td_row_value(&ed->d, ed->row), num);
 		td_le_set(&ed->le, num);
 	}
 	update_preview(ed);
 }
 
-/* Replaces one committed value, recording the step for undo. */
-static void
-set_value(struct td_editor *ed, int id, double v)
+/* Replaces one committed value (an input or a limit), recording the
+ * step for undo; the caller has checked the design it makes. */
+void
+td_editor_set_row(struct td_editor *ed, int row, double v)
 {
-	double old = ed->d.v[id];
+	double *slot = row_slot(&ed->d, row), old = *slot;
 	char num[TD_NUM_BUF];
 
 	if (memcmp(&old, &v, sizeof(v)) == 0)
 		return;
-	if (td_undo_push(&ed->undo, id, old, v) != 0)
+	if (td_undo_push(&ed->undo, row, old, v) != 0)
 		td_editor_msg(ed, 1, "out of memory: this edit cannot be undone");
-	ed->d.v[id] = v;
+	*slot = v;
 	td_compute(&ed->d, &ed->r);
 	if (!ed->msg_error) {
 		td_num_format(v, num);
-		td_editor_msg(ed, 0, "%s = %s", td_params[id].key, num);
+		td_editor_msg(ed, 0, "%s = %s", row_key(row), num);
 	}
 }
 
@@ -173,13 +223,13 @@ commit(struct td_editor *ed)
 		/* Enter is refused; the reason stays on the message line. */
 		if (!ed->msg[0])
 			td_editor_msg(ed, 1, "%s: not a valid value",
-			    td_params[ed->row].key);
+			    row_key(ed->row));
 		return;
 	}
 	ed->mode = TD_ED_TABLE;
 	ed->msg[0] = '\0';
 	ed->msg_error = 0;
-	set_value(ed, ed->row, ed->pd.v[ed->row]);
+	td_editor_set_row(ed, ed->row, td_row_value(&ed->pd, ed->row));
 }
 
 static void
@@ -193,7 +243,7 @@ step_valves(struct td_editor *ed, int dir)
 		    p->min + 1, p->max);
 		return;
 	}
-	set_value(ed, TD_P_LEVEL_VALVES, v);
+	td_editor_set_row(ed, TD_P_LEVEL_VALVES, v);
 }
 
 static void
@@ -208,12 +258,12 @@ undo_redo(struct td_editor *ed, int redo)
 		    "Nothing to undo");
 		return;
 	}
-	ed->d.v[s->id] = redo ? s->after : s->before;
+	*row_slot(&ed->d, s->id) = redo ? s->after : s->before;
 	ed->row = s->id;
 	td_compute(&ed->d, &ed->r);
-	td_num_format(ed->d.v[s->id], num);
+	td_num_format(td_row_value(&ed->d, s->id), num);
 	td_editor_msg(ed, 0, "%s: %s = %s", redo ? "Redo" : "Undo",
-	    td_params[s->id].key, num);
+	    row_key(s->id), num);
 }
 
 static void
@@ -221,9 +271,115 @@ move_row(struct td_editor *ed, int to)
 {
 	if (to < 0)
 		to = 0;
-	if (to >= TD_NPARAM)
-		to = TD_NPARAM - 1;
+	if (to >= TD_NROWS)
+		to = TD_NROWS - 1;
 	ed->row = to;
+}
+
+/* r: marks the design as the reference, or clears the reference. */
+static void
+toggle_ref(struct td_editor *ed)
+{
+	if (ed->has_ref) {
+		ed->has_ref = 0;
+		td_editor_msg(ed, 0, "Reference cleared");
+		return;
+	}
+	ed->has_ref = 1;
+	ed->ref = ed->d;
+	ed->ref_r = ed->r;
+	td_editor_msg(ed, 0, "Reference set: the outputs show their change "
+	    "from this design; r again clears it");
+}
+
+static const char *const sort_names[] = { "thesis order", "vertical",
+	"roll", "hunting" };
+
+static void
+sens_key(struct td_editor *ed, enum td_action a)
+{
+	char num[TD_NUM_BUF];
+
+	switch (a) {
+	case TD_A_SENS:
+		ed->sens.open = !ed->sens.open;
+		ed->sens.top = 0;
+		ed->sens.top_for = ed->row;
+		if (ed->sens.open)
+			td_editor_msg(ed, 0, "Table 2: T sorts, %% sets the step");
+		break;
+	case TD_A_SENS_SORT:
+		ed->sens.sort = ed->sens.sort + 1 < TD_NOUT ? ed->sens.sort + 1 :
+		    -1;
+		ed->sens.open = 1;
+		ed->sens.top = 0;
+		ed->sens.top_for = ed->row;
+		td_editor_msg(ed, 0, "Table 2 sorted by %s%s",
+		    sort_names[ed->sens.sort + 1],
+		    ed->sens.sort < 0 ? "" : " (largest effect first)");
+		break;
+	default: /* TD_A_SENS_STEP */
+		td_num_format(ed->sens.step, num);
+		ed->mode = TD_ED_PROMPT;
+		ed->prompt_kind = TD_PROMPT_STEP;
+		ed->prompt_label = "Table 2 step, %: ";
+		ed->prompt_first = 0;
+		td_le_set(&ed->prompt, num);
+		ed->sens.open = 1;
+		break;
+	}
+}
+
+/* The step typed at its prompt: 0 < step < 100. */
+int
+td_editor_key_step(struct td_editor *ed, enum td_action a, int key)
+{
+	char text[TD_LE_MAX * 4 + 1];
+	double v;
+	int n;
+
+	switch (a) {
+	case TD_A_CANCEL:
+		ed->mode = TD_ED_TABLE;
+		td_editor_msg(ed, 0, "Step kept at %g %%", ed->sens.step);
+		return TD_F_HANDLED | TD_F_REDRAW;
+	case TD_A_COMMIT:
+		n = td_le_text(&ed->prompt, text, sizeof(text));
+		if (n <= 0 || td_num_parse(text, (size_t)n, &v) != TD_NUM_OK ||
+		    !(v > 0 && v < 100)) {
+			td_editor_msg(ed, 1, "the step is a percentage greater "
+			    "than 0 and less than 100, such as 10 or 2.5");
+			return TD_F_HANDLED | TD_F_REDRAW;
+		}
+		ed->sens.step = v;
+		ed->mode = TD_ED_TABLE;
+		td_editor_msg(ed, 0, "Table 2 step: %g %%", v);
+		return TD_F_HANDLED | TD_F_REDRAW;
+	default:
+		n = td_editor_field_key(&ed->prompt, a, key);
+		return n < 0 ? 0 : TD_F_HANDLED | TD_F_REDRAW;
+	}
+}
+
+int
+td_editor_sens(struct td_editor *ed)
+{
+	struct td_sens_panel *p = &ed->sens;
+	const struct td_design *d = td_editor_shown(ed);
+
+	if (p->valid && p->of_sort == p->sort && p->of_step == p->step &&
+	    memcmp(p->of.v, d->v, sizeof(d->v)) == 0 &&
+	    memcmp(p->of.lim, d->lim, sizeof(d->lim)) == 0)
+		return p->n;
+	p->n = td_sens_table(d, td_editor_results(ed, NULL), p->step, p->rows);
+	p->nlevers = td_sens_levers(p->rows, p->n, p->levers, TD_SENS_LEVERS);
+	if (p->sort >= 0)
+		td_sens_sort(p->rows, p->n, p->sort);
+	p->of = *d;
+	p->of_sort = p->sort;
+	p->of_step = p->step;
+	p->valid = 1;
+	return p->n;
 }
 
 static int
@@ -253,7 +409,7 @@ key_table(struct td_editor *ed, enum td_action a, int key)
 		move_row(ed, 0);
 		break;
 	case TD_A_LAST:
-		move_row(ed, TD_NPARAM - 1);
+		move_row(ed, TD_NROWS - 1);
 		break;
 	case TD_A_EDIT:
 		start_edit(ed, 0);
@@ -286,6 +442,20 @@ key_table(struct td_editor *ed, enum td_action a, int key)
 		ed->help_back = ed->mode;
 		ed->help_top = 0;
 		ed->mode = TD_ED_HELP;
+		break;
+	case TD_A_SENS:
+	case TD_A_SENS_SORT:
+	case TD_A_SENS_STEP:
+		sens_key(ed, a);
+		break;
+	case TD_A_GOAL:
+		td_editor_goal_open(ed);
+		break;
+	case TD_A_REF:
+		toggle_ref(ed);
+		break;
+	case TD_A_REPORT:
+		td_editor_report(ed);
 		break;
 	default:
 		if (key > 0 && key < 0x80 && strchr(TD_EDIT_START_CHARS, key))
@@ -394,7 +564,12 @@ td_editor_key(struct td_editor *ed, int key)
 		f = key_edit(ed, a, key);
 		break;
 	case TD_ED_PROMPT:
-		f = td_editor_key_prompt(ed, a, key);
+		f = ed->prompt_kind == TD_PROMPT_STEP ?
+		    td_editor_key_step(ed, a, key) :
+		    td_editor_key_prompt(ed, a, key);
+		break;
+	case TD_ED_GOAL:
+		f = td_editor_key_goal(ed, a, key);
 		break;
 	case TD_ED_ASK:
 		f = td_editor_key_ask(ed, a);
@@ -415,7 +590,7 @@ td_editor_key(struct td_editor *ed, int key)
 int
 td_editor_select(struct td_editor *ed, int row)
 {
-	if (ed->mode != TD_ED_TABLE || row < 0 || row >= TD_NPARAM)
+	if (ed->mode != TD_ED_TABLE || row < 0 || row >= TD_NROWS)
 		return 0;
 	ed->row = row;
 	ed->msg[0] = '\0';

@@ -1,14 +1,17 @@
 /* The editor's file actions: open (the preset picker), save, save as,
- * the questions before overwriting or quitting, and what follows them. */
+ * the questions before overwriting or quitting, what follows them, and
+ * the Markdown report. */
 #include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "td_editor.h"
 #include "td_error.h"
 #include "td_preset.h"
+#include "td_report.h"
 
 #define MAX_PICKS 256
 
@@ -71,6 +74,8 @@ ask(struct td_editor *ed, enum td_ask_kind kind, const char *path)
 		    "%s %s; overwrite it? (y)es (n)o", path,
 		    strcmp(path, ed->path) == 0 ?
 		    "changed on disk since it was read" : "exists");
+		break;
+	case TD_ASK_RESTORE: /* asked by td_editor_offer_recovery */
 		break;
 	}
 }
@@ -182,6 +187,7 @@ td_editor_save_as(struct td_editor *ed)
 		snprintf(def, sizeof(def), "%s", ed->path);
 	}
 	ed->mode = TD_ED_PROMPT;
+	ed->prompt_kind = TD_PROMPT_SAVE_AS;
 	ed->prompt_label = "Save as: ";
 	ed->prompt_first = 0;
 	td_le_set(&ed->prompt, def);
@@ -230,6 +236,8 @@ td_editor_quit(struct td_editor *ed)
 int
 td_editor_key_ask(struct td_editor *ed, enum td_action a)
 {
+	if (ed->ask == TD_ASK_RESTORE)
+		return td_editor_key_restore(ed, a);
 	switch (a) {
 	case TD_A_YES:
 		if (ed->ask == TD_ASK_OVERWRITE) {
@@ -414,4 +422,57 @@ td_editor_key_picker(struct td_editor *ed, enum td_action a, int key)
 		break;
 	}
 	return TD_F_HANDLED | TD_F_REDRAW;
+}
+
+int
+td_editor_report_path(const struct td_editor *ed, char *buf, size_t size)
+{
+	size_t pl = strlen(ed->path), sl = strlen(TD_PRESET_SUFFIX);
+	int n;
+
+	if (!ed->path[0]) {
+		char cwd[TD_PATH_MAX];
+		if (!getcwd(cwd, sizeof(cwd)))
+			n = snprintf(buf, size, "truckdyn-report.md");
+		else
+			n = snprintf(buf, size, "%s%struckdyn-report.md", cwd,
+			    strcmp(cwd, "/") == 0 ? "" : "/");
+	} else if (pl > sl && strcmp(ed->path + pl - sl, TD_PRESET_SUFFIX) == 0) {
+		n = snprintf(buf, size, "%.*s.md", (int)(pl - sl), ed->path);
+	} else {
+		n = snprintf(buf, size, "%s.md", ed->path);
+	}
+	return n < 0 || (size_t)n >= size ? -1 : 0;
+}
+
+/* w: the report of the committed design, written as a whole or not at
+ * all, like a preset. */
+void
+td_editor_report(struct td_editor *ed)
+{
+	char path[TD_PATH_MAX];
+	struct td_error err;
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *f;
+
+	if (td_editor_report_path(ed, path, sizeof(path)) != 0) {
+		td_editor_msg(ed, 1, "the report's path is too long");
+		return;
+	}
+	if (!(f = open_memstream(&buf, &len))) {
+		td_editor_msg(ed, 1, "out of memory: no report written");
+		return;
+	}
+	td_report_markdown(f, &ed->d, &ed->r, td_editor_filename(ed));
+	if (fclose(f) != 0 || !buf) {
+		free(buf);
+		td_editor_msg(ed, 1, "out of memory: no report written");
+		return;
+	}
+	if (td_atomic_write(path, buf, len, &err) != 0)
+		error_msg(ed, &err);
+	else
+		td_editor_msg(ed, 0, "Report written to %s", path);
+	free(buf);
 }

@@ -48,7 +48,7 @@ translate(int r, wint_t ch)
 		{ KEY_HOME, TD_K_HOME }, { KEY_END, TD_K_END },
 		{ KEY_PPAGE, TD_K_PGUP }, { KEY_NPAGE, TD_K_PGDN },
 		{ KEY_BACKSPACE, TD_K_BACKSPACE }, { KEY_DC, TD_K_DELETE },
-		{ KEY_ENTER, TD_K_ENTER }, { KEY_BTAB, TD_K_TAB },
+		{ KEY_ENTER, TD_K_ENTER }, { KEY_BTAB, TD_K_BTAB },
 	};
 
 	if (r == KEY_CODE_YES) {
@@ -196,6 +196,56 @@ loop(struct td_editor *ed)
 	return 128 + got_signal;
 }
 
+/* The screen, or NULL after saying why the terminal cannot serve: no
+ * TERM, a type with no terminfo entry (newterm() returns NULL where
+ * initscr() would exit), or one that cannot move the cursor (dumb). */
+static SCREEN *
+open_terminal(void)
+{
+	static const char batch[] =
+	    "use 'truckdyn --batch' for a report without the editor.\n";
+	const char *t = getenv("TERM");
+	SCREEN *scr;
+
+	if (!t || !t[0]) {
+		fprintf(stderr, "truckdyn: TERM is not set, so the editor cannot "
+		    "drive this terminal;\n%s", batch);
+		return NULL;
+	}
+	switch (td_tui_term_check(t)) {
+	case TD_TERM_UNKNOWN:
+		fprintf(stderr, "truckdyn: unknown terminal type '%s' (no terminfo "
+		    "entry), so the editor cannot run;\n%s", t, batch);
+		return NULL;
+	case TD_TERM_NO_CURSOR:
+		fprintf(stderr, "truckdyn: the terminal type '%s' cannot move the "
+		    "cursor, so the editor cannot run;\n%s", t, batch);
+		return NULL;
+	default:
+		break;
+	}
+	if (!(scr = newterm(NULL, stdout, stdin)))
+		fprintf(stderr, "truckdyn: cannot open the terminal '%s';\n%s", t,
+		    batch);
+	return scr;
+}
+
+static void
+keep_changes(const struct td_editor *ed)
+{
+	char where[TD_PATH_MAX];
+	struct td_error err;
+	int r = td_editor_write_recovery(ed, where, sizeof(where), &err);
+
+	if (r > 0)
+		fprintf(stderr, "truckdyn: unsaved changes kept in %s; the next "
+		    "start on %s offers to restore them.\n", where,
+		    td_editor_filename(ed));
+	else if (r < 0)
+		fprintf(stderr, "truckdyn: unsaved changes lost: %.*s\n",
+		    (int)strcspn(err.msg, "\n"), err.msg);
+}
+
 int
 td_tui_run(struct td_design *d, const struct td_tui_options *o)
 {
@@ -230,11 +280,7 @@ td_tui_run(struct td_design *d, const struct td_tui_options *o)
 	for (int i = 0; i < 2; i++)
 		sigaction(sigs[i], &sa, &old[i]);
 
-	if (!(scr = newterm(NULL, stdout, stdin))) {
-		const char *t = getenv("TERM");
-		fprintf(stderr, "truckdyn: cannot use the terminal type '%s';\n"
-		    "use 'truckdyn --batch' for a report without the editor.\n",
-		    t ? t : "");
+	if (!(scr = open_terminal())) {
 		rc = TD_EX_USAGE;
 		goto out;
 	}
@@ -255,10 +301,15 @@ td_tui_run(struct td_design *d, const struct td_tui_options *o)
 		mouseinterval(0);
 	}
 
+	td_editor_offer_recovery(ed);
 	rc = loop(ed);
 
 	endwin();
 	delscreen(scr);
+	/* A signal or a lost terminal: keep the unsaved changes, once the
+	 * terminal is itself again. */
+	if (rc != 0)
+		keep_changes(ed);
 out:
 	for (int i = 0; i < 2; i++)
 		sigaction(sigs[i], &old[i], NULL);

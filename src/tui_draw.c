@@ -1,7 +1,10 @@
-/* The main screen: title, input table, outputs, message line, key bar.
+/* The main screen: title, input table with the design limits, outputs
+ * (with their change from a reference design), the sensitivity panel,
+ * the goal-seek screen, message line, key bar.
  * Everything is drawn on stdscr and clipped to it, so no window of zero
  * or negative size ever exists. */
 #include <curses.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <wchar.h>
@@ -28,6 +31,8 @@ static const struct {
 	[TD_R_KEY] = { COLOR_CYAN, A_REVERSE, A_REVERSE },
 	[TD_R_EDIT] = { -1, A_UNDERLINE | A_BOLD, A_UNDERLINE | A_BOLD },
 	[TD_R_QUESTION] = { COLOR_YELLOW, A_BOLD, A_BOLD | A_REVERSE },
+	[TD_R_LEVER] = { -1, A_BOLD, A_BOLD },
+	[TD_R_LEVER_SEL] = { -1, A_BOLD | A_REVERSE, A_BOLD | A_REVERSE },
 };
 
 static struct td_tui_look look;
@@ -41,6 +46,10 @@ struct layout {
 	int vw, uw, labw; /* value, unit and label columns */
 	int ty, th;  /* table rows: first screen row and how many */
 	int info_y, msg_y, bar_y;
+	/* The sensitivity panel: 0 closed, 1 under compact outputs in the
+	 * outputs pane, 2 in a pane of its own right of the outputs. */
+	int panel;
+	int px, pw;
 };
 static struct layout lay;
 
@@ -99,8 +108,20 @@ td_tui_put(int y, int x, int width, const char *s, enum td_role role,
 	memset(&st, 0, sizeof(st));
 	while (left > 0 && n < sizeof(buf) / sizeof(buf[0]) - 2) {
 		wchar_t wc;
-		size_t k = mbrtowc(&wc, s, left, &st);
+		size_t k;
 		int w;
+		/* Printable ASCII, most of the screen, needs no conversion. */
+		if ((unsigned char)*s >= 0x20 && (unsigned char)*s < 0x7f) {
+			if (used + 1 > width) {
+				cut = 1;
+				break;
+			}
+			buf[n++] = (wchar_t)*s++;
+			used++;
+			left--;
+			continue;
+		}
+		k = mbrtowc(&wc, s, left, &st);
 		if (k == (size_t)-1 || k == (size_t)-2) {
 			wc = L'?';
 			k = 1;
@@ -140,23 +161,47 @@ td_tui_put(int y, int x, int width, const char *s, enum td_role role,
 	return used;
 }
 
+/* The table's columns for a table lw wide. */
 static void
-compute_layout(struct td_editor *ed)
+table_columns(void)
 {
-	lay.rw = COLS * 3 / 10 > 28 ? COLS * 3 / 10 : 28;
-	lay.lw = COLS - lay.rw - 1;
-	lay.rx = lay.lw + 1;
 	lay.vw = lay.lw >= 70 ? 14 : 10;
 	lay.uw = lay.lw - 4 - 28 - 1 - lay.vw - 1;
 	if (lay.uw > 19)
 		lay.uw = 19;
 	if (lay.uw < 8) {
 		lay.uw = lay.lw - 4 - 16 - 1 - lay.vw - 1;
-		lay.uw = lay.uw > 8 ? 8 : lay.uw < 0 ? 0 : lay.uw;
+		lay.uw = lay.uw > 8 ? 8 : lay.uw < 5 ? 0 : lay.uw;
 	}
 	lay.labw = lay.lw - 4 - lay.vw - 1 - (lay.uw ? lay.uw + 1 : 0);
 	if (lay.labw > 28)
 		lay.labw = 28;
+}
+
+static void
+compute_layout(struct td_editor *ed)
+{
+	int panel = ed->sens.open && ed->mode != TD_ED_GOAL;
+
+	lay.panel = 0;
+	lay.rw = COLS * 3 / 10 > 28 ? COLS * 3 / 10 : 28;
+	lay.lw = COLS - lay.rw - 1;
+	if (panel && COLS >= 120) {
+		/* Wide: table | outputs | Table 2. */
+		lay.panel = 2;
+		lay.rw = 30;
+		lay.pw = 42 + (COLS - 120) / 2;
+		lay.lw = COLS - lay.rw - lay.pw - 2;
+		lay.px = lay.lw + 1 + lay.rw + 1;
+	} else if (panel) {
+		/* Narrow: a slimmer table, Table 2 under compact outputs. */
+		lay.panel = 1;
+		lay.lw = COLS - 44;
+		lay.lw = lay.lw > 36 ? 36 : lay.lw < 29 ? 29 : lay.lw;
+		lay.rw = COLS - lay.lw - 1;
+	}
+	lay.rx = lay.lw + 1;
+	table_columns();
 	lay.ty = 2;
 	lay.th = LINES - 5;
 	lay.info_y = LINES - 3;
@@ -168,8 +213,8 @@ compute_layout(struct td_editor *ed)
 		ed->top = ed->row;
 	if (ed->row >= ed->top + lay.th)
 		ed->top = ed->row - lay.th + 1;
-	if (ed->top > TD_NPARAM - lay.th)
-		ed->top = TD_NPARAM - lay.th;
+	if (ed->top > TD_NROWS - lay.th)
+		ed->top = TD_NROWS - lay.th;
 	if (ed->top < 0)
 		ed->top = 0;
 }
@@ -191,17 +236,38 @@ draw_title(const struct td_editor *ed)
 }
 
 static void
+row_text(int i, const char **label, const char **unit, int *item)
+{
+	if (i < TD_NPARAM) {
+		*label = td_params[i].label;
+		*unit = td_params[i].unit;
+		*item = td_params[i].item;
+	} else {
+		*label = td_limits[i - TD_NPARAM].label;
+		*unit = td_limits[i - TD_NPARAM].unit;
+		*item = -(i - TD_NPARAM + 1);
+	}
+}
+
+static void
 draw_row(struct td_editor *ed, int i, int y)
 {
-	const struct td_param *p = &td_params[i];
 	int sel = i == ed->row;
 	enum td_role role = sel ? TD_R_SELECTED : TD_R_NORMAL;
 	char buf[64], num[TD_NUM_BUF];
-	int vx = 4 + lay.labw + 1;
+	const char *label, *unit;
+	int vx = 4 + lay.labw + 1, item;
 
-	snprintf(buf, sizeof(buf), "%2d.", p->item);
+	row_text(i, &label, &unit, &item);
+	if (item > 0)
+		snprintf(buf, sizeof(buf), "%2d.", item);
+	else
+		snprintf(buf, sizeof(buf), "L%d.", -item);
 	td_tui_put(y, 0, 4, buf, role, 1);
-	td_tui_put(y, 4, lay.labw + 1, p->label, role, 1);
+	/* An input that differs from the reference design is marked. */
+	if (td_editor_ref_differs(ed, i))
+		td_tui_put(y, 3, 1, look.utf8 ? "\xe2\x80\xa2" : "*", role, 0);
+	td_tui_put(y, 4, lay.labw + 1, label, role, 1);
 	if (sel && ed->mode == TD_ED_EDIT) {
 		/* The field: typed text, scrolled to keep the cursor shown. */
 		char text[TD_LE_MAX * 4 + 1];
@@ -213,7 +279,7 @@ draw_row(struct td_editor *ed, int i, int y)
 		cursor_x = vx + td_le_width(&ed->le, first, ed->le.cur);
 	} else {
 		int w;
-		td_num_format(ed->d.v[i], num);
+		td_num_format(td_row_value(&ed->d, i), num);
 		w = (int)strlen(num);
 		if (w < lay.vw)
 			td_tui_put(y, vx, lay.vw - w, "", role, 1);
@@ -222,7 +288,7 @@ draw_row(struct td_editor *ed, int i, int y)
 	}
 	if (lay.uw) {
 		td_tui_put(y, vx + lay.vw, 1, "", role, 1);
-		td_tui_put(y, vx + lay.vw + 1, lay.uw, p->unit, role, 1);
+		td_tui_put(y, vx + lay.vw + 1, lay.uw, unit, role, 1);
 	}
 	/* Spare room up to the separator stays in the row's colour. */
 	{
@@ -230,6 +296,14 @@ draw_row(struct td_editor *ed, int i, int y)
 		if (end < lay.lw)
 			td_tui_put(y, end, lay.lw - end, "", role, 1);
 	}
+}
+
+static void
+rule(int x)
+{
+	for (int y = 1; y < lay.info_y; y++)
+		td_tui_put(y, x, 1, look.utf8 ? "\xe2\x94\x82" : "|",
+		    TD_R_NORMAL, 0);
 }
 
 static void
@@ -243,26 +317,34 @@ draw_table(struct td_editor *ed)
 	if (lay.uw)
 		td_tui_put(1, 4 + lay.labw + 1 + lay.vw + 1, lay.uw, "Unit",
 		    TD_R_HEADER, 0);
-	for (int k = 0; k < lay.th && ed->top + k < TD_NPARAM; k++)
+	for (int k = 0; k < lay.th && ed->top + k < TD_NROWS; k++)
 		draw_row(ed, ed->top + k, lay.ty + k);
-	for (int y = 1; y < lay.info_y; y++)
-		td_tui_put(y, lay.lw, 1, look.utf8 ? "\xe2\x94\x82" : "|",
-		    TD_R_NORMAL, 0);
 }
 
+/* ---- the outputs ---- */
+
+/* Where the outputs go, and what they are compared with. */
+struct pane {
+	int x, w, y, y1;   /* text from column x, w wide, lines y..y1-1 */
+	const struct td_design *d;
+	const struct td_results *r;
+	const struct td_results *ref; /* NULL: no change shown */
+	const char *ref_word;         /* "reference", "now" */
+};
+
 /* One output line: text in a role, then plain text after it. */
-static int
-out_line(int y, const char *value, enum td_role role, const char *rest)
+static void
+out_line(struct pane *p, const char *value, enum td_role role,
+    const char *rest)
 {
 	int used;
 
-	if (y >= lay.info_y)
-		return y;
-	used = td_tui_put(y, lay.rx + 1, lay.rw - 1, value, role, 0);
+	if (p->y >= p->y1)
+		return;
+	used = td_tui_put(p->y, p->x, p->w, value, role, 0);
 	if (rest && rest[0])
-		td_tui_put(y, lay.rx + 1 + used, lay.rw - 1 - used, rest,
-		    TD_R_NORMAL, 0);
-	return y + 1;
+		td_tui_put(p->y, p->x + used, p->w - used, rest, TD_R_NORMAL, 0);
+	p->y++;
 }
 
 static const char *
@@ -275,69 +357,448 @@ marker(enum td_band b)
 	return "";
 }
 
-static int
-band_value(int y, double v, const char *unit, enum td_band b, double lo,
-    double hi)
-{
-	char val[64], band[48];
-	const char *dash = look.utf8 ? "\xe2\x80\x93" : "-";
+/* The outputs in the order shown; each has a value or not. */
+enum { O_VERT, O_ROLL, O_CENTER, O_HUNT, O_MARGIN, O_ONSET, O_COUNT };
 
-	snprintf(val, sizeof(val), "%.3f %s%s", v, unit, marker(b));
-	snprintf(band, sizeof(band), " (%.2f%s%.2f)", lo, dash, hi);
-	return out_line(y, val, b == TD_BAND_OK ? TD_R_OK : TD_R_BAND, band);
+static int
+out_value(const struct td_results *r, int o, double *v)
+{
+	int crit = r->hunting_status == TD_HUNT_CRITICAL;
+
+	switch (o) {
+	case O_VERT:
+		*v = r->vertical_hz;
+		return 1;
+	case O_ROLL:
+		*v = r->roll_hz;
+		return r->roll_status == TD_ROLL_OK;
+	case O_CENTER:
+		*v = r->roll_center_in;
+		return 1;
+	case O_HUNT:
+		*v = r->hunting_mph;
+		return crit;
+	case O_MARGIN:
+		*v = r->hunting_margin;
+		return crit;
+	default:
+		*v = r->onset_hz;
+		return crit;
+	}
+}
+
+static const char *const out_unit[O_COUNT] = { "Hz", "Hz", "in", "mph", "",
+	"Hz" };
+
+/* The change of output o from the comparison results: "+0.012 Hz
+ * (+1.02 %)", or only the percentage when brief. */
+static void
+delta_text(const struct pane *p, int o, int brief, char *buf, size_t size)
+{
+	const char *d = look.utf8 ? "\xce\x94" : (brief ? "d" : "vs ref");
+	double a, b;
+	int ha = out_value(p->ref, o, &a), hb = out_value(p->r, o, &b);
+
+	if (!ha || !hb) {
+		snprintf(buf, size, "%s%sn/a (%s: %s)", d, brief ? "" : " ",
+		    p->ref_word, ha ? "a value" : "none");
+		if (brief)
+			snprintf(buf, size, "%sn/a", d);
+		return;
+	}
+	if (brief) {
+		if (a != 0)
+			snprintf(buf, size, "%s%+.2f%%", d, 100 * (b - a) / a);
+		else
+			snprintf(buf, size, "%s%+.3g", d, b - a);
+		return;
+	}
+	if (a != 0)
+		snprintf(buf, size, "%s %+.3f%s%s (%+.2f %%)", d, b - a,
+		    out_unit[o][0] ? " " : "", out_unit[o], 100 * (b - a) / a);
+	else
+		snprintf(buf, size, "%s %+.3f%s%s", d, b - a,
+		    out_unit[o][0] ? " " : "", out_unit[o]);
 }
 
 static void
-draw_outputs(const struct td_editor *ed)
+band_text(const struct td_design *d, int o, char *buf, size_t size)
 {
-	int preview, y = 1;
-	const struct td_results *r = td_editor_results(ed, &preview);
-	int gap = lay.info_y - 1 >= 15; /* room for blank lines between */
-	char val[64];
+	const char *dash = look.utf8 ? "\xe2\x80\x93" : "-";
 
-	y = out_line(y, preview ? "Results (preview)" : "Results",
-	    preview ? TD_R_PREVIEW : TD_R_HEADER, NULL);
-	y += gap;
-	y = out_line(y, "Vertical natural frequency", TD_R_NORMAL, NULL);
-	y = band_value(y, r->vertical_hz, "Hz", r->vertical_band,
-	    TD_VERTICAL_HZ_MIN, TD_VERTICAL_HZ_MAX);
-	y += gap;
-	y = out_line(y, "Roll natural frequency", TD_R_NORMAL, NULL);
-	if (r->roll_status == TD_ROLL_OK)
-		y = band_value(y, r->roll_hz, "Hz", r->roll_band,
-		    TD_ROLL_HZ_MIN, TD_ROLL_HZ_MAX);
+	if (o == O_VERT)
+		snprintf(buf, size, " (%.2f%s%.2f)", d->lim[TD_L_VERTICAL_HZ_MIN],
+		    dash, d->lim[TD_L_VERTICAL_HZ_MAX]);
+	else if (o == O_ROLL)
+		snprintf(buf, size, " (%.2f%s%.2f)", d->lim[TD_L_ROLL_HZ_MIN],
+		    dash, d->lim[TD_L_ROLL_HZ_MAX]);
+	else if (o == O_MARGIN)
+		snprintf(buf, size, " (%s%.2f, %g mph)", look.utf8 ?
+		    "\xe2\x89\xa5" : ">=", d->lim[TD_L_REQUIRED_MARGIN],
+		    d->lim[TD_L_MAX_SPEED_MPH]);
 	else
-		y = out_line(y, "unstable in roll", TD_R_BAND, NULL);
-	y += gap;
-	y = out_line(y, "Distance to roll centre", TD_R_NORMAL, NULL);
-	snprintf(val, sizeof(val), "%.3f in", r->roll_center_in);
-	y = out_line(y, val, TD_R_NORMAL, NULL);
-	y += gap;
-	y = out_line(y, "Hunting speed", TD_R_NORMAL, NULL);
-	if (r->hunting_status == TD_HUNT_CRITICAL) {
-		snprintf(val, sizeof(val), "%.3f mph", r->hunting_mph);
-		y = out_line(y, val, TD_R_NORMAL, NULL);
-		y = out_line(y, "linear critical speed", TD_R_NORMAL, NULL);
-		if (r->has_restabilize) {
-			snprintf(val, sizeof(val), "stable again above %.3f mph",
-			    r->restabilize_mph);
-			out_line(y, val, TD_R_NORMAL, NULL);
+		buf[0] = '\0';
+}
+
+/* The value of output o with its marker and role. */
+static enum td_role
+value_text(const struct td_results *r, int o, char *buf, size_t size)
+{
+	const char *stable = look.utf8 ? "none \xe2\x80\x94 stable at all speeds" :
+	    "none - stable at all speeds";
+	double v;
+
+	if (!out_value(r, o, &v)) {
+		if (o == O_ROLL) {
+			snprintf(buf, size, "unstable in roll");
+			return TD_R_BAND;
 		}
-	} else {
-		out_line(y, look.utf8 ? "none \xe2\x80\x94 stable at all speeds" :
-		    "none - stable at all speeds", TD_R_OK, NULL);
+		snprintf(buf, size, "%s", o == O_HUNT ? stable : "none (stable)");
+		return TD_R_OK;
+	}
+	switch (o) {
+	case O_VERT:
+		snprintf(buf, size, "%.3f Hz%s", v, marker(r->vertical_band));
+		return r->vertical_band == TD_BAND_OK ? TD_R_OK : TD_R_BAND;
+	case O_ROLL:
+		snprintf(buf, size, "%.3f Hz%s", v, marker(r->roll_band));
+		return r->roll_band == TD_BAND_OK ? TD_R_OK : TD_R_BAND;
+	case O_MARGIN:
+		snprintf(buf, size, "%.3f%s", v, marker(r->margin_band));
+		return r->margin_band == TD_BAND_OK ? TD_R_OK : TD_R_BAND;
+	default:
+		snprintf(buf, size, "%.3f %s", v, out_unit[o]);
+		return TD_R_NORMAL;
+	}
+}
+
+static const char *const out_label[O_COUNT] = {
+	"Vertical natural frequency", "Roll natural frequency",
+	"Distance to roll centre", "Hunting speed", "Hunting margin",
+	"Hunting frequency at onset"
+};
+static const char *const out_short[O_COUNT] = {
+	"Vert", "Roll", "R.ctr", "Hunt", "Margin", "Onset"
+};
+
+/* Lines the full layout needs, gaps not counted; onset: with the line
+ * of the hunting frequency at onset. */
+static int
+full_lines(const struct pane *p, int onset)
+{
+	/* heading, five blocks, "linear critical speed", the onset */
+	int n = 1 + 2 * 5 + 1 + onset;
+
+	if (p->r->hunting_status == TD_HUNT_CRITICAL && p->r->has_restabilize)
+		n++;
+	if (p->ref)
+		n += 5;
+	return n;
+}
+
+/* Label, value and band lines for each output, blank lines between when
+ * there is room; the onset frequency goes with the hunting speed. */
+static void
+draw_full(struct pane *p, int gap, int onset)
+{
+	static const int blocks[] = { O_VERT, O_ROLL, O_CENTER, O_HUNT, O_MARGIN };
+	char val[96], rest[64];
+
+	for (size_t b = 0; b < sizeof(blocks) / sizeof(blocks[0]); b++) {
+		int o = blocks[b];
+		enum td_role role;
+		double v;
+		p->y += gap;
+		out_line(p, out_label[o], TD_R_NORMAL, NULL);
+		role = value_text(p->r, o, val, sizeof(val));
+		band_text(p->d, o, rest, sizeof(rest));
+		if (o == O_ROLL && p->r->roll_status != TD_ROLL_OK)
+			rest[0] = '\0';
+		if (o == O_MARGIN && !out_value(p->r, o, &v))
+			rest[0] = '\0';
+		out_line(p, val, role, rest);
+		if (o == O_HUNT && out_value(p->r, o, &v)) {
+			out_line(p, "linear critical speed", TD_R_NORMAL, NULL);
+			if (p->r->has_restabilize) {
+				snprintf(val, sizeof(val), "stable again above %.3f mph",
+				    p->r->restabilize_mph);
+				out_line(p, val, TD_R_NORMAL, NULL);
+			}
+			snprintf(val, sizeof(val), "onset at %.3f Hz", p->r->onset_hz);
+			if (onset)
+				out_line(p, val, TD_R_NORMAL, NULL);
+		}
+		if (p->ref) {
+			delta_text(p, o, 0, val, sizeof(val));
+			out_line(p, val, TD_R_NORMAL, NULL);
+		}
+	}
+}
+
+/* One line an output: for narrow panes and short screens. */
+static void
+draw_compact(struct pane *p, int brief)
+{
+	static const int all[] = { O_VERT, O_ROLL, O_CENTER, O_HUNT, O_MARGIN,
+		O_ONSET };
+	static const int few[] = { O_VERT, O_ROLL, O_HUNT, O_MARGIN };
+	const int *list = brief ? few : all;
+	int n = brief ? 4 : 6;
+
+	for (int k = 0; k < n; k++) {
+		int o = list[k], used;
+		char lab[16], val[96], rest[64];
+		enum td_role role;
+		double v;
+		if (p->y >= p->y1)
+			return;
+		snprintf(lab, sizeof(lab), "%-7s", out_short[o]);
+		used = td_tui_put(p->y, p->x, p->w, lab, TD_R_NORMAL, 0);
+		role = value_text(p->r, o, val, sizeof(val));
+		if (!out_value(p->r, o, &v) && o != O_ROLL)
+			snprintf(val, sizeof(val), o == O_HUNT ?
+			    "none (stable)" : "none");
+		if (p->ref)
+			delta_text(p, o, 1, rest + 1, sizeof(rest) - 1), rest[0] = ' ';
+		else
+			band_text(p->d, o, rest, sizeof(rest));
+		if (o == O_MARGIN && !out_value(p->r, o, &v) && !p->ref)
+			rest[0] = '\0';
+		used += td_tui_put(p->y, p->x + used, p->w - used, val, role, 0);
+		td_tui_put(p->y, p->x + used, p->w - used, rest, TD_R_NORMAL, 0);
+		p->y++;
+	}
+}
+
+/* The outputs pane: the full layout when it fits, else one line each. */
+static void
+draw_results(struct pane *p, const char *head, enum td_role hrole, int compact)
+{
+	int room = p->y1 - p->y;
+
+	out_line(p, head, hrole, NULL);
+	if (!compact && full_lines(p, 1) <= room)
+		draw_full(p, full_lines(p, 1) + 6 <= room, 1);
+	else if (!compact && full_lines(p, 0) <= room)
+		draw_full(p, 0, 0);
+	else
+		draw_compact(p, compact > 1);
+}
+
+/* ---- the sensitivity panel ---- */
+
+static void
+pct_cell(const struct td_sens_cell *c, char *buf, size_t size)
+{
+	const char *up = look.utf8 ? "\xe2\x86\x91" : "^";
+	const char *dn = look.utf8 ? "\xe2\x86\x93" : "v";
+	char num[16];
+	double a;
+
+	if (!c->valid) {
+		const char *w = !c->why ? "n/a" : strstr(c->why, "base") ? "(base)" :
+		    strstr(c->why, "invalid") ? "invalid" :
+		    strstr(c->why, "unstable") ? "unstab" :
+		    strstr(c->why, "stable") ? "stable" : "n/a";
+		snprintf(buf, size, "%7s", w);
+		return;
+	}
+	a = fabs(c->pct);
+	if (a == 0)
+		snprintf(num, sizeof(num), "0.00");
+	else if (a < 99.995)
+		snprintf(num, sizeof(num), "%+.2f", c->pct);
+	else if (a < 999.95)
+		snprintf(num, sizeof(num), "%+.1f", c->pct);
+	else if (a < 99999.5)
+		snprintf(num, sizeof(num), "%+.0f", c->pct);
+	else
+		snprintf(num, sizeof(num), "%+.0e", c->pct);
+	snprintf(buf, size, "%*s%s", 6, num, c->pct > 0 ? up : c->pct < 0 ?
+	    dn : " ");
+}
+
+static int
+is_lever(const struct td_sens_panel *sp, int id)
+{
+	for (int k = 0; k < sp->nlevers; k++)
+		if (sp->levers[k] == id)
+			return 1;
+	return 0;
+}
+
+/* The outputs shown as columns, most wanted first when few fit. */
+static int
+panel_columns(const struct td_sens_panel *sp, int n, int *cols)
+{
+	static const int pri[] = { TD_OUT_HUNTING, TD_OUT_VERTICAL, TD_OUT_ROLL };
+	int k = 0;
+
+	if (n >= TD_NOUT) {
+		for (int o = 0; o < TD_NOUT; o++)
+			cols[o] = o;
+		return TD_NOUT;
+	}
+	if (sp->sort >= 0)
+		cols[k++] = sp->sort;
+	for (int i = 0; i < 3 && k < n; i++)
+		if (pri[i] != sp->sort)
+			cols[k++] = pri[i];
+	return k;
+}
+
+static void
+draw_panel(struct td_editor *ed, int x, int y0, int y1, int w)
+{
+	static const char *const heads[TD_NOUT] = { "Vert", "Roll", "Hunt" };
+	static const char *const sorts[] = { "thesis order", "vertical",
+		"roll", "hunting" };
+	struct td_sens_panel *sp = &ed->sens;
+	int n = td_editor_sens(ed), h = y1 - y0 - 3, cols[TD_NOUT], nc, namew;
+	int sel = ed->row, i0 = -1, i1 = -1, y;
+	char buf[512], cell[48];
+	size_t len;
+
+	if (w < 12 || y1 - y0 < 2)
+		return;
+	nc = (w - 15) / 8;
+	nc = panel_columns(sp, nc < 1 ? 1 : nc > 3 ? 3 : nc, cols);
+	namew = w - 8 - 8 * nc;
+	if (namew < 5)
+		namew = 5;
+
+	snprintf(buf, sizeof(buf), "Table 2: %s%g %%, %s", look.utf8 ?
+	    "\xc2\xb1" : "+-", sp->step, sorts[sp->sort + 1]);
+	td_tui_put(y0, x, w, buf, TD_R_HEADER, 1);
+	len = (size_t)snprintf(buf, sizeof(buf), " %-*.*s %-6s", namew, namew,
+	    "Input", "Change");
+	for (int c = 0; c < nc && len < sizeof(buf); c++)
+		len += (size_t)snprintf(buf + len, sizeof(buf) - len, " %7s",
+		    heads[cols[c]]);
+	td_tui_put(y0 + 1, x, w, buf, TD_R_HEADER, 1);
+
+	/* Bring the selected input's rows into view when the selection
+	 * moves (not while it stays, so a fresh sort shows its top). */
+	for (int i = 0; i < n; i++)
+		if (sp->rows[i].id == sel) {
+			if (i0 < 0)
+				i0 = i;
+			i1 = i;
+		}
+	if (h < 1)
+		h = 0;
+	if (i0 >= 0 && sel != sp->top_for) {
+		sp->top_for = sel;
+		if (i1 >= sp->top + h)
+			sp->top = i1 - h + 1;
+		if (i0 < sp->top)
+			sp->top = i0;
+	}
+	if (sp->top > n - h)
+		sp->top = n - h;
+	if (sp->top < 0)
+		sp->top = 0;
+
+	for (y = 0; y < h && sp->top + y < n; y++) {
+		const struct td_sens_row *row = &sp->rows[sp->top + y];
+		const struct td_param *p = &td_params[row->id];
+		int lever = is_lever(sp, row->id), on = row->id == sel;
+		enum td_role role = lever ? (on ? TD_R_LEVER_SEL : TD_R_LEVER) :
+		    on ? TD_R_SELECTED : TD_R_NORMAL;
+		char name[64];
+		if (namew >= 20)
+			snprintf(name, sizeof(name), "%2d. %s", p->item, p->label);
+		else
+			snprintf(name, sizeof(name), "%2d %s", p->item, p->symbol);
+		len = (size_t)snprintf(buf, sizeof(buf), "%s%-*.*s %-6s",
+		    lever ? "*" : " ", namew, namew, name, row->change);
+		for (int c = 0; c < nc && len < sizeof(buf); c++) {
+			pct_cell(&row->cell[cols[c]], cell, sizeof(cell));
+			len += (size_t)snprintf(buf + len, sizeof(buf) - len, " %s",
+			    cell);
+		}
+		if (row->note[0] && len < sizeof(buf))
+			snprintf(buf + len, sizeof(buf) - len, "  %s", row->note);
+		td_tui_put(y0 + 2 + y, x, w, buf, role, 1);
+	}
+
+	/* The footer: why the selected input's cells are empty, else what
+	 * the marks mean. */
+	len = 0;
+	buf[0] = '\0';
+	for (int i = 0; i < n; i++) {
+		const struct td_sens_row *row = &sp->rows[i];
+		if (row->id != sel || !row->note[0] || len >= sizeof(buf))
+			continue;
+		len += (size_t)snprintf(buf + len, sizeof(buf) - len, "%s%s %s: %s",
+		    len ? "; " : "", td_params[sel].symbol, row->change, row->note);
+	}
+	if (!buf[0])
+		snprintf(buf, sizeof(buf), "* bold: the %d strongest hunting levers",
+		    sp->nlevers);
+	td_tui_put(y1 - 1, x, w, buf, TD_R_NORMAL, 1);
+}
+
+static void
+draw_outputs(struct td_editor *ed)
+{
+	int preview;
+	const struct td_results *r = td_editor_results(ed, &preview);
+	struct pane p;
+	char head[64];
+
+	p.x = lay.rx + 1;
+	p.w = lay.rw - 1;
+	p.y = 1;
+	p.y1 = lay.info_y;
+	p.d = td_editor_shown(ed);
+	p.r = r;
+	p.ref = ed->has_ref ? &ed->ref_r : NULL;
+	p.ref_word = "reference";
+	snprintf(head, sizeof(head), "%s%s", preview ? "Results (preview)" :
+	    "Results", ed->has_ref ? (look.utf8 ? ", \xce\x94 from reference" :
+	    ", change from reference") : "");
+	if (lay.panel == 1) {
+		/* Compact outputs, then the panel below them; the roll
+		 * centre and onset go when the panel would be too short. */
+		int brief = lay.info_y - 1 - 7 < 3 + 6;
+		draw_results(&p, head, preview ? TD_R_PREVIEW : TD_R_HEADER,
+		    brief ? 2 : 1);
+		draw_panel(ed, p.x, p.y, lay.info_y, p.w);
+		return;
+	}
+	draw_results(&p, head, preview ? TD_R_PREVIEW : TD_R_HEADER, 0);
+	if (lay.panel == 2) {
+		rule(lay.px - 1);
+		draw_panel(ed, lay.px + 1, 1, lay.info_y, lay.pw - 1);
 	}
 }
 
 static void
 draw_info(const struct td_editor *ed)
 {
-	const struct td_param *p = &td_params[ed->row];
-	char range[128], buf[320];
+	char range[128], buf[512], ref[TD_NUM_BUF + 16] = "";
+	int row = ed->mode == TD_ED_GOAL ? ed->goal.input : ed->row;
 
-	td_param_range(ed->row, range, sizeof(range));
-	snprintf(buf, sizeof(buf), " %s (%s, %s): %s", p->key, p->symbol,
-	    p->unit, range);
+	/* The reference value comes first, so that it is not cut off. */
+	if (td_editor_ref_differs(ed, row)) {
+		char num[TD_NUM_BUF];
+		td_num_format(td_row_value(&ed->ref, row), num);
+		snprintf(ref, sizeof(ref), ", reference %s", num);
+	}
+	if (row < TD_NPARAM) {
+		const struct td_param *p = &td_params[row];
+		td_param_range(row, range, sizeof(range));
+		snprintf(buf, sizeof(buf), " %s%s (%s, %s): %s", p->key, ref,
+		    p->symbol, p->unit, range);
+	} else {
+		const struct td_limit *l = &td_limits[row - TD_NPARAM];
+		char lo[TD_NUM_BUF], hi[TD_NUM_BUF];
+		td_num_format(l->min, lo);
+		td_num_format(l->max, hi);
+		snprintf(buf, sizeof(buf), " %s%s (design limit, %s): greater "
+		    "than %s, up to %s %s", l->key, ref, l->unit, lo, hi, l->unit);
+	}
 	td_tui_put(lay.info_y, 0, COLS, buf, TD_R_NORMAL, 1);
 }
 
@@ -369,20 +830,80 @@ draw_message(struct td_editor *ed)
 	}
 }
 
+static int
+bar_width(const struct td_keybind *b)
+{
+	return (int)(strlen(b->barkey) + 1 + strlen(b->bar) + 2);
+}
+
+/* The labels of the context, in table order; when they do not fit, those
+ * of the highest barprio go first, the last of them first. */
 void
 td_tui_draw_keybar(const struct td_editor *ed, int y)
 {
-	int ctx = td_editor_ctx(ed), x = 0;
+	int ctx = td_editor_ctx(ed), x = 0, total = 0;
+	unsigned char drop[256];
 
+	memset(drop, 0, sizeof(drop));
+	for (size_t i = 0; i < td_nkeytable && i < sizeof(drop); i++) {
+		const struct td_keybind *b = &td_keytable[i];
+		if (b->bar && (b->ctx & ctx))
+			total += bar_width(b);
+	}
+	total -= 2;
+	while (total > COLS) {
+		size_t pick = td_nkeytable;
+		for (size_t i = 0; i < td_nkeytable && i < sizeof(drop); i++) {
+			const struct td_keybind *b = &td_keytable[i];
+			if (!b->bar || !(b->ctx & ctx) || drop[i] || b->barprio <= 0)
+				continue;
+			if (pick == td_nkeytable ||
+			    b->barprio >= td_keytable[pick].barprio)
+				pick = i;
+		}
+		if (pick == td_nkeytable)
+			break;
+		drop[pick] = 1;
+		total -= bar_width(&td_keytable[pick]);
+	}
 	for (size_t i = 0; i < td_nkeytable && x < COLS; i++) {
 		const struct td_keybind *b = &td_keytable[i];
-		if (!b->bar || !(b->ctx & ctx))
+		if (!b->bar || !(b->ctx & ctx) || (i < sizeof(drop) && drop[i]))
 			continue;
 		if (x > 0)
 			x += td_tui_put(y, x, COLS - x, "  ", TD_R_NORMAL, 0);
 		x += td_tui_put(y, x, COLS - x, b->barkey, TD_R_KEY, 0);
 		x += td_tui_put(y, x, COLS - x, " ", TD_R_NORMAL, 0);
 		x += td_tui_put(y, x, COLS - x, b->bar, TD_R_NORMAL, 0);
+	}
+}
+
+/* The goal dialog takes the table's place; the outputs pane shows the
+ * design it would make, with its change from the design as it is. */
+static void
+draw_goal_screen(struct td_editor *ed)
+{
+	struct td_goal *g = &ed->goal;
+	struct pane p;
+
+	td_tui_draw_goal(ed, 0, 1, lay.info_y, lay.lw);
+	rule(lay.lw);
+	p.x = lay.rx + 1;
+	p.w = lay.rw - 1;
+	p.y = 1;
+	p.y1 = lay.info_y;
+	p.ref_word = "now";
+	if (g->solved && g->s.status == TD_SOLVE_OK) {
+		p.d = &g->d;
+		p.r = &g->r;
+		p.ref = &ed->r;
+		draw_results(&p, look.utf8 ? "If applied (\xce\x94 from now)" :
+		    "If applied (change from now)", TD_R_PREVIEW, 0);
+	} else {
+		p.d = &ed->d;
+		p.r = &ed->r;
+		p.ref = NULL;
+		draw_results(&p, "Results (as they are)", TD_R_HEADER, 0);
 	}
 }
 
@@ -406,8 +927,13 @@ td_tui_draw(struct td_editor *ed)
 		td_tui_draw_keybar(ed, lay.bar_y);
 		return;
 	}
-	draw_table(ed);
-	draw_outputs(ed);
+	if (ed->mode == TD_ED_GOAL) {
+		draw_goal_screen(ed);
+	} else {
+		draw_table(ed);
+		rule(lay.lw);
+		draw_outputs(ed);
+	}
 	draw_info(ed);
 	draw_message(ed);
 	td_tui_draw_keybar(ed, lay.bar_y);

@@ -259,7 +259,7 @@ check_state(struct td_editor *ed, int flags)
 		abort();
 	if (ed->mode < TD_ED_TABLE || ed->mode > TD_ED_HELP)
 		abort();
-	if (ed->row < 0 || ed->row >= TD_NPARAM || ed->help_top < 0)
+	if (ed->row < 0 || ed->row >= TD_NROWS || ed->help_top < 0)
 		abort();
 	check_design(&ed->d);
 	check_results(&ed->d, &ed->r);

@@ -185,8 +185,15 @@ test_edit_and_markers(void **state)
 	feed_text("12abc");
 	shot(0);
 	row_of(22, line, sizeof(line));
-	assert_non_null(strstr(line, "lateral_spring_rate = '12abc': not a"));
-	assert_non_null(strstr(line, "allowed"));
+	{
+		/* The library's own reason, as far as the line holds it. */
+		char why[512];
+		double v;
+		assert_int_equal(td_param_parse(TD_P_LATERAL_SPRING_RATE, "12abc",
+		    5, &v, why, sizeof(why)), -1);
+		assert_non_null(strstr(why, "lateral_spring_rate = '12abc': "));
+		assert_memory_equal(line, why, 60);
+	}
 	assert_non_null(strstr(screen, "67.437 mph"));
 	td_tui_feed(&ed, 0, '\r'); /* refused */
 	assert_int_equal(ed.mode, TD_ED_EDIT);

@@ -1,7 +1,9 @@
 /* Unit tests of the editor without a terminal (cmocka): the line editor,
  * the undo stack, the key table and the key dispatcher with its file
- * actions. */
+ * actions, the design limits, the sensitivity panel, goal seeking, the
+ * reference design, the report and recovery files. */
 #include <locale.h>
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -18,6 +20,7 @@
 #include "td_lineedit.h"
 #include "td_num.h"
 #include "td_preset.h"
+#include "td_report.h"
 #include "td_undo.h"
 
 static char tmpdir[256];
@@ -224,7 +227,7 @@ static void
 test_keytable(void **state)
 {
 	static const int ctxs[] = { TD_CTX_TABLE, TD_CTX_EDIT, TD_CTX_PICKER,
-		TD_CTX_ASK, TD_CTX_PROMPT, TD_CTX_HELP };
+		TD_CTX_ASK, TD_CTX_PROMPT, TD_CTX_HELP, TD_CTX_GOAL };
 
 	(void)state;
 	assert_true(td_nkeytable > 20);
@@ -251,6 +254,17 @@ test_keytable(void **state)
 	assert_int_equal(td_keytable_lookup(TD_CTX_EDIT, 'q'), TD_A_NONE);
 	assert_int_equal(td_keytable_lookup(TD_CTX_EDIT, TD_CTRL('g')), TD_A_CANCEL);
 	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, TD_CTRL('z')), TD_A_SUSPEND);
+	/* g is goal seek; the first input is Home alone. */
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, 'g'), TD_A_GOAL);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, TD_K_HOME), TD_A_FIRST);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, 't'), TD_A_SENS);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, 'T'), TD_A_SENS_SORT);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, 'r'), TD_A_REF);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, 'w'), TD_A_REPORT);
+	assert_int_equal(td_keytable_lookup(TD_CTX_GOAL, TD_K_ESC), TD_A_CANCEL);
+	assert_int_equal(td_keytable_lookup(TD_CTX_GOAL, TD_K_TAB), TD_A_NEXT_FIELD);
+	assert_int_equal(td_keytable_lookup(TD_CTX_GOAL, TD_K_BTAB), TD_A_PREV_FIELD);
+	assert_int_equal(td_keytable_lookup(TD_CTX_GOAL, 'q'), TD_A_NONE);
 }
 
 /* ---- the dispatcher ---- */
@@ -726,6 +740,545 @@ test_open(void **state)
 	td_editor_free(&ed);
 }
 
+/* ---- the design limits, rows 19 to 24 ---- */
+
+static void
+test_limits(void **state)
+{
+	struct td_editor ed;
+	struct td_design d;
+
+	(void)state;
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+	/* End goes to the last limit, Home back to the first input. */
+	td_editor_key(&ed, TD_K_END);
+	assert_int_equal(ed.row, TD_NROWS - 1);
+	td_editor_key(&ed, TD_K_HOME);
+	assert_int_equal(ed.row, 0);
+
+	/* Row 13 = 4000: 1.476 Hz, above the 1.2 Hz band... */
+	go_row(&ed, TD_P_VERTICAL_SPRING_RATE);
+	keys(&ed, "4000\n");
+	assert_int_equal(ed.r.vertical_band, TD_BAND_HIGH);
+	/* ...until the upper limit is raised to 1.5 Hz. */
+	go_row(&ed, TD_ROW_LIMIT(TD_L_VERTICAL_HZ_MAX));
+	keys(&ed, "\n");
+	{
+		char t[64];
+		td_le_text(&ed.le, t, sizeof(t));
+		assert_string_equal(t, "1.2");
+	}
+	td_editor_key(&ed, TD_CTRL('u'));
+	keys(&ed, "1.5");
+	{
+		int preview;
+		const struct td_results *r = td_editor_results(&ed, &preview);
+		assert_true(preview);
+		assert_int_equal(r->vertical_band, TD_BAND_OK);
+	}
+	keys(&ed, "\n");
+	assert_true(ed.d.lim[TD_L_VERTICAL_HZ_MAX] == 1.5);
+	assert_int_equal(ed.r.vertical_band, TD_BAND_OK);
+	assert_string_equal(ed.msg, "vertical_hz_max = 1.5");
+
+	/* Refused: an upper limit below the lower one, and out of range. */
+	keys(&ed, "0.5\n");
+	assert_int_equal(ed.mode, TD_ED_EDIT);
+	assert_true(ed.msg_error);
+	assert_non_null(strstr(ed.msg, "must be less than vertical_hz_max"));
+	td_editor_key(&ed, TD_K_ESC);
+	go_row(&ed, TD_ROW_LIMIT(TD_L_MAX_SPEED_MPH));
+	keys(&ed, "-3");
+	assert_true(ed.msg_error);
+	assert_non_null(strstr(ed.msg, "max_speed_mph"));
+	td_editor_key(&ed, TD_K_ESC);
+	/* The hunting margin follows the maximum speed. */
+	keys(&ed, "60\n");
+	assert_true(ed.d.lim[TD_L_MAX_SPEED_MPH] == 60);
+	assert_true(ed.r.hunting_margin > 1.1);
+	assert_int_equal(ed.r.margin_band, TD_BAND_OK);
+
+	/* Undo covers limits; back at the loaded state nothing is modified. */
+	assert_true(td_editor_modified(&ed));
+	keys(&ed, "u");
+	assert_true(ed.d.lim[TD_L_MAX_SPEED_MPH] == 80);
+	assert_int_equal(ed.row, TD_ROW_LIMIT(TD_L_MAX_SPEED_MPH));
+	assert_int_equal(ed.r.margin_band, TD_BAND_LOW);
+	keys(&ed, "u");
+	assert_true(ed.d.lim[TD_L_VERTICAL_HZ_MAX] == 1.2);
+	assert_int_equal(ed.r.vertical_band, TD_BAND_HIGH);
+	keys(&ed, "u");
+	assert_false(td_editor_modified(&ed));
+	td_editor_key(&ed, TD_CTRL('r'));
+	td_editor_key(&ed, TD_CTRL('r'));
+	assert_true(ed.d.lim[TD_L_VERTICAL_HZ_MAX] == 1.5);
+	/* A limit alone makes the design modified. */
+	keys(&ed, "u");
+	assert_true(td_editor_modified(&ed));
+	td_editor_free(&ed);
+}
+
+/* ---- the sensitivity panel ---- */
+
+static void
+test_sens_panel(void **state)
+{
+	struct td_editor ed;
+	struct td_design d, p;
+	struct td_results r;
+	struct td_sens_row want[TD_SENS_MAX_ROWS];
+	int n, ids[TD_SENS_LEVERS];
+
+	(void)state;
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+	assert_false(ed.sens.open);
+	keys(&ed, "t");
+	assert_true(ed.sens.open);
+	n = td_editor_sens(&ed);
+	/* 17 inputs up and down, the level valves at 2 and 4. */
+	assert_int_equal(n, 36);
+	assert_int_equal(n, td_sens_table(&ed.d, &ed.r, 10, want));
+	assert_int_equal(ed.sens.rows[0].id, 0);
+	assert_string_equal(ed.sens.rows[0].change, "+10%");
+	assert_true(ed.sens.rows[0].cell[TD_OUT_HUNTING].pct ==
+	    want[0].cell[TD_OUT_HUNTING].pct);
+	assert_int_equal(ed.sens.nlevers, 5);
+	assert_int_equal(td_sens_levers(want, n, ids, 5), 5);
+	assert_memory_equal(ed.sens.levers, ids, sizeof(ids));
+
+	/* While a value is typed, the table is that of the preview. */
+	go_row(&ed, TD_P_LATERAL_SPRING_RATE);
+	keys(&ed, "3600");
+	p = d;
+	p.v[TD_P_LATERAL_SPRING_RATE] = 3600;
+	td_compute(&p, &r);
+	td_sens_table(&p, &r, 10, want);
+	assert_int_equal(td_editor_sens(&ed), 36);
+	for (int i = 0; i < 36; i++)
+		for (int o = 0; o < TD_NOUT; o++) {
+			assert_int_equal(ed.sens.rows[i].cell[o].valid, want[i].cell[o].valid);
+			assert_true(ed.sens.rows[i].cell[o].pct == want[i].cell[o].pct);
+		}
+	/* Esc: back to the committed design's table. */
+	td_editor_key(&ed, TD_K_ESC);
+	td_sens_table(&d, &ed.r, 10, want);
+	td_editor_sens(&ed);
+	assert_true(ed.sens.rows[28].cell[TD_OUT_HUNTING].pct ==
+	    want[28].cell[TD_OUT_HUNTING].pct);
+
+	/* T: vertical, roll, hunting, then thesis order again. */
+	keys(&ed, "T");
+	assert_int_equal(ed.sens.sort, TD_OUT_VERTICAL);
+	keys(&ed, "TT");
+	assert_int_equal(ed.sens.sort, TD_OUT_HUNTING);
+	n = td_editor_sens(&ed);
+	for (int i = 1; i < n; i++)
+		if (ed.sens.rows[i].cell[TD_OUT_HUNTING].valid)
+			assert_true(fabs(ed.sens.rows[i - 1].cell[TD_OUT_HUNTING].pct) >=
+			    fabs(ed.sens.rows[i].cell[TD_OUT_HUNTING].pct));
+	/* The strongest lever is on top. */
+	assert_int_equal(ed.sens.rows[0].id, ed.sens.levers[0]);
+	assert_non_null(strstr(ed.msg, "hunting"));
+	keys(&ed, "T");
+	assert_int_equal(ed.sens.sort, -1);
+	td_editor_sens(&ed);
+	assert_int_equal(ed.sens.rows[0].id, 0);
+
+	/* %: the step; out of range is refused at the prompt. */
+	keys(&ed, "%");
+	assert_int_equal(ed.mode, TD_ED_PROMPT);
+	td_editor_key(&ed, TD_CTRL('u'));
+	keys(&ed, "150\n");
+	assert_int_equal(ed.mode, TD_ED_PROMPT);
+	assert_true(ed.msg_error);
+	td_editor_key(&ed, TD_CTRL('u'));
+	keys(&ed, "2.5\n");
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_true(ed.sens.step == 2.5);
+	td_editor_sens(&ed);
+	assert_string_equal(ed.sens.rows[0].change, "+2.5%");
+	assert_string_equal(ed.sens.rows[1].change, "-2.5%");
+	keys(&ed, "%");
+	td_editor_key(&ed, TD_K_ESC);
+	assert_true(ed.sens.step == 2.5);
+
+	/* An empty cell says why: zero coning has no critical speed. */
+	go_row(&ed, TD_P_CONING_RATIO);
+	keys(&ed, "0\n");
+	n = td_editor_sens(&ed);
+	for (int i = 0; i < n; i++) {
+		const struct td_sens_row *row = &ed.sens.rows[i];
+		if (row->id == TD_P_CAR_WEIGHT) {
+			assert_false(row->cell[TD_OUT_HUNTING].valid);
+			assert_non_null(strstr(row->note, "stable at all speeds"));
+		}
+	}
+	keys(&ed, "t");
+	assert_false(ed.sens.open);
+	td_editor_free(&ed);
+}
+
+/* ---- goal seeking ---- */
+
+static void
+test_goal(void **state)
+{
+	struct td_editor ed;
+	struct td_design d;
+	double v;
+
+	(void)state;
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+	/* g on row 15: that input, hunting_mph >= the typed target. */
+	go_row(&ed, TD_P_LATERAL_SPRING_RATE);
+	keys(&ed, "g");
+	assert_int_equal(ed.mode, TD_ED_GOAL);
+	assert_int_equal(ed.goal.input, TD_P_LATERAL_SPRING_RATE);
+	assert_int_equal(td_goal_outputs[ed.goal.output], TD_RF_HUNTING_MPH);
+	assert_int_equal(ed.goal.op, TD_TGT_GE);
+	assert_false(ed.goal.have_target);
+	keys(&ed, "90");
+	assert_true(ed.goal.have_target);
+	assert_int_equal(ed.goal.s.status, TD_SOLVE_OK);
+	assert_true(ed.goal.solved);
+	/* The preview: the solved design's results, the design untouched. */
+	assert_true(fabs(ed.goal.r.hunting_mph - 90) < 0.001);
+	assert_true(ed.goal.r.roll_hz > ed.r.roll_hz);
+	assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == 2066);
+	v = ed.goal.s.value;
+	/* Enter: one undoable edit. */
+	keys(&ed, "\n");
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == v);
+	assert_true(fabs(ed.r.hunting_mph - 90) < 0.001);
+	assert_int_equal(td_undo_can_undo(&ed.undo), 1);
+	assert_non_null(strstr(ed.msg, "hunting_mph >= 90"));
+	keys(&ed, "u");
+	assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == 2066);
+	assert_false(td_editor_modified(&ed));
+	td_editor_key(&ed, TD_CTRL('r'));
+	assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == v);
+	keys(&ed, "u");
+
+	/* roll_hz = 0.65 by the lateral rate alone: unreachable, and Enter
+	 * changes nothing.  Fields: Up from the target to the condition. */
+	keys(&ed, "g");
+	assert_int_equal(ed.goal.field, TD_GF_TARGET);
+	td_editor_key(&ed, TD_K_UP);
+	assert_int_equal(ed.goal.field, TD_GF_OP);
+	td_editor_key(&ed, TD_K_LEFT); /* >= to = */
+	assert_int_equal(ed.goal.op, TD_TGT_EQ);
+	td_editor_key(&ed, TD_K_UP);
+	td_editor_key(&ed, TD_K_LEFT); /* hunting_mph to roll_hz */
+	assert_int_equal(td_goal_outputs[ed.goal.output], TD_RF_ROLL_HZ);
+	td_editor_key(&ed, TD_K_TAB);
+	td_editor_key(&ed, TD_K_TAB);
+	assert_int_equal(ed.goal.field, TD_GF_TARGET);
+	td_editor_key(&ed, TD_CTRL('u'));
+	keys(&ed, "0.65");
+	assert_int_equal(ed.goal.s.status, TD_SOLVE_UNREACHABLE);
+	assert_false(ed.goal.solved);
+	assert_non_null(strstr(ed.goal.s.msg, "cannot be reached"));
+	keys(&ed, "\n");
+	assert_int_equal(ed.mode, TD_ED_GOAL);
+	assert_true(ed.msg_error);
+	assert_non_null(strstr(ed.msg, "cannot be reached"));
+	assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == 2066);
+	/* A reachable roll target. */
+	td_editor_key(&ed, TD_CTRL('u'));
+	keys(&ed, "0.6");
+	assert_int_equal(ed.goal.s.status, TD_SOLVE_OK);
+	assert_true(fabs(ed.goal.r.roll_hz - 0.6) < 1e-6);
+
+	/* Track gauge has no effect on the vertical frequency.  Home and End
+	 * move in the target, the choices are left alone. */
+	td_editor_key(&ed, TD_K_HOME);
+	assert_int_equal(ed.goal.text.cur, 0);
+	assert_int_equal(ed.goal.input, TD_P_LATERAL_SPRING_RATE);
+	td_editor_key(&ed, TD_K_END);
+	td_editor_key(&ed, TD_K_BTAB);
+	td_editor_key(&ed, TD_K_BTAB);
+	td_editor_key(&ed, TD_K_BTAB);
+	assert_int_equal(ed.goal.field, TD_GF_INPUT);
+	for (int i = TD_P_LATERAL_SPRING_RATE; i > TD_P_TRACK_GAUGE; i--)
+		td_editor_key(&ed, TD_K_LEFT);
+	assert_int_equal(ed.goal.input, TD_P_TRACK_GAUGE);
+	td_editor_key(&ed, TD_K_DOWN);
+	td_editor_key(&ed, TD_K_LEFT); /* roll_hz to vertical_hz */
+	assert_int_equal(td_goal_outputs[ed.goal.output], TD_RF_VERTICAL_HZ);
+	td_editor_key(&ed, TD_CTRL('u'));
+	keys(&ed, "1.1");
+	assert_int_equal(ed.goal.field, TD_GF_TARGET);
+	assert_true(ed.goal.have_target);
+	assert_true(ed.goal.t.value == 1.1);
+	assert_int_equal(ed.goal.s.status, TD_SOLVE_NO_EFFECT);
+	assert_non_null(strstr(ed.goal.s.msg, "does not depend on track_gauge"));
+	/* Text that is not a number says so. */
+	keys(&ed, "x");
+	assert_false(ed.goal.have_target);
+	assert_non_null(strstr(ed.goal.why, "not a number"));
+	/* Esc: the design is unchanged. */
+	td_editor_key(&ed, TD_K_ESC);
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_false(td_editor_modified(&ed));
+	assert_int_equal(td_undo_can_undo(&ed.undo), 0);
+
+	/* A target the design already meets changes nothing. */
+	go_row(&ed, TD_P_YAW_DAMPING);
+	keys(&ed, "g");
+	td_editor_key(&ed, TD_K_END);
+	td_editor_key(&ed, TD_CTRL('u'));
+	td_editor_key(&ed, TD_K_UP);
+	td_editor_key(&ed, TD_K_RIGHT); /* = to >= */
+	td_editor_key(&ed, TD_K_UP);
+	td_editor_key(&ed, TD_K_RIGHT); /* vertical_hz to roll_hz */
+	td_editor_key(&ed, TD_K_RIGHT); /* to hunting_mph */
+	keys(&ed, "60");
+	assert_int_equal(ed.goal.s.status, TD_SOLVE_ALREADY);
+	keys(&ed, "\n");
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_false(td_editor_modified(&ed));
+	assert_non_null(strstr(ed.msg, "already meets"));
+	td_editor_free(&ed);
+}
+
+/* ---- the reference design ---- */
+
+static void
+test_reference(void **state)
+{
+	struct td_editor ed;
+	struct td_design d;
+
+	(void)state;
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+	assert_false(ed.has_ref);
+	keys(&ed, "r");
+	assert_true(ed.has_ref);
+	assert_true(ed.ref_r.hunting_mph == ed.r.hunting_mph);
+	go_row(&ed, TD_P_LATERAL_SPRING_RATE);
+	keys(&ed, "3600\n");
+	go_row(&ed, TD_ROW_LIMIT(TD_L_MAX_SPEED_MPH));
+	keys(&ed, "90\n");
+	for (int i = 0; i < TD_NROWS; i++)
+		assert_int_equal(td_editor_ref_differs(&ed, i),
+		    i == TD_P_LATERAL_SPRING_RATE ||
+		    i == TD_ROW_LIMIT(TD_L_MAX_SPEED_MPH));
+	/* The reference keeps its own results. */
+	assert_true(ed.ref.v[TD_P_LATERAL_SPRING_RATE] == 2066);
+	assert_true(ed.ref_r.hunting_mph < 67.5 && ed.r.hunting_mph > 88);
+	keys(&ed, "r");
+	assert_false(ed.has_ref);
+	assert_false(td_editor_ref_differs(&ed, TD_P_LATERAL_SPRING_RATE));
+	assert_string_equal(ed.msg, "Reference cleared");
+	td_editor_free(&ed);
+}
+
+/* ---- the Markdown report ---- */
+
+static char *
+slurp(const char *path)
+{
+	FILE *f = fopen(path, "r");
+	char *buf = calloc(1, 1 << 16);
+	size_t n;
+
+	assert_non_null(f);
+	assert_non_null(buf);
+	n = fread(buf, 1, (1 << 16) - 1, f);
+	buf[n] = '\0';
+	fclose(f);
+	return buf;
+}
+
+static void
+test_report(void **state)
+{
+	struct td_editor ed;
+	struct td_design d;
+	struct td_error err;
+	char path[400], md[400], cwd[400], want[500];
+	char *text;
+
+	(void)state;
+	snprintf(path, sizeof(path), "%s/a.truck", tmpdir);
+	snprintf(md, sizeof(md), "%s/a.md", tmpdir);
+	td_design_default(&d);
+	assert_int_equal(td_preset_save(path, &d, &err), 0);
+	td_editor_init(&ed, &d, path, 0);
+	go_row(&ed, TD_P_LATERAL_SPRING_RATE);
+	keys(&ed, "3600\n");
+	keys(&ed, "w");
+	assert_false(ed.msg_error);
+	snprintf(want, sizeof(want), "Report written to %s", md);
+	assert_string_equal(ed.msg, want);
+	text = slurp(md);
+	/* The committed design's numbers, in Markdown tables. */
+	assert_non_null(strstr(text, "# Table 1 lightweight truck"));
+	assert_non_null(strstr(text, "| 15 | Lateral spring rate | `lateral_spring_rate` | 3600 |"));
+	assert_non_null(strstr(text, "| 88.220 |"));
+	assert_non_null(strstr(text, "## Sensitivity"));
+	free(text);
+	/* Writing it does not save the design. */
+	assert_true(td_editor_modified(&ed));
+	/* No temporary file is left beside it. */
+	{
+		char cmd[600];
+		snprintf(cmd, sizeof(cmd), "ls -a '%s' | grep -q '^\\.a\\.md\\.'",
+		    tmpdir);
+		assert_int_not_equal(system(cmd), 0);
+	}
+	td_editor_free(&ed);
+
+	/* The built-in design: truckdyn-report.md in the current folder. */
+	assert_non_null(getcwd(cwd, sizeof(cwd)));
+	assert_int_equal(chdir(tmpdir), 0);
+	td_editor_init(&ed, &d, NULL, 0);
+	keys(&ed, "w");
+	assert_false(ed.msg_error);
+	assert_non_null(strstr(ed.msg, "/truckdyn-report.md"));
+	text = slurp("truckdyn-report.md");
+	assert_non_null(strstr(text, "| 67.437 |"));
+	assert_non_null(strstr(text, "Source: built-in."));
+	free(text);
+	td_editor_free(&ed);
+	assert_int_equal(chdir(cwd), 0);
+
+	/* A folder that does not exist: the error, nothing else. */
+	snprintf(path, sizeof(path), "%s/no/such/b.truck", tmpdir);
+	td_editor_init(&ed, &d, path, 0);
+	keys(&ed, "w");
+	assert_true(ed.msg_error);
+	assert_non_null(strstr(ed.msg, "no/such/b.md"));
+	td_editor_free(&ed);
+}
+
+/* ---- recovery files ---- */
+
+static void
+test_recovery(void **state)
+{
+	struct td_editor ed;
+	struct td_design d;
+	struct td_error err;
+	char path[400], other[400], rec[TD_PATH_MAX], rec2[TD_PATH_MAX];
+	char where[TD_PATH_MAX], state_dir[400], text[600];
+	struct stat st;
+
+	(void)state;
+	snprintf(state_dir, sizeof(state_dir), "%s/state", tmpdir);
+	setenv("XDG_STATE_HOME", state_dir, 1);
+	snprintf(path, sizeof(path), "%s/a.truck", tmpdir);
+	snprintf(text, sizeof(text), "%s/sub", tmpdir);
+	assert_int_equal(mkdir(text, 0755), 0);
+	snprintf(other, sizeof(other), "%s/sub/a.truck", tmpdir);
+	td_design_default(&d);
+	assert_int_equal(td_preset_save(path, &d, &err), 0);
+	assert_int_equal(td_preset_save(other, &d, &err), 0);
+
+	/* Named after the absolute path: same base name, different files. */
+	assert_int_equal(td_recovery_path(path, rec, sizeof(rec)), 0);
+	assert_int_equal(td_recovery_path(other, rec2, sizeof(rec2)), 0);
+	assert_string_not_equal(rec, rec2);
+	snprintf(text, sizeof(text), "%s/truckdyn/a.truck-", state_dir);
+	assert_memory_equal(rec, text, strlen(text));
+	assert_non_null(strstr(rec, ".recover"));
+	assert_int_equal(td_recovery_path(NULL, rec2, sizeof(rec2)), 0);
+	snprintf(text, sizeof(text), "%s/truckdyn/built-in.recover", state_dir);
+	assert_string_equal(rec2, text);
+
+	/* Nothing unsaved: nothing written, nothing offered. */
+	td_editor_init(&ed, &d, path, 0);
+	assert_int_equal(td_editor_write_recovery(&ed, where, sizeof(where), &err), 0);
+	assert_int_not_equal(stat(rec, &st), 0);
+	go_row(&ed, TD_P_LATERAL_SPRING_RATE);
+	keys(&ed, "3600\n");
+	go_row(&ed, TD_ROW_LIMIT(TD_L_MAX_SPEED_MPH));
+	keys(&ed, "90\n");
+	/* The state folder is created. */
+	assert_int_equal(td_editor_write_recovery(&ed, where, sizeof(where), &err), 1);
+	assert_string_equal(where, rec);
+	assert_int_equal(stat(rec, &st), 0);
+	td_editor_free(&ed);
+
+	/* The next start asks; y restores, as unsaved changes, and removes
+	 * the file. */
+	td_editor_init(&ed, &d, path, 0);
+	assert_int_equal(td_editor_offer_recovery(&ed), 1);
+	assert_int_equal(ed.mode, TD_ED_ASK);
+	assert_memory_equal(ed.ask_text, "Restore unsaved changes from ", 29);
+	assert_non_null(strstr(ed.ask_text, "? (y)es (n)o"));
+	assert_false(td_editor_modified(&ed));
+	keys(&ed, "y");
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == 3600);
+	assert_true(ed.d.lim[TD_L_MAX_SPEED_MPH] == 90);
+	assert_true(fabs(ed.r.hunting_mph - 88.220) < 0.001);
+	assert_true(td_editor_modified(&ed));
+	assert_int_not_equal(stat(rec, &st), 0);
+	assert_string_equal(ed.path, path);
+	/* The file itself is untouched until saved. */
+	{
+		struct td_design back;
+		assert_int_equal(td_preset_load(path, &back, &err), 0);
+		assert_true(back.v[TD_P_LATERAL_SPRING_RATE] == 2066);
+	}
+	assert_int_equal(td_editor_write_recovery(&ed, NULL, 0, &err), 1);
+	td_editor_free(&ed);
+
+	/* c keeps it for later; n discards it. */
+	td_editor_init(&ed, &d, path, 0);
+	assert_int_equal(td_editor_offer_recovery(&ed), 1);
+	keys(&ed, "c");
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_int_equal(stat(rec, &st), 0);
+	assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == 2066);
+	td_editor_free(&ed);
+	td_editor_init(&ed, &d, path, 0);
+	assert_int_equal(td_editor_offer_recovery(&ed), 1);
+	keys(&ed, "n");
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == 2066);
+	assert_false(td_editor_modified(&ed));
+	assert_int_not_equal(stat(rec, &st), 0);
+	assert_non_null(strstr(ed.msg, "Discarded"));
+	/* Answered: not asked again. */
+	assert_int_equal(td_editor_offer_recovery(&ed), 0);
+	td_editor_free(&ed);
+
+	/* The other a.truck and the built-in design have their own. */
+	td_editor_init(&ed, &d, NULL, 1);
+	assert_int_equal(td_editor_write_recovery(&ed, where, sizeof(where), &err), 1);
+	assert_string_equal(where, rec2);
+	td_editor_free(&ed);
+	td_editor_init(&ed, &d, other, 0);
+	assert_int_equal(td_editor_offer_recovery(&ed), 0);
+	td_editor_free(&ed);
+	td_editor_init(&ed, &d, NULL, 0);
+	assert_int_equal(td_editor_offer_recovery(&ed), 1);
+	keys(&ed, "y");
+	assert_true(td_editor_modified(&ed));
+	assert_int_not_equal(stat(rec2, &st), 0);
+	td_editor_free(&ed);
+
+	/* A recovery file that does not load is kept, and said so. */
+	td_editor_init(&ed, &d, path, 1);
+	assert_int_equal(td_editor_write_recovery(&ed, NULL, 0, &err), 1);
+	td_editor_free(&ed);
+	write_file(rec, "car_weight = heavy\n");
+	td_editor_init(&ed, &d, path, 0);
+	assert_int_equal(td_editor_offer_recovery(&ed), 0);
+	assert_true(ed.msg_error);
+	assert_non_null(strstr(ed.msg, "does not load"));
+	assert_int_equal(stat(rec, &st), 0);
+	td_editor_free(&ed);
+	unsetenv("XDG_STATE_HOME");
+}
+
 int
 main(void)
 {
@@ -745,6 +1298,12 @@ main(void)
 		cmocka_unit_test_setup_teardown(test_save, setup_tmp, teardown_tmp),
 		cmocka_unit_test_setup_teardown(test_save_builtin, setup_tmp, teardown_tmp),
 		cmocka_unit_test_setup_teardown(test_open, setup_tmp, teardown_tmp),
+		cmocka_unit_test(test_limits),
+		cmocka_unit_test(test_sens_panel),
+		cmocka_unit_test(test_goal),
+		cmocka_unit_test(test_reference),
+		cmocka_unit_test_setup_teardown(test_report, setup_tmp, teardown_tmp),
+		cmocka_unit_test_setup_teardown(test_recovery, setup_tmp, teardown_tmp),
 	};
 	return cmocka_run_group_tests_name("truckdyn editor", tests, NULL, NULL);
 }
