@@ -4,11 +4,21 @@
 # HOME and XDG folders and copies of the presets, drives keys with
 # send-keys and polls capture-pane for the expected screen (no fixed
 # sleeps).  Prints "N passed, N failed"; exits non-zero on a failure.
+#
+# TRUCKDYN_WRAP, when set, goes before the binary on every command line,
+# e.g. "valgrind --leak-check=full --errors-for-leak-kinds=definite
+# --error-exitcode=99".  For valgrind each run also logs to a file of its
+# own, and a test fails when a log reports an error or a leak, including
+# runs that the test ends by closing the terminal.
 set -u
 BIN=${TRUCKDYN:-./truckdyn}
 case $BIN in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
 SRC=$(cd "$(dirname "$0")/.." && pwd)
+WRAP=${TRUCKDYN_WRAP:-}
 TIMEOUT=${TD_TMUX_TIMEOUT:-10}
+# Under valgrind the editor starts and draws many times slower.
+[ -n "$WRAP" ] && TIMEOUT=${TD_TMUX_TIMEOUT:-60}
+SHIM=${FAULT_SHIM:-$SRC/build/faults/shim.so}
 pass=0
 fail=0
 ESC=$(printf '\033')
@@ -39,6 +49,12 @@ new_test() {
 	mkdir -p "$T/home" "$T/data" "$T/state" "$T/work"
 	cp "$SRC"/presets/*.truck "$T/work/"
 	failed_here=0
+	# RUN: how a test command line starts the binary.
+	case $WRAP in
+	*valgrind*) RUN="$WRAP --log-file=$T/vg.%p.log '$BIN'" ;;
+	"") RUN="'$BIN'" ;;
+	*) RUN="$WRAP '$BIN'" ;;
+	esac
 }
 
 # start [-e VAR=VALUE]... CMD: runs CMD in an 80x24 pane of the test's
@@ -103,8 +119,27 @@ bad() {
 	failed_here=1
 }
 
+# Under valgrind: once every run has ended (closing the terminal ends
+# those still running), no log may report an error or a definite leak.
+check_valgrind() {
+	ls "$T"/vg.*.log >/dev/null 2>&1 || return 0
+	for log in "$T"/vg.*.log; do
+		i=0
+		while ! grep -q "ERROR SUMMARY" "$log" && [ $i -lt $((TIMEOUT * 20)) ]; do
+			sleep 0.05
+			i=$((i + 1))
+		done
+		if ! grep -q "ERROR SUMMARY: 0 errors" "$log" ||
+		    grep -Eq "definitely lost: [1-9]" "$log"; then
+			bad "valgrind: $(grep -E 'ERROR SUMMARY|definitely lost' "$log" | head -2)"
+			sed 's/^/    | /' "$log" | head -40
+		fi
+	done
+}
+
 end_test() {
 	tmux -L "$S" kill-server 2>/dev/null
+	check_valgrind
 	if [ "$failed_here" = 0 ]; then
 		pass=$((pass + 1))
 		echo "ok   $name"
@@ -124,7 +159,7 @@ down() { # down N
 # 1. The Table 1 numbers on the shipped lightweight truck.
 t_lightweight() {
 	new_test lightweight
-	start "'$BIN' lightweight.truck"
+	start "$RUN lightweight.truck"
 	wait_for "1.178 Hz" && wait_for "0.539 Hz" && wait_for "67.437 mph" &&
 	    wait_for "truckdyn — Table 1 lightweight truck — lightweight.truck" &&
 	    keys q && wait_for "[exit 0]"
@@ -134,7 +169,7 @@ t_lightweight() {
 # 2. Row 15 = 3600: 88.220 mph.
 t_row15() {
 	new_test row15
-	start "'$BIN' lightweight.truck"
+	start "$RUN lightweight.truck"
 	wait_for "67.437 mph" || { end_test; return; }
 	down 14
 	wait_for "lateral_spring_rate (Ky" && keys 3600 &&
@@ -147,7 +182,7 @@ t_row15() {
 # 3. Row 13 = 4000: 1.476 with the marker and an attribute on its cell.
 t_row13_marker() {
 	new_test row13
-	start "'$BIN' lightweight.truck"
+	start "$RUN lightweight.truck"
 	wait_for "67.437 mph" || { end_test; return; }
 	down 12
 	keys Enter C-u 4000 Enter
@@ -164,7 +199,7 @@ t_row13_marker() {
 # 4. Save (Ctrl-S), quit, start again: the edit is there.
 t_save_restart() {
 	new_test save
-	start "'$BIN' lightweight.truck"
+	start "$RUN lightweight.truck"
 	wait_for "67.437 mph" || { end_test; return; }
 	down 14
 	keys 3600 Enter
@@ -176,7 +211,7 @@ t_save_restart() {
 	tmux -L "$S" kill-server
 	S=$S-again
 	SOCKS="$SOCKS $S"
-	start "'$BIN' lightweight.truck"
+	start "$RUN lightweight.truck"
 	wait_for "88.220 mph" && wait_for "3600" &&
 	    capture | grep -qF "[modified]" && bad "marked modified after a restart"
 	# The shipped preset is untouched.
@@ -188,7 +223,7 @@ t_save_restart() {
 # 5. Quitting with unsaved changes asks; (c)ancel keeps the editor open.
 t_quit_cancel() {
 	new_test quit
-	start "'$BIN' lightweight.truck"
+	start "$RUN lightweight.truck"
 	wait_for "67.437 mph" || { end_test; return; }
 	keys 80000 Enter
 	wait_for "[modified]" && keys q &&
@@ -207,7 +242,7 @@ t_quit_cancel() {
 # 6. Resize to 40x12 and back while typing: the edit goes on.
 t_resize() {
 	new_test resize
-	start "'$BIN' lightweight.truck"
+	start "$RUN lightweight.truck"
 	wait_for "67.437 mph" || { end_test; return; }
 	down 14
 	keys 36
@@ -225,7 +260,7 @@ t_resize() {
 # 7. Undo, then redo.
 t_undo_redo() {
 	new_test undo
-	start "'$BIN' lightweight.truck"
+	start "$RUN lightweight.truck"
 	wait_for "67.437 mph" || { end_test; return; }
 	down 14
 	keys 3600 Enter
@@ -240,7 +275,7 @@ t_undo_redo() {
 # 8. NO_COLOR: no colours, the markers still there, bold/reverse instead.
 t_no_color() {
 	new_test nocolor
-	start -e NO_COLOR=1 "'$BIN' lightweight.truck"
+	start -e NO_COLOR=1 "$RUN lightweight.truck"
 	wait_for "67.437 mph" || { end_test; return; }
 	down 12
 	keys Enter C-u 4000 Enter
@@ -259,7 +294,7 @@ t_no_color() {
 # The terminal comes back after SIGTERM; the exit code is 128 + 15.
 t_sigterm() {
 	new_test sigterm
-	start "sh -c 'echo \$\$ > $T/pid; exec \"$BIN\" lightweight.truck'"
+	start "sh -c 'echo \$\$ > $T/pid; exec $RUN lightweight.truck'"
 	wait_for "67.437 mph" || { end_test; return; }
 	kill -TERM "$(cat "$T/pid")"
 	wait_for "[exit 143]" && wait_gone "67.437 mph"
@@ -269,12 +304,16 @@ t_sigterm() {
 # Ctrl-Z suspends (the shell's job control takes over) and fg resumes.
 t_suspend() {
 	new_test suspend
+	# bash is part of every Debian system: its absence is a failure.
 	if ! command -v bash >/dev/null 2>&1; then
-		echo "skip $name: no bash for job control"
+		bad "no bash for job control"
+		end_test
 		return
 	fi
 	start "env PS1='prompt\$ ' bash --norc --noprofile -i"
 	wait_for 'prompt$' || { end_test; return; }
+	# valgrind does not carry out the default action (stop) of a SIGTSTP
+	# the program raises, so this one runs the binary on its own.
 	keys "'$BIN' lightweight.truck" Enter
 	wait_for "67.437 mph" && keys C-z && wait_for "Stopped" &&
 	    wait_gone "67.437 mph" && keys "fg" Enter && wait_for "67.437 mph" &&
@@ -290,7 +329,7 @@ t_open() {
 	printf 'name = broken\ncar_weight = heavy\n' > "$T/work/bad.truck"
 	mkdir "$T/work/presets"
 	cp "$SRC"/presets/*.truck "$T/work/presets/"
-	start "'$BIN'"
+	start "$RUN"
 	wait_for "built-in" || { end_test; return; }
 	keys o
 	wait_for "Open a preset" && wait_for "new-wheels.truck" &&
@@ -306,7 +345,7 @@ t_open() {
 # which is created.
 t_save_builtin() {
 	new_test saveas
-	start "'$BIN'"
+	start "$RUN"
 	wait_for "built-in" || { end_test; return; }
 	keys 5 Enter F2
 	wait_for "Save as: $T/data/truckdyn/presets/" && keys mine.truck Enter &&
@@ -320,12 +359,327 @@ t_save_builtin() {
 # Help lists the keys; the mouse selects a row; -M keeps the mouse off.
 t_help() {
 	new_test help
-	start "'$BIN'"
+	start "$RUN"
 	wait_for "built-in" || { end_test; return; }
 	keys F1
-	wait_for "F2, Ctrl-S, s" && wait_for "F10, q, Ctrl-C" && keys q &&
+	wait_for "F2, Ctrl-S, s" && wait_for "g                      goal seek" &&
+	    keys PgDn && wait_for "F10, q, Ctrl-C" && keys q &&
 	    wait_for "Enter Edit"
 	end_test
+}
+
+# The sensitivity panel (t): Table 2 of the design shown, sorted (T), its
+# levers marked and bold, and following the preview while typing.
+t_sens_panel() {
+	new_test sens
+	start "$RUN lightweight.truck"
+	wait_for "67.437 mph" || { end_test; return; }
+	keys t
+	wait_for "Table 2: ±10 %, thesis order" &&
+	    wait_for "  1 Wc      +10%    -4.65↓  -5.81↓  -0.14↓" &&
+	    wait_for "* bold: the 5 strongest hunting levers" || { end_test; return; }
+	keys T T T
+	wait_for "Table 2: ±10 %, hunting" &&
+	    wait_for "*10 2b      +10%     0.00    0.00   +7.88↑" || { end_test; return; }
+	if ! capture -e | grep -Eq "$ESC\\[([0-9;]*;)?1(;[0-9;]*)?m($ESC\\[[0-9;]*m)*\\*10 2b"; then
+		bad "the strongest lever is not bold:"
+		capture -e | grep -F '*10 2b' | cat -v | sed 's/^/    | /'
+	fi
+	# Row 15 selected: the panel shows its rows; typing 3600 there, the
+	# panel is that of the preview.
+	down 14
+	wait_for "*15 Ky      +10%     0.00   +2.44↑  +4.61↑" && keys 3600 &&
+	    wait_for "Results (preview)" && wait_for "*15 Ky      +10%     0.00   +1.25↑  +4.85↑" &&
+	    keys Escape && wait_for "*15 Ky      +10%     0.00   +2.44↑  +4.61↑" &&
+	    keys t && wait_gone "Table 2:" && wait_for "Hunting margin"
+	end_test
+}
+
+# Goal seek (g): hunting >= 90 by the lateral rate, applied as one edit.
+t_goal() {
+	new_test goal
+	start "$RUN lightweight.truck"
+	wait_for "67.437 mph" || { end_test; return; }
+	down 14
+	keys g
+	wait_for "Goal seek" && wait_for "Input      ◀ 15. Lateral spring rate ▶" &&
+	    wait_for "Output     ◀ hunting_mph ▶" && keys 90 &&
+	    wait_for "lateral_spring_rate = 3747.84 lb/in/truck" &&
+	    wait_for "If applied" && wait_for "90.000 mph" &&
+	    wait_for "Δ +22.563 mph (+33.46 %)" || { end_test; return; }
+	keys Enter
+	wait_for "Goal hunting_mph >= 90: lateral_spring_rate = " &&
+	    wait_for "[modified]" && wait_for "90.000 mph" && wait_for "3747.84" &&
+	    keys u && wait_for "67.437 mph" && wait_gone "[modified]" ||
+	    { end_test; return; }
+	# Unreachable: roll_hz = 0.65 says why, and Enter changes nothing.
+	keys g BSpace BSpace Up Left Up Left Down Down 0.65
+	wait_for "Output     ◀ roll_hz ▶" && wait_for "Unreachable:" &&
+	    wait_for "cannot be reached" && keys Enter &&
+	    wait_for "Nothing to apply" && keys Escape &&
+	    wait_for "design is unchanged" && wait_for "2066" && wait_gone "[modified]"
+	end_test
+}
+
+# The design limits under the inputs: a lower maximum speed clears the
+# hunting margin, the file gets a [limits] section, undo takes it back.
+t_limits() {
+	new_test limits
+	start "$RUN lightweight.truck"
+	wait_for "0.843 ▼ (≥1.00, 80 mph)" || { end_test; return; }
+	down 22
+	wait_for "max_speed_mph (design limit, mph)" && keys 60 Enter &&
+	    wait_for "1.124 (≥1.00, 60 mph)" && wait_for "L5. Maximum operating speed             60 mph" &&
+	    keys C-s && wait_for "Saved lightweight.truck" || { end_test; return; }
+	grep -q '^\[limits\]$' "$T/work/lightweight.truck" &&
+	    grep -q '^max_speed_mph = 60$' "$T/work/lightweight.truck" ||
+	    bad "the saved file lacks [limits] max_speed_mph = 60"
+	# The bands follow their limits: the vertical band up to 1.1 Hz.
+	keys Up Up Up 1.1 Enter
+	wait_for "1.178 Hz ▲ (1.00–1.10)" && keys u && wait_for "1.178 Hz (1.00–1.20)" &&
+	    keys u && wait_for "0.843 ▼ (≥1.00, 80 mph)" && wait_for "[modified]"
+	end_test
+}
+
+# The reference (r): changes shown against it, edited rows marked.
+t_reference() {
+	new_test reference
+	start "$RUN lightweight.truck"
+	wait_for "67.437 mph" || { end_test; return; }
+	keys r
+	wait_for "Reference set" && wait_for "Results, Δ from reference" || { end_test; return; }
+	down 14
+	keys 3600 Enter
+	wait_for "15.•Lateral spring rate" && wait_for "Δ +20.783 mph (+30.82 %)" &&
+	    wait_for "lateral_spring_rate, reference 2066 (Ky" &&
+	    keys r && wait_for "Reference cleared" && wait_gone "Δ +20.783" &&
+	    wait_for "15. Lateral spring rate"
+	end_test
+}
+
+# The report (w): NAME.md beside NAME.truck, with the design's numbers.
+t_report() {
+	new_test report
+	start "$RUN lightweight.truck"
+	wait_for "67.437 mph" || { end_test; return; }
+	down 14
+	keys 3600 Enter w
+	wait_for "Report written to lightweight.md" || { end_test; return; }
+	grep -q '| 15 | Lateral spring rate | `lateral_spring_rate` | 3600 |' "$T/work/lightweight.md" &&
+	    grep -q '| 88.220 |' "$T/work/lightweight.md" ||
+	    bad "lightweight.md lacks the design's numbers"
+	ls -A "$T/work" | grep -q '^\.lightweight\.md\.' && bad "a temporary file was left"
+	end_test
+}
+
+# recovery_file: the one recovery file in the test's state folder.
+recovery_file() {
+	ls "$T/state/truckdyn/"*.recover 2>/dev/null | head -1
+}
+
+# SIGTERM with unsaved changes: a recovery file; the next start offers
+# it; y restores it as unsaved changes, n discards it; either removes it.
+t_recovery() {
+	new_test recovery
+	start "sh -c 'echo \$\$ > $T/pid; exec $RUN lightweight.truck'"
+	wait_for "67.437 mph" || { end_test; return; }
+	down 14
+	keys 3600 Enter
+	wait_for "88.220 mph" || { end_test; return; }
+	kill -TERM "$(cat "$T/pid")"
+	wait_for "[exit 143]" &&
+	    wait_for "unsaved changes kept in $T/state/truckdyn/lightweight.truck-" -J ||
+	    { end_test; return; }
+	rec=$(recovery_file)
+	[ -n "$rec" ] || { bad "no recovery file in $T/state/truckdyn"; end_test; return; }
+	grep -q '^lateral_spring_rate = 3600$' "$rec" || bad "the recovery file lacks the edit"
+	grep -q '^lateral_spring_rate = 2066$' "$T/work/lightweight.truck" ||
+	    bad "the preset itself was changed"
+	tmux -L "$S" kill-server
+	S=$S-yes
+	SOCKS="$SOCKS $S"
+	start "$RUN lightweight.truck"
+	wait_for "Restore unsaved changes from 20" && wait_for "? (y)es (n)o" &&
+	    keys y && wait_for "Restored the unsaved changes" &&
+	    wait_for "88.220 mph" && wait_for "[modified]" || { end_test; return; }
+	[ -e "$rec" ] && bad "the recovery file is still there after y"
+	# Again, answered n: the file's values, the recovery file gone.
+	keys C-s
+	wait_for "Saved lightweight.truck" || { end_test; return; }
+	keys Up 4000 Enter
+	wait_for "[modified]" && keys C-c && wait_for "Save changes" && keys c ||
+	    { end_test; return; }
+	tmux -L "$S" kill-server
+	S=$S-no
+	SOCKS="$SOCKS $S"
+	# kill-server hung up the terminal: SIGHUP keeps the changes too.
+	i=0
+	while [ -z "$(recovery_file)" ] && [ $i -lt $((TIMEOUT * 20)) ]; do
+		sleep 0.05
+		i=$((i + 1))
+	done
+	rec=$(recovery_file)
+	[ -n "$rec" ] || { bad "no recovery file after SIGHUP"; end_test; return; }
+	start "$RUN lightweight.truck"
+	wait_for "Restore unsaved changes from" && keys n &&
+	    wait_for "Discarded the unsaved changes" && wait_for "88.220 mph" &&
+	    wait_for "3600" && wait_gone "[modified]"
+	[ -e "$rec" ] && bad "the recovery file is still there after n"
+	keys q
+	wait_for "[exit 0]"
+	end_test
+}
+
+# The built-in design has its own recovery file; SIGHUP exits with 129.
+t_recovery_hup_builtin() {
+	new_test recovery-builtin
+	start "sh -c 'echo \$\$ > $T/pid; exec $RUN'"
+	wait_for "built-in" || { end_test; return; }
+	keys 5 Enter
+	wait_for "[modified]" || { end_test; return; }
+	kill -HUP "$(cat "$T/pid")"
+	wait_for "[exit 129]" || { end_test; return; }
+	[ -f "$T/state/truckdyn/built-in.recover" ] ||
+	    { bad "no built-in.recover"; end_test; return; }
+	tmux -L "$S" kill-server
+	S=$S-again
+	SOCKS="$SOCKS $S"
+	start "$RUN"
+	wait_for "Restore unsaved changes from" && keys y &&
+	    wait_for "[modified]" && wait_for " 1. Total car weight                     5 lb"
+	[ -e "$T/state/truckdyn/built-in.recover" ] && bad "built-in.recover is still there"
+	end_test
+}
+
+# size WxH: waits until the window has that size.
+size_is() {
+	i=0
+	while [ $i -lt $((TIMEOUT * 20)) ]; do
+		[ "$(tmux -L "$S" display -p -t t '#{window_width}x#{window_height}')" = "$1" ] &&
+		    return 0
+		sleep 0.05
+		i=$((i + 1))
+	done
+	bad "the window is $(tmux -L "$S" display -p -t t '#{window_width}x#{window_height}'), not $1"
+	return 1
+}
+
+# wait_re REGEX: polls until a line matches the extended REGEX.
+wait_re() {
+	i=0
+	while [ $i -lt $((TIMEOUT * 20)) ]; do
+		capture | grep -Eq -- "$1" && return 0
+		sleep 0.05
+		i=$((i + 1))
+	done
+	bad "nothing matched /$1/; the screen:"
+	capture | sed 's/^/    | /'
+	return 1
+}
+
+# 200 resizes between 20x6 and 200x60 while typing a value: the editor
+# survives and the final 80x24 screen is right.  The digits are typed at
+# full size (below 60x16 keys are ignored by design), each seen taken
+# before the storm goes on.
+t_resize_storm() {
+	new_test storm
+	start "$RUN lightweight.truck"
+	tmux -L "$S" set-option -g window-size manual >/dev/null
+	wait_for "67.437 mph" || { end_test; return; }
+	down 14
+	tmux -L "$S" resize-window -t t -x 20 -y 6
+	size_is 20x6 && wait_for "Terminal too small" || { end_test; return; }
+	# n, not i: the helpers use i.
+	typed=""
+	n=0
+	while [ $n -lt 200 ]; do
+		case $n in
+		20|60|100|140)
+			case $n in 20) d=3 ;; 60) d=6 ;; *) d=0 ;; esac
+			tmux -L "$S" resize-window -t t -x 200 -y 60
+			size_is 200x60 && wait_re "^15\. Lateral spring rate +$typed" ||
+			    { end_test; return; }
+			keys $d
+			typed=$typed$d
+			wait_re "^15\. Lateral spring rate +$typed( |$)" || { end_test; return; }
+			;;
+		esac
+		if [ $((n % 2)) = 0 ]; then
+			w=20 h=6
+		else
+			w=$((20 + (n * 37) % 181)) h=$((6 + (n * 13) % 55))
+		fi
+		tmux -L "$S" resize-window -t t -x $w -y $h
+		n=$((n + 1))
+	done
+	size_is $w"x"$h || { end_test; return; }
+	tmux -L "$S" resize-window -t t -x 80 -y 24
+	size_is 80x24 &&
+	    wait_for "Results (preview)" && wait_for "15. Lateral spring rate         3600" &&
+	    keys Enter && wait_for "88.220 mph" && wait_for "0.603 Hz (0.45–0.65)" &&
+	    wait_for "1.178 Hz (1.00–1.20)" && wait_for "[modified]" || { end_test; return; }
+	capture | grep -qF "[exit" && bad "the editor exited"
+	keys u
+	wait_for "67.437 mph" && wait_for "0.539 Hz (0.45–0.65)"
+	end_test
+}
+
+# No usable terminal: TERM unset, dumb or unknown; a clear message that
+# points to --batch and exit code 64, never a crash.
+t_no_terminal() {
+	for term in unset dumb nosuchterm; do
+		new_test noterm-$term
+		case $term in
+		unset) start "env -u TERM $RUN lightweight.truck"
+		    want="TERM is not set" ;;
+		dumb) start "env TERM=dumb $RUN lightweight.truck"
+		    want="the terminal type 'dumb' cannot move the cursor" ;;
+		*) start "env TERM=$term $RUN lightweight.truck"
+		    want="unknown terminal type 'nosuchterm' (no terminfo entry)" ;;
+		esac
+		wait_for "$want" -J &&
+		    wait_for "use 'truckdyn --batch' for a report without the editor." -J &&
+		    wait_for "[exit 64]"
+		end_test
+	done
+}
+
+# Failed saves under the fault shim: the error shown, the design kept and
+# still modified, the file on disk byte for byte the old one, no
+# temporary file left; a later save without the fault works.
+t_save_faults() {
+	for fault in write:ENOSPC fsync:EIO rename:EIO close:EIO; do
+		new_test fault-${fault%%:*}
+		if [ ! -f "$SHIM" ]; then
+			bad "no fault shim at $SHIM (make builds it)"
+			end_test
+			continue
+		fi
+		cp "$T/work/lightweight.truck" "$T/orig.truck"
+		case $fault in
+		*ENOSPC) why="No space left on device" ;;
+		*) why="Input/output error" ;;
+		esac
+		step=${fault%%:*}
+		[ "$step" = fsync ] && step=sync
+		start -e LD_PRELOAD="$SHIM" -e TD_FAULT="$fault" -e TD_FAULT_LOG="$T/log" \
+		    -e ASAN_OPTIONS=verify_asan_link_order=0 "$RUN lightweight.truck"
+		wait_for "67.437 mph" || { end_test; continue; }
+		down 14
+		keys 3600 Enter
+		wait_for "88.220 mph" && keys C-s &&
+		    wait_for "lightweight.truck: cannot $step the new file: $why; the old" &&
+		    wait_for "[modified]" && wait_for "88.220 mph" || { end_test; continue; }
+		grep -q "^${fault%%:*} " "$T/log" 2>/dev/null || bad "the shim did not inject $fault"
+		cmp -s "$T/orig.truck" "$T/work/lightweight.truck" ||
+		    bad "the file on disk changed"
+		ls -A "$T/work" | grep -q '^\.lightweight\.truck\.' && bad "a temporary file was left"
+		# Quitting asks, and still holds the design.
+		keys q
+		wait_for "Save changes to lightweight.truck?" && keys c &&
+		    wait_for "3600"
+		end_test
+	done
 }
 
 t_lightweight
@@ -341,6 +695,16 @@ t_suspend
 t_open
 t_save_builtin
 t_help
+t_sens_panel
+t_goal
+t_limits
+t_reference
+t_report
+t_recovery
+t_recovery_hup_builtin
+t_resize_storm
+t_no_terminal
+t_save_faults
 
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
