@@ -1,8 +1,10 @@
 #!/bin/sh
 # The editor's speed: instructions per keystroke (recalculation and
-# redraw at 120x40, counted by callgrind) and the time to the first full
-# frame (best of five runs).  Usage: editor.sh [EDITS]; BENCH_KEYS names
-# the benchmark binary (default build/bench-keys).
+# redraw at 120x40, counted by callgrind), with the sensitivity panel
+# closed and open, and the time to the first full frame (best of five
+# runs).  With the panel open a keystroke must stay under 3 million
+# instructions; above that the script fails.  Usage: editor.sh [EDITS];
+# BENCH_KEYS names the benchmark binary (default build/bench-keys).
 set -u
 BIN=${BENCH_KEYS:-build/bench-keys}
 EDITS=${1:-200}
@@ -21,17 +23,35 @@ for i in 1 2 3 4 5; do
 done
 keys=$("$BIN" "$EDITS" | sed -n 's/^keystrokes: //p')
 
-if command -v valgrind >/dev/null 2>&1; then
+LIMIT=3000000
+rc=0
+# count LABEL [panel]: instructions per keystroke of one session.
+count() {
+	label=$1
+	shift
 	valgrind --tool=callgrind --callgrind-out-file="$T/cg.out" \
-	    --toggle-collect='run_session*' "$BIN" "$EDITS" >/dev/null 2>"$T/log"
+	    --toggle-collect='run_session*' "$BIN" "$EDITS" "$@" >/dev/null 2>"$T/log"
 	total=$(sed -n 's/^summary: *\([0-9]*\).*/\1/p' "$T/cg.out")
 	if [ -n "$total" ] && [ "$keys" -gt 0 ]; then
-		echo "instructions per keystroke: $((total / keys))"
+		per=$((total / keys))
+		echo "instructions per keystroke$label: $per"
 	else
-		echo "instructions per keystroke: unknown (callgrind failed)"
+		per=""
+		echo "instructions per keystroke$label: unknown (callgrind failed)"
 		cat "$T/log" >&2
+		rc=1
+	fi
+}
+
+if command -v valgrind >/dev/null 2>&1; then
+	count ""
+	count " with Table 2 open" panel
+	if [ -n "$per" ] && [ "$per" -ge $LIMIT ]; then
+		echo "editor.sh: over $LIMIT instructions per keystroke with Table 2 open" >&2
+		rc=1
 	fi
 else
 	echo "instructions per keystroke: not measured (no valgrind)"
 fi
 echo "first frame: $best ms"
+exit $rc

@@ -2,7 +2,10 @@
  * headless 120x40 screen (newterm on /dev/null) through the real key
  * translation, recalculation and drawing code, output included.
  *
- *   bench-keys [EDITS]     prints keystrokes, first frame (ms), us/key
+ *   bench-keys [EDITS] [panel]   prints keystrokes, first frame (ms),
+ *                                us/key; "panel": with the sensitivity
+ *                                panel (Table 2) open, recomputed on every
+ *                                keystroke that changes the design shown
  *
  * Run under valgrind --tool=callgrind --toggle-collect='run_session*' to
  * count the instructions of the keystrokes alone (tests/bench/editor.sh). */
@@ -10,6 +13,7 @@
 #include <locale.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "td_editor.h"
@@ -77,6 +81,7 @@ main(int argc, char **argv)
 	struct td_design d;
 	static struct td_editor ed;
 	int edits = argc > 1 ? atoi(argv[1]) : 200;
+	int panel = argc > 2 && strcmp(argv[2], "panel") == 0;
 	double first, keys_ms;
 	long n;
 
@@ -89,6 +94,8 @@ main(int argc, char **argv)
 	}
 	td_design_default(&d);
 	td_editor_init(&ed, &d, NULL, 0);
+	if (panel)
+		td_tui_feed(&ed, 0, 't');
 	frame(&ed);
 	first = ms_since(&t0);
 
