@@ -1,4 +1,5 @@
-/* Fuzz target: the --set KEY=VALUE and --sweep KEY=FROM:TO:N parsers.
+/* Fuzz target: the --set KEY=VALUE, --sweep KEY=FROM:TO:N, --locus
+ * FROM:TO:N and --target OUTPUT=VALUE parsers.
  * The input, cut at its first NUL as an argv string would be, is given
  * to both.  A sweep that parses must give finite values from FROM to TO,
  * FROM and TO exactly at the ends, and never leave [min, max] of them.
@@ -11,6 +12,8 @@
 #include "td_args.h"
 #include "td_error.h"
 #include "td_params.h"
+#include "td_report.h"
+#include "td_solve.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -121,6 +124,54 @@ fuzz_sweep(const char *arg, size_t msize, const uint8_t *extra,
 	}
 }
 
+/* A locus that parses has speeds in (0, TD_LOCUS_MAX_MPH]. */
+static void
+fuzz_locus(const char *arg, size_t msize)
+{
+	struct msgbuf b;
+	struct td_sweep sw;
+	int rc;
+
+	msg_init(&b, msize);
+	rc = td_arg_locus(arg, &sw, b.m, b.size);
+	if (rc != 0) {
+		if (rc != TD_EX_USAGE)
+			abort();
+		msg_check(&b, 1);
+		return;
+	}
+	for (unsigned long long i = 0; i < sw.n && i < 16; i++) {
+		double v = td_sweep_value(&sw, i);
+		if (!(v > 0 && v <= TD_LOCUS_MAX_MPH))
+			abort();
+	}
+}
+
+/* A target that parses names a numeric result and a finite value. */
+static void
+fuzz_target(const char *arg, size_t msize)
+{
+	struct msgbuf b;
+	struct td_target t;
+	char text[160];
+	int rc;
+
+	msg_init(&b, msize);
+	rc = td_arg_target(arg, &t, b.m, b.size);
+	if (rc != 0) {
+		if (rc != TD_EX_USAGE)
+			abort();
+		msg_check(&b, 1);
+		return;
+	}
+	if (t.field < 0 || t.field >= TD_NRFIELD || td_rfields[t.field].is_text ||
+	    !isfinite(t.value) || t.op > TD_TGT_LE)
+		abort();
+	td_target_text(&t, text, sizeof(text));
+	if (!memchr(text, '\0', sizeof(text)))
+		abort();
+}
+
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
@@ -140,6 +191,10 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	fuzz_set(arg, tight);
 	fuzz_sweep(arg, 512, extra, nextra);
 	fuzz_sweep(arg, tight, extra, nextra);
+	fuzz_locus(arg, 512);
+	fuzz_locus(arg, tight);
+	fuzz_target(arg, 512);
+	fuzz_target(arg, tight);
 	free(arg);
 	return 0;
 }

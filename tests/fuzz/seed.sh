@@ -25,6 +25,12 @@ for p in "$SRC"/presets/*.truck; do
 	preset_seed "preset-$(basename "$p" .truck)" <"$p"
 done
 
+# The Table 1 truck written in SI, with its units = si line and suffixes.
+"$BIN" --batch --units si --write "$C/preset/preset-si" >/dev/null
+cp "$C/preset/preset-si" "$C/roundtrip/preset-si"
+printf 'hunting_kmh>=145' >"$C/args/target-si"
+printf '10:120:111' >"$C/args/locus"
+
 # The catalogue: preset, raw and bigline cases as presets, csv cases as
 # tables, the --set and --sweep values of the args cases as arguments.
 while IFS="$tab" read -r name want frag kind data; do
@@ -42,7 +48,7 @@ while IFS="$tab" read -r name want frag kind data; do
 		i=0
 		while [ $# -gt 0 ]; do
 			case $1 in
-			--set|-s|--sweep)
+			--set|-s|--sweep|--locus|--target)
 				if [ $# -ge 2 ]; then
 					i=$((i + 1))
 					printf '%s' "$2" >"$C/args/cat-$name-$i"
