@@ -53,6 +53,20 @@ int td_nice_ticks(double *lo, double *hi, int max, double *ticks);
 /* Sets the axis ranges and ticks from the data and lines. */
 void td_plot_axes(struct td_plot *p, int max_xticks, int max_yticks);
 
+/* The plot as text for a terminal: height lines of width columns each
+ * (UTF-8 braille dots for the curve and box-drawing lines, or ASCII when
+ * utf8 is 0), y tick labels on the left, x tick labels and the x label
+ * at the bottom.  Reference lines are drawn across the plot and labelled
+ * in the legend line at the top.  Lines end in '\n'.  Returns the bytes
+ * written, or 0 when the size is too small (at least 30 x 8) or out does
+ * not hold the text. */
+#define TD_PLOT_TEXT_MIN_W 30
+#define TD_PLOT_TEXT_MIN_H 8
+size_t td_plot_text(const struct td_plot *p, int width, int height, int utf8,
+    char *out, size_t size);
+/* The column (0-based, in the whole text width) at which x is drawn. */
+int td_plot_text_column(const struct td_plot *p, int width, double x);
+
 /* The plot as a standalone SVG document. */
 void td_plot_svg(FILE *f, const struct td_plot *p);
 

@@ -847,6 +847,50 @@ test_plots(void **state)
 	assert_int_equal(p.nv, 1);
 }
 
+/* The terminal plot: size, the critical-speed marker at its column, and
+ * the ASCII fallback. */
+static void
+test_plot_text(void **state)
+{
+	static struct td_plot p;
+	static char buf[200000];
+	struct td_design d;
+	struct td_results r;
+	int col, lines = 0;
+	(void)state;
+	td_design_default(&d);
+	td_compute(&d, &r);
+	td_plot_damping(&d, &r, 161, &p);
+	assert_int_equal(td_plot_text(&p, 20, 16, 0, buf, sizeof(buf)), 0);
+	assert_int_equal(td_plot_text(&p, 70, 16, 1, buf, 100), 0);
+	assert_true(td_plot_text(&p, 70, 16, 0, buf, sizeof(buf)) > 0);
+	col = td_plot_text_column(&p, 70, r.hunting_mph);
+	/* 0 to 120 mph across 60 columns after a 10-column margin: 67.4 mph
+	 * falls in column 10 + round(67.437 / 120 * 59) = 43 */
+	assert_int_equal(col, 43);
+	for (char *line = buf, *nl; (nl = strchr(line, '\n')); line = nl + 1) {
+		assert_int_equal(nl - line, 70); /* ASCII: one byte a column */
+		if (lines >= 1 && lines <= 13)
+			assert_true(line[col] == '|' || line[col] == '*');
+		lines++;
+	}
+	assert_int_equal(lines, 16);
+	assert_non_null(strstr(buf, "critical 67.4 mph"));
+	assert_non_null(strstr(buf, "speed (mph)"));
+	/* UTF-8: braille and box lines, the same number of lines */
+	assert_true(td_plot_text(&p, 70, 16, 1, buf, sizeof(buf)) > 0);
+	assert_non_null(strstr(buf, "\xe2\x94\x82")); /* U+2502 */
+	lines = 0;
+	for (char *c = buf; *c; c++)
+		lines += *c == '\n';
+	assert_int_equal(lines, 16);
+	/* the output plot marks the current value */
+	td_plot_output(&d, TD_P_LATERAL_SPRING_RATE, TD_RF_ROLL_HZ, 101, &p);
+	assert_true(td_plot_text(&p, 60, 12, 0, buf, sizeof(buf)) > 0);
+	assert_non_null(strchr(buf, 'o'));
+	assert_non_null(strstr(buf, "band 0.65 Hz"));
+}
+
 /* SI units: suffixes, exact conversions, and results that do not depend
  * on the units. */
 static void
@@ -1418,6 +1462,7 @@ main(void)
 		cmocka_unit_test(test_modes),
 		cmocka_unit_test(test_unstable_band),
 		cmocka_unit_test(test_plots),
+		cmocka_unit_test(test_plot_text),
 		cmocka_unit_test(test_units),
 		cmocka_unit_test(test_preset_parse_good),
 		cmocka_unit_test(test_preset_errors),
