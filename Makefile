@@ -49,7 +49,7 @@ UNIT_SRC = tests/unit/test_main.c
 UNIT_BIN = $(BUILD)/unit-tests
 BENCH_BIN = $(BUILD)/bench
 
-.PHONY: all deps test-deps run check unit e2e sanitize bench install uninstall clean
+.PHONY: all deps test-deps run check unit e2e sanitize bench install uninstall clean lint
 .PHONY: fuzz fuzz-lib fuzz-regress
 
 all: deps $(BIN)
@@ -176,6 +176,16 @@ FAULT_SHIM = build/faults/shim.so
 $(FAULT_SHIM): tests/faults/shim.c
 	@mkdir -p build/faults
 	$(CC) -std=c11 $(WARN) -O2 -g -fPIC -shared -o $@ tests/faults/shim.c -ldl
+
+# Static checks: cppcheck and clang-tidy (.clang-tidy) on src/ and
+# include/; any finding fails.
+LINT_SRC = $(LIB_SRC) $(TUI_SRC) $(CLI_SRC)
+lint:
+	cppcheck --std=c11 --enable=warning,style,performance,portability \
+		--inline-suppr --quiet --error-exitcode=1 -Iinclude \
+		-D_XOPEN_SOURCE=700 $(LINT_SRC)
+	clang-tidy --quiet $(LINT_SRC) -- -std=c11 -Iinclude -D_XOPEN_SOURCE=700 \
+		$(CURSES_CFLAGS) $(GSL_CFLAGS)
 
 install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANPREFIX)/man1 \
