@@ -202,7 +202,6 @@ void
 td_editor_set_row(struct td_editor *ed, int row, double v)
 {
 	double *slot = row_slot(&ed->d, row), old = *slot;
-	char num[TD_NUM_BUF];
 
 	if (memcmp(&old, &v, sizeof(v)) == 0)
 		return;
@@ -211,6 +210,7 @@ td_editor_set_row(struct td_editor *ed, int row, double v)
 	*slot = v;
 	td_compute(&ed->d, &ed->r);
 	if (!ed->msg_error) {
+		char num[TD_NUM_BUF];
 		td_num_format(v, num);
 		td_editor_msg(ed, 0, "%s = %s", row_key(row), num);
 	}

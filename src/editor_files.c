@@ -118,13 +118,12 @@ do_save(struct td_editor *ed, const char *target)
 {
 	char path[TD_PATH_MAX], udir[TD_PATH_MAX];
 	struct td_error err;
-	size_t ul;
 
 	snprintf(path, sizeof(path), "%s", target);
 	ed->mode = TD_ED_TABLE;
 	/* The user's preset folder is created on first use. */
 	if (td_user_preset_dir(udir, sizeof(udir)) == 0) {
-		ul = strlen(udir);
+		size_t ul = strlen(udir);
 		if (strncmp(path, udir, ul) == 0 && path[ul] == '/' &&
 		    !strchr(path + ul + 1, '/') && td_mkdirs(udir) != 0) {
 			td_editor_msg(ed, 1, "%s: cannot create the folder",

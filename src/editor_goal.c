@@ -81,7 +81,7 @@ static void
 goal_apply(struct td_editor *ed)
 {
 	struct td_goal *g = &ed->goal;
-	char tt[128], num[TD_NUM_BUF];
+	char tt[128];
 
 	if (!g->have_target) {
 		td_editor_msg(ed, 1, "%s", g->why);
@@ -103,6 +103,7 @@ goal_apply(struct td_editor *ed)
 	}
 	td_editor_set_row(ed, g->input, g->s.value);
 	if (!ed->msg_error) {
+		char num[TD_NUM_BUF];
 		td_num_format(g->s.value, num);
 		td_editor_msg(ed, 0, "Goal %s: %s = %s (u undoes it)", tt,
 		    td_params[g->input].key, num);

@@ -330,9 +330,9 @@ td_tui_headless_open(int lines, int cols, const struct td_tui_look *lk)
 {
 	static const char *const types[] = { "xterm-256color", "xterm", "vt100" };
 
-	hl_out = fopen("/dev/null", "w");
-	hl_in = fopen("/dev/null", "r");
-	if (!hl_out || !hl_in)
+	/* One stream, read and written: nothing is ever read from it. */
+	hl_out = hl_in = fopen("/dev/null", "r+");
+	if (!hl_out)
 		goto fail;
 	for (size_t i = 0; i < sizeof(types) / sizeof(types[0]) && !hl_scr; i++)
 		hl_scr = newterm(types[i], hl_out, hl_in);
@@ -345,8 +345,6 @@ td_tui_headless_open(int lines, int cols, const struct td_tui_look *lk)
 fail:
 	if (hl_out)
 		fclose(hl_out);
-	if (hl_in)
-		fclose(hl_in);
 	hl_out = hl_in = NULL;
 	return -1;
 }
@@ -360,7 +358,6 @@ td_tui_headless_close(void)
 	delscreen(hl_scr);
 	hl_scr = NULL;
 	fclose(hl_out);
-	fclose(hl_in);
 	hl_out = hl_in = NULL;
 }
 

@@ -254,7 +254,7 @@ draw_row(struct td_editor *ed, int i, int y)
 {
 	int sel = i == ed->row;
 	enum td_role role = sel ? TD_R_SELECTED : TD_R_NORMAL;
-	char buf[64], num[TD_NUM_BUF];
+	char buf[64];
 	const char *label, *unit;
 	int vx = 4 + lay.labw + 1, item;
 
@@ -278,6 +278,7 @@ draw_row(struct td_editor *ed, int i, int y)
 		cursor_y = y;
 		cursor_x = vx + td_le_width(&ed->le, first, ed->le.cur);
 	} else {
+		char num[TD_NUM_BUF];
 		int w;
 		td_num_format(td_row_value(&ed->d, i), num);
 		w = (int)strlen(num);
@@ -777,7 +778,7 @@ draw_outputs(struct td_editor *ed)
 static void
 draw_info(const struct td_editor *ed)
 {
-	char range[128], buf[512], ref[TD_NUM_BUF + 16] = "";
+	char buf[512], ref[TD_NUM_BUF + 16] = "";
 	int row = ed->mode == TD_ED_GOAL ? ed->goal.input : ed->row;
 
 	/* The reference value comes first, so that it is not cut off. */
@@ -788,6 +789,7 @@ draw_info(const struct td_editor *ed)
 	}
 	if (row < TD_NPARAM) {
 		const struct td_param *p = &td_params[row];
+		char range[128];
 		td_param_range(row, range, sizeof(range));
 		snprintf(buf, sizeof(buf), " %s%s (%s, %s): %s", p->key, ref,
 		    p->symbol, p->unit, range);

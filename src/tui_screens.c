@@ -220,7 +220,7 @@ td_tui_draw_goal(struct td_editor *ed, int x, int y0, int y1, int w)
 	struct td_goal *g = &ed->goal;
 	const struct td_param *p = &td_params[g->input];
 	char buf[700], num[TD_NUM_BUF], text[TD_LE_MAX * 4 + 1], tt[128];
-	int y = y0, used, fw;
+	int y = y0, used, fw, room;
 	size_t first;
 
 	x++;
@@ -236,7 +236,8 @@ td_tui_draw_goal(struct td_editor *ed, int x, int y0, int y1, int w)
 	    g->field == TD_GF_OUTPUT);
 	goal_choice(y++, x, w, "Condition  ", opw[g->op], g->field == TD_GF_OP);
 	used = td_tui_put(y, x, w, "Target     ", TD_R_NORMAL, 0);
-	fw = w - used > 16 ? 16 : w - used;
+	room = w - used;
+	fw = room > 16 ? 16 : room;
 	first = td_le_scroll(&g->text, fw, g->text_first);
 	g->text_first = first;
 	td_le_text_from(&g->text, first, text, sizeof(text));
@@ -245,8 +246,8 @@ td_tui_draw_goal(struct td_editor *ed, int x, int y0, int y1, int w)
 	if (g->field == TD_GF_TARGET && y < y1)
 		td_tui_set_cursor(y, x + used + td_le_width(&g->text, first,
 		    g->text.cur));
-	if (fw < w - used && td_rfields[td_goal_outputs[g->output]].unit[0])
-		td_tui_put(y, x + used + fw + 1, w - used - fw - 1,
+	if (room > fw && td_rfields[td_goal_outputs[g->output]].unit[0])
+		td_tui_put(y, x + used + fw + 1, room - fw - 1,
 		    td_rfields[td_goal_outputs[g->output]].unit, TD_R_NORMAL, 0);
 	y += 2;
 
@@ -264,7 +265,7 @@ td_tui_draw_goal(struct td_editor *ed, int x, int y0, int y1, int w)
 		td_num_format(ed->d.v[g->input], num);
 		snprintf(buf, sizeof(buf), "meets %s (now %s). Enter applies it "
 		    "as one edit; u undoes it.", tt, num);
-		y = td_tui_wrap(y, y1, x, w, buf, TD_R_NORMAL);
+		td_tui_wrap(y, y1, x, w, buf, TD_R_NORMAL);
 		break;
 	case TD_SOLVE_ALREADY:
 		snprintf(buf, sizeof(buf), "Already met: the design meets %s as it "
