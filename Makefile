@@ -184,8 +184,12 @@ lint:
 	cppcheck --std=c11 --enable=warning,style,performance,portability \
 		--inline-suppr --quiet --error-exitcode=1 -Iinclude \
 		-D_XOPEN_SOURCE=700 $(LINT_SRC)
-	clang-tidy --quiet $(LINT_SRC) -- -std=c11 -Iinclude -D_XOPEN_SOURCE=700 \
-		$(CURSES_CFLAGS) $(GSL_CFLAGS)
+	@# one file at a time: clang-tidy 14's analyzer carries state from one
+	@# file to the next and reports va_lists it has not seen started
+	@for f in $(LINT_SRC); do \
+		clang-tidy --quiet $$f -- -std=c11 -Iinclude -D_XOPEN_SOURCE=700 \
+			$(CURSES_CFLAGS) $(GSL_CFLAGS) || exit 1; \
+	done
 
 install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANPREFIX)/man1 \

@@ -117,7 +117,7 @@ td_editor_write_recovery(const struct td_editor *ed, char *where,
 		td_error_add(err, TD_EX_SOFTWARE, "%s: preset text too long", path);
 		return -1;
 	}
-	if (td_atomic_write(path, text, (size_t)(n + m), err) != 0)
+	if (td_atomic_write(path, text, (size_t)n + (size_t)m, err) != 0)
 		return -1;
 	if (where)
 		snprintf(where, size, "%s", path);

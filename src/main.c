@@ -388,7 +388,6 @@ run_batch(const struct options *o)
 	struct td_design d;
 	struct td_results r;
 	char source[TD_PATH_MAX];
-	char row[TD_CSV_ROW_MAX];
 	enum td_units file_units;
 	int rc;
 
@@ -401,6 +400,7 @@ run_batch(const struct options *o)
 		td_report_json(stdout, &d, &r, NULL);
 		break;
 	case TD_FMT_CSV: {
+		char row[TD_CSV_ROW_MAX];
 		size_t len = td_csv_row(row, &d, &r, NULL);
 		td_csv_header(stdout, d.units);
 		fwrite(row, 1, len, stdout);

@@ -22,7 +22,8 @@ td_tui_term_check(const char *type)
 	if (setupterm(type, STDOUT_FILENO, &err) != OK)
 		return TD_TERM_UNKNOWN;
 	cup = tigetstr("cup");
-	ok = cup && cup != (char *)-1;
+	/* terminfo's "not a string capability" is (char *)-1 */
+	ok = cup && cup != (char *)-1; // NOLINT(performance-no-int-to-ptr)
 	t = cur_term;
 	set_curterm(old);
 	del_curterm(t);
