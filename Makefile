@@ -107,13 +107,18 @@ unit: test-deps $(UNIT_BIN)
 e2e: test-deps all $(JSONCHECK)
 	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) sh tests/e2e.sh
 
+MANKEYS = $(BUILD)/mankeys
+$(MANKEYS): tests/mankeys.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mankeys.c $(LIB_A) $(GSL_LIBS) -lm
+
 JSONCHECK = $(BUILD)/jsoncheck
 $(JSONCHECK): tests/jsoncheck.c | $(BUILD)
 	$(CC) $(ALL_CFLAGS) -o $@ tests/jsoncheck.c $(JANSSON_LIBS)
 
-check: test-deps all $(UNIT_BIN) $(JSONCHECK)
+check: test-deps all $(UNIT_BIN) $(JSONCHECK) $(MANKEYS)
 	$(UNIT_BIN)
-	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) sh tests/e2e.sh
+	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
+		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
 	$(EDITOR_TESTS)
 	$(SCREEN_TESTS)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/tmux.sh

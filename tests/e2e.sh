@@ -85,6 +85,17 @@ for k in $keys; do
 	    bad "truckdyn-preset.5 lacks key $k as item $i"
 done
 
+# The man page's key table matches the editor's key table.
+if [ -n "${MANKEYS:-}" ]; then
+	"$MANKEYS" >"$T/keys"
+	while IFS= read -r row; do
+		grep -qxF -- "$row" "$SRC/man/truckdyn.1" && ok || bad "truckdyn.1 lacks the key row: $row"
+	done <"$T/keys"
+	[ "$(lines "$T/keys")" -gt 15 ] && ok || bad "key table too short"
+else
+	bad "MANKEYS not set: the man page key table is not checked"
+fi
+
 # An unreadable file: as root, permissions do not stop a read, so use a
 # file whose read fails.
 if [ "$(id -u)" = 0 ]; then
