@@ -104,8 +104,9 @@ $(BENCH_KEYS): tests/bench/keystroke.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
 unit: test-deps $(UNIT_BIN)
 	$(UNIT_BIN)
 
-e2e: test-deps all $(JSONCHECK)
-	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) sh tests/e2e.sh
+e2e: test-deps all $(JSONCHECK) $(MANKEYS)
+	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
+		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
 
 MANKEYS = $(BUILD)/mankeys
 $(MANKEYS): tests/mankeys.c $(LIB_A) | $(BUILD)
