@@ -674,8 +674,11 @@ run_sweep(const struct options *o)
 		    td_params[sw.id].dim, o->units);
 		d = base;
 		d.v[sw.id] = v;
+		/* the base design is valid: only the swept input and the rule
+		 * joining the two weights can fail */
 		if (td_param_check(sw.id, v, msg, sizeof(msg)) != 0 ||
-		    td_design_check(&d, msg, sizeof(msg)) != 0) {
+		    ((sw.id == TD_P_TRUCK_WEIGHT || sw.id == TD_P_UNSPRUNG_WEIGHT) &&
+		    td_design_check(&d, msg, sizeof(msg)) != 0)) {
 			unsigned char have[TD_NPARAM];
 			memset(have, 1, sizeof(have));
 			if (td_param_check(sw.id, v, msg, sizeof(msg)) != 0)

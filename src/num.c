@@ -125,36 +125,52 @@ static const double pow10tab[] = {
 	1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22
 };
 
-/* Writes n with k digits after the point; drops trailing fraction zeros. */
+/* Writes n with k digits after the point; drops trailing fraction zeros.
+ * Digits go two at a time: this runs for every number of a CSV row. */
 static size_t
 emit(char *buf, int neg, uint64_t n, int k)
 {
-	char dig[24];
-	int nd = 0;
+	static const char pairs[] =
+	    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+	    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+	    "8081828384858687888990919293949596979899";
+	char dig[24], *p = dig + sizeof(dig);
 	size_t len = 0;
+	int nd;
 
 	while (k > 0 && n % 10 == 0) {
 		n /= 10;
 		k--;
 	}
-	do {
-		dig[nd++] = (char)('0' + n % 10);
-		n /= 10;
-	} while (n);
+	while (n >= 100) {
+		unsigned r = (unsigned)(n % 100);
+		n /= 100;
+		p -= 2;
+		memcpy(p, pairs + 2 * r, 2);
+	}
+	if (n >= 10) {
+		p -= 2;
+		memcpy(p, pairs + 2 * n, 2);
+	} else {
+		*--p = (char)('0' + n);
+	}
+	nd = (int)(dig + sizeof(dig) - p);
 	if (neg)
 		buf[len++] = '-';
 	if (nd <= k) {
 		buf[len++] = '0';
 		buf[len++] = '.';
-		for (int z = 0; z < k - nd; z++)
-			buf[len++] = '0';
-		while (nd > 0)
-			buf[len++] = dig[--nd];
+		memset(buf + len, '0', (size_t)(k - nd));
+		len += (size_t)(k - nd);
+		memcpy(buf + len, p, (size_t)nd);
+		len += (size_t)nd;
 	} else {
-		while (nd > 0) {
-			if (nd == k)
-				buf[len++] = '.';
-			buf[len++] = dig[--nd];
+		memcpy(buf + len, p, (size_t)(nd - k));
+		len += (size_t)(nd - k);
+		if (k > 0) {
+			buf[len++] = '.';
+			memcpy(buf + len, p + nd - k, (size_t)k);
+			len += (size_t)k;
 		}
 	}
 	buf[len] = '\0';
@@ -186,11 +202,20 @@ round_digits(uint64_t whole, double frac, uint64_t unit)
 {
 	/* whole is a multiple of up to 16 above 2^53, so frac can exceed a
 	 * unit of the last digit: carry it first, then round what is left */
-	uint64_t q = whole / unit;
-	double t = (double)(whole % unit) + frac, carry;
+	uint64_t q, rem;
+	double t, carry;
 
 	if (unit == 1)
 		return (uint64_t)((int64_t)whole + (int64_t)llround(frac));
+	/* one digit dropped is the common case: a constant divisor is cheap */
+	if (unit == 10) {
+		q = whole / 10;
+		rem = whole - q * 10;
+	} else {
+		q = whole / unit;
+		rem = whole - q * unit;
+	}
+	t = (double)rem + frac;
 	carry = floor(t / (double)unit);
 	q = (uint64_t)((int64_t)q + (int64_t)carry);
 	t -= carry * (double)unit;
@@ -298,6 +323,13 @@ td_num_format(double x, char *buf)
 	 * k such that n / 10^k == a.  n and 10^k are exact doubles, and
 	 * division and strtod both round correctly, so "n * 10^-k" reads
 	 * back as exactly a. */
+	{
+		/* a quick filter first: with at most 3 decimals, a * 1000 is an
+		 * integer to within rounding; most results are not */
+		double y3 = a * 1000;
+		if (fabs(y3 - nearbyint(y3)) > y3 * 1e-12)
+			goto digits;
+	}
 	for (int k = 0; k <= 3; k++) {
 		double y = a * pow10tab[k], n;
 		if (y >= 9007199254740992.0) /* 2^53 */
@@ -306,6 +338,7 @@ td_num_format(double x, char *buf)
 		if (n / pow10tab[k] == a)
 			return emit(buf, neg, (uint64_t)n, k);
 	}
+digits:
 	{
 		size_t n = format_digits(a, neg, buf);
 		return n ? n : format_slow(x, buf);
