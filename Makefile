@@ -35,7 +35,7 @@ LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  $(EDITOR_SRC)
 # The editor's state, keys, line editor and undo: no curses either.
 EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
-	  src/editor_recover.c src/lineedit.c src/undo.c
+	  src/editor_plot.c src/editor_recover.c src/lineedit.c src/undo.c
 # The editor's screen: every curses call lives in these files.
 TUI_SRC = src/tui.c src/tui_draw.c src/tui_screens.c src/tui_term.c
 CLI_SRC = src/main.c src/selftest.c

@@ -15,6 +15,7 @@
 #include "td_params.h"
 #include "td_paths.h"
 #include "td_physics.h"
+#include "td_plot.h"
 #include "td_sens.h"
 #include "td_solve.h"
 #include "td_undo.h"
@@ -66,7 +67,9 @@ enum td_action {
 	TD_A_COMMIT, TD_A_CANCEL, TD_A_YES, TD_A_NO,
 	TD_A_PICK_OPEN, TD_A_CLOSE,
 	TD_A_SENS, TD_A_SENS_SORT, TD_A_SENS_STEP, TD_A_GOAL, TD_A_REF,
-	TD_A_REPORT, TD_A_NEXT_FIELD, TD_A_PREV_FIELD
+	TD_A_REPORT, TD_A_NEXT_FIELD, TD_A_PREV_FIELD,
+	TD_A_PLOT, TD_A_PLOT_VIEW, TD_A_PLOT_NEXT_OUT, TD_A_PLOT_PREV_OUT,
+	TD_A_PLOT_FASTER, TD_A_PLOT_SLOWER, TD_A_UNITS
 };
 
 /* One binding: up to four keys, their names as shown to the user, the
@@ -151,6 +154,28 @@ struct td_sens_panel {
 	int levers[TD_SENS_LEVERS];
 	int nlevers;
 };
+/* The plot panel (editor_plot.c): its view and the plot it shows,
+ * kept until the design shown, the view or the size changes. */
+enum td_plot_view { TD_PV_DAMPING, TD_PV_OUTPUT, TD_PV_MODES, TD_PV_COUNT };
+#define TD_PLOT_NOUT 6
+extern const int td_plot_outputs[TD_PLOT_NOUT]; /* td_rfield numbers */
+/* The step of [ and ] in the modes view, in the design's speed unit. */
+#define TD_PLOT_SPEED_STEP 5.0
+struct td_plot_panel {
+	int open;
+	enum td_plot_view view;
+	int output;                  /* index in td_plot_outputs */
+	int input;                   /* the last input row selected */
+	double speed_mph;            /* modes view; 0: the maximum speed */
+	/* The cache. */
+	int valid;
+	struct td_design of;
+	enum td_plot_view of_view;
+	int of_input, of_output, of_n;
+	long computed;               /* plots computed, for tests */
+	struct td_plot plot;
+};
+
 enum td_pending { TD_PEND_NONE, TD_PEND_QUIT, TD_PEND_OPEN };
 
 #define TD_MSG_MAX 1024
@@ -205,6 +230,7 @@ struct td_editor {
 
 	struct td_goal goal;         /* TD_ED_GOAL */
 	struct td_sens_panel sens;
+	struct td_plot_panel plot;
 
 	/* The reference design the outputs are compared with. */
 	int has_ref;
@@ -271,6 +297,32 @@ int td_editor_sens(struct td_editor *ed);
 int td_editor_ref_differs(const struct td_editor *ed, int row);
 /* The value of a row (an input or a limit) in a design. */
 double td_row_value(const struct td_design *d, int row);
+
+/* The plot panel (editor_plot.c). */
+int td_editor_plot_key(struct td_editor *ed, enum td_action a);
+/* The plot of the damping or output view for the design shown, of n
+ * points (about two per braille column); computed again only when the
+ * design shown, the view, the input, the output or n changed.  NULL in
+ * the modes view. */
+const struct td_plot *td_editor_plot(struct td_editor *ed, int n);
+/* The input the output view plots against: the selected row when it is
+ * an input, else the input last selected. */
+int td_editor_plot_input(const struct td_editor *ed);
+/* The speed of the modes view in mph: the one chosen with [ and ], or
+ * the maximum operating speed of the design shown. */
+double td_editor_plot_speed(const struct td_editor *ed);
+/* The modes of the design shown at that speed; returns their count, or
+ * -1 when the eigen solver failed. */
+int td_editor_modes(const struct td_editor *ed, struct td_mode modes[4]);
+/* The value of a row in the design's own units (d->units). */
+double td_row_value_in(const struct td_design *d, int row);
+/* The unit of a row in units u. */
+const char *td_row_unit(int row, enum td_units u);
+/* The text of a row's value in the design's units: the shortest decimal
+ * that reads back as the value; buf holds TD_NUM_BUF bytes. */
+void td_row_format(const struct td_design *d, int row, char *buf);
+/* An undo step that switched the units, not a row's value. */
+#define TD_UNDO_UNITS (-1)
 
 /* The goal-seek dialog (editor_goal.c). */
 void td_editor_goal_open(struct td_editor *ed);

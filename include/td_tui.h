@@ -50,6 +50,10 @@ void td_tui_theme(const struct td_tui_look *lk);
 /* Draws the whole screen for the editor's state into stdscr (no
  * refresh); keeps ed->top and ed->page in step with the layout. */
 void td_tui_draw(struct td_editor *ed);
+/* Where the last td_tui_draw() put the plot panel's td_plot_text lines:
+ * first line, column, width and height; y and x -1 when no plot was
+ * drawn (closed, the modes view, or too small). */
+void td_tui_plot_geometry(int *y, int *x, int *w, int *h);
 /* Where the terminal cursor belongs after td_tui_draw(), or -1. */
 void td_tui_cursor(int *y, int *x);
 void td_tui_set_cursor(int y, int x);

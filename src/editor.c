@@ -2,8 +2,8 @@
  * below it, value editing with a live preview, level-valve stepping,
  * undo, the reference design, the sensitivity panel's table and the help
  * screen's state.  The file actions are in editor_files.c, recovery files
- * in editor_recover.c, the goal-seek dialog in editor_goal.c and the
- * bindings in editor_keys.c. */
+ * in editor_recover.c, the goal-seek dialog in editor_goal.c, the plot
+ * panel in editor_plot.c and the bindings in editor_keys.c. */
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
@@ -43,6 +43,7 @@ td_editor_init(struct td_editor *ed, const struct td_design *d,
 	ed->sens.step = TD_SENS_STEP_DEFAULT;
 	ed->goal.output = 2; /* hunting_mph */
 	ed->goal.op = TD_TGT_GE;
+	ed->plot.output = 3; /* hunting_mph */
 }
 
 void
@@ -55,7 +56,7 @@ td_editor_free(struct td_editor *ed)
 int
 td_editor_modified(const struct td_editor *ed)
 {
-	return !ed->saved_known ||
+	return !ed->saved_known || ed->d.units != ed->saved.units ||
 	    memcmp(ed->d.v, ed->saved.v, sizeof(ed->d.v)) != 0 ||
 	    memcmp(ed->d.lim, ed->saved.lim, sizeof(ed->d.lim)) != 0;
 }
@@ -64,6 +65,34 @@ double
 td_row_value(const struct td_design *d, int row)
 {
 	return row < TD_NPARAM ? d->v[row] : d->lim[row - TD_NPARAM];
+}
+
+static enum td_dim
+row_dim(int row)
+{
+	return row < TD_NPARAM ? td_params[row].dim :
+	    td_limits[row - TD_NPARAM].dim;
+}
+
+double
+td_row_value_in(const struct td_design *d, int row)
+{
+	return td_to_units(td_row_value(d, row), row_dim(row), d->units);
+}
+
+const char *
+td_row_unit(int row, enum td_units u)
+{
+	if (row < TD_NPARAM)
+		return td_param_unit(row, u);
+	return u == TD_UNITS_SI ? td_limits[row - TD_NPARAM].si_unit :
+	    td_limits[row - TD_NPARAM].unit;
+}
+
+void
+td_row_format(const struct td_design *d, int row, char *buf)
+{
+	td_format_in(td_row_value(d, row), row_dim(row), d->units, buf);
 }
 
 static double *
@@ -163,10 +192,10 @@ update_preview(struct td_editor *ed)
 		return;
 	}
 	if ((ed->row < TD_NPARAM ?
-	    td_param_parse(ed->row, text, (size_t)n, &v, ed->msg,
-	    sizeof(ed->msg)) :
-	    td_limit_parse(ed->row - TD_NPARAM, text, (size_t)n, &v, ed->msg,
-	    sizeof(ed->msg))) != 0) {
+	    td_param_parse_in(ed->row, text, (size_t)n, ed->d.units, &v,
+	    ed->msg, sizeof(ed->msg)) :
+	    td_limit_parse_in(ed->row - TD_NPARAM, text, (size_t)n,
+	    ed->d.units, &v, ed->msg, sizeof(ed->msg))) != 0) {
 		ed->msg_error = 1;
 		return;
 	}
@@ -190,7 +219,7 @@ start_edit(struct td_editor *ed, int first)
 		td_le_insert(&ed->le, (wchar_t)first);
 	} else {
 		char num[TD_NUM_BUF];
-		td_num_format(td_row_value(&ed->d, ed->row), num);
+		td_row_format(&ed->d, ed->row, num);
 		td_le_set(&ed->le, num);
 	}
 	update_preview(ed);
@@ -211,7 +240,7 @@ td_editor_set_row(struct td_editor *ed, int row, double v)
 	td_compute(&ed->d, &ed->r);
 	if (!ed->msg_error) {
 		char num[TD_NUM_BUF];
-		td_num_format(v, num);
+		td_row_format(&ed->d, row, num);
 		td_editor_msg(ed, 0, "%s = %s", row_key(row), num);
 	}
 }
@@ -258,10 +287,18 @@ undo_redo(struct td_editor *ed, int redo)
 		    "Nothing to undo");
 		return;
 	}
+	if (s->id == TD_UNDO_UNITS) {
+		enum td_units u = (enum td_units)(redo ? s->after : s->before);
+		td_design_set_units(&ed->d, u);
+		td_compute(&ed->d, &ed->r);
+		td_editor_msg(ed, 0, "%s: units %s", redo ? "Redo" : "Undo",
+		    u == TD_UNITS_SI ? "SI" : "US customary");
+		return;
+	}
 	*row_slot(&ed->d, s->id) = redo ? s->after : s->before;
 	ed->row = s->id;
 	td_compute(&ed->d, &ed->r);
-	td_num_format(td_row_value(&ed->d, s->id), num);
+	td_row_format(&ed->d, s->id, num);
 	td_editor_msg(ed, 0, "%s: %s = %s", redo ? "Redo" : "Undo",
 	    row_key(s->id), num);
 }
@@ -274,6 +311,23 @@ move_row(struct td_editor *ed, int to)
 	if (to >= TD_NROWS)
 		to = TD_NROWS - 1;
 	ed->row = to;
+}
+
+/* U: the units the design is shown and saved in, as one undoable edit.
+ * The values are rounded to 12 significant digits in the new units. */
+static void
+toggle_units(struct td_editor *ed)
+{
+	enum td_units old = ed->d.units, u = old == TD_UNITS_SI ?
+	    TD_UNITS_US : TD_UNITS_SI;
+
+	if (td_undo_push(&ed->undo, TD_UNDO_UNITS, old, u) != 0)
+		td_editor_msg(ed, 1, "out of memory: this edit cannot be undone");
+	td_design_set_units(&ed->d, u);
+	td_compute(&ed->d, &ed->r);
+	if (!ed->msg_error)
+		td_editor_msg(ed, 0, "Units: %s; saving writes them (u undoes)",
+		    u == TD_UNITS_SI ? "SI" : "US customary");
 }
 
 /* r: marks the design as the reference, or clears the reference. */
@@ -303,6 +357,8 @@ sens_key(struct td_editor *ed, enum td_action a)
 	switch (a) {
 	case TD_A_SENS:
 		ed->sens.open = !ed->sens.open;
+		if (ed->sens.open)
+			ed->plot.open = 0;
 		ed->sens.top = 0;
 		ed->sens.top_for = ed->row;
 		if (ed->sens.open)
@@ -312,6 +368,7 @@ sens_key(struct td_editor *ed, enum td_action a)
 		ed->sens.sort = ed->sens.sort + 1 < TD_NOUT ? ed->sens.sort + 1 :
 		    -1;
 		ed->sens.open = 1;
+		ed->plot.open = 0;
 		ed->sens.top = 0;
 		ed->sens.top_for = ed->row;
 		td_editor_msg(ed, 0, "Table 2 sorted by %s%s",
@@ -326,6 +383,7 @@ sens_key(struct td_editor *ed, enum td_action a)
 		ed->prompt_first = 0;
 		td_le_set(&ed->prompt, num);
 		ed->sens.open = 1;
+		ed->plot.open = 0;
 		break;
 	}
 }
@@ -456,6 +514,17 @@ key_table(struct td_editor *ed, enum td_action a, int key)
 		break;
 	case TD_A_REPORT:
 		td_editor_report(ed);
+		break;
+	case TD_A_PLOT:
+	case TD_A_PLOT_VIEW:
+	case TD_A_PLOT_NEXT_OUT:
+	case TD_A_PLOT_PREV_OUT:
+	case TD_A_PLOT_FASTER:
+	case TD_A_PLOT_SLOWER:
+		td_editor_plot_key(ed, a);
+		break;
+	case TD_A_UNITS:
+		toggle_units(ed);
 		break;
 	default:
 		if (key > 0 && key < 0x80 && strchr(TD_EDIT_START_CHARS, key))

@@ -1,6 +1,7 @@
 /* The main screen: title, input table with the design limits, outputs
  * (with their change from a reference design), the sensitivity panel,
- * the goal-seek screen, message line, key bar.
+ * the plot panel, the goal-seek screen, message line, key bar.  Values
+ * are shown in the design's units (US customary or SI).
  * Everything is drawn on stdscr and clipped to it, so no window of zero
  * or negative size ever exists. */
 #include <curses.h>
@@ -11,6 +12,7 @@
 
 #include "td_editor.h"
 #include "td_num.h"
+#include "td_report.h"
 #include "td_tui.h"
 
 /* Each role: colour (or -1 for none), attributes with colour, and the
@@ -36,6 +38,7 @@ static const struct {
 };
 
 static struct td_tui_look look;
+static enum td_units units; /* of the design shown, set on each draw */
 static attr_t role_attr[TD_R_COUNT];
 static int cursor_y = -1, cursor_x = -1;
 
@@ -50,6 +53,10 @@ struct layout {
 	 * outputs pane, 2 in a pane of its own right of the outputs. */
 	int panel;
 	int px, pw;
+	/* The plot panel: 0 closed, 1 under the table (lines ply..ply1-1,
+	 * the table's width), 2 in a pane right of the outputs (px, pw). */
+	int plot;
+	int ply, ply1;
 };
 static struct layout lay;
 
@@ -182,11 +189,22 @@ static void
 compute_layout(struct td_editor *ed)
 {
 	int panel = ed->sens.open && ed->mode != TD_ED_GOAL;
+	int plot = ed->plot.open && ed->mode != TD_ED_GOAL;
 
 	lay.panel = 0;
+	lay.plot = 0;
 	lay.rw = COLS * 3 / 10 > 28 ? COLS * 3 / 10 : 28;
 	lay.lw = COLS - lay.rw - 1;
-	if (panel && COLS >= 120) {
+	if (plot && COLS >= 120) {
+		/* Wide: table | outputs | plot. */
+		lay.plot = 2;
+		lay.rw = 30;
+		lay.pw = 42 + (COLS - 120) / 2;
+		lay.lw = COLS - lay.rw - lay.pw - 2;
+		lay.px = lay.lw + 1 + lay.rw + 1;
+	} else if (plot) {
+		lay.plot = 1;
+	} else if (panel && COLS >= 120) {
 		/* Wide: table | outputs | Table 2. */
 		lay.panel = 2;
 		lay.rw = 30;
@@ -207,6 +225,18 @@ compute_layout(struct td_editor *ed)
 	lay.info_y = LINES - 3;
 	lay.msg_y = LINES - 2;
 	lay.bar_y = LINES - 1;
+	if (lay.plot == 1) {
+		/* Narrow: the plot under a shorter table, at least a title
+		 * and TD_PLOT_TEXT_MIN_H lines of it, at least two rows. */
+		int avail = lay.info_y - 1, rows = avail / 3;
+		if (rows > avail - 2 - TD_PLOT_TEXT_MIN_H)
+			rows = avail - 2 - TD_PLOT_TEXT_MIN_H;
+		if (rows < 2)
+			rows = 2;
+		lay.th = rows;
+		lay.ply = lay.ty + rows;
+		lay.ply1 = lay.info_y;
+	}
 
 	ed->page = lay.th;
 	if (ed->row < ed->top)
@@ -224,15 +254,19 @@ draw_title(const struct td_editor *ed)
 {
 	const char *dash = look.utf8 ? " \xe2\x80\x94 " : " - ";
 	const char *mark = td_editor_modified(ed) ? " [modified]" : "";
+	const char *un = ed->d.units == TD_UNITS_SI ? "  SI units " :
+	    "  US units ";
 	char buf[TD_PATH_MAX + TD_NAME_MAX + 64];
-	int ml = (int)strlen(mark), used;
+	int ml = (int)strlen(mark), ul = (int)strlen(un), used;
 
 	snprintf(buf, sizeof(buf), " truckdyn%s%s%s%s", dash,
 	    ed->d.name[0] ? ed->d.name : "(unnamed design)", dash,
 	    ed->path[0] ? ed->path : "built-in");
-	used = td_tui_put(0, 0, COLS - ml, buf, TD_R_TITLE, 0);
+	used = td_tui_put(0, 0, COLS - ml - ul, buf, TD_R_TITLE, 0);
 	used += td_tui_put(0, used, ml, mark, TD_R_TITLE, 0);
-	td_tui_put(0, used, COLS - used, "", TD_R_TITLE, 1);
+	/* The units stay at the right end. */
+	td_tui_put(0, used, COLS - used - ul, "", TD_R_TITLE, 1);
+	td_tui_put(0, COLS - ul, ul, un, TD_R_TITLE, 0);
 }
 
 static void
@@ -240,11 +274,11 @@ row_text(int i, const char **label, const char **unit, int *item)
 {
 	if (i < TD_NPARAM) {
 		*label = td_params[i].label;
-		*unit = td_params[i].unit;
+		*unit = td_row_unit(i, units);
 		*item = td_params[i].item;
 	} else {
 		*label = td_limits[i - TD_NPARAM].label;
-		*unit = td_limits[i - TD_NPARAM].unit;
+		*unit = td_row_unit(i, units);
 		*item = -(i - TD_NPARAM + 1);
 	}
 }
@@ -280,7 +314,7 @@ draw_row(struct td_editor *ed, int i, int y)
 	} else {
 		char num[TD_NUM_BUF];
 		int w;
-		td_num_format(td_row_value(&ed->d, i), num);
+		td_row_format(&ed->d, i, num);
 		w = (int)strlen(num);
 		if (w < lay.vw)
 			td_tui_put(y, vx, lay.vw - w, "", role, 1);
@@ -361,6 +395,7 @@ marker(enum td_band b)
 /* The outputs in the order shown; each has a value or not. */
 enum { O_VERT, O_ROLL, O_CENTER, O_HUNT, O_MARGIN, O_ONSET, O_COUNT };
 
+/* The value of output o in the units shown. */
 static int
 out_value(const struct td_results *r, int o, double *v)
 {
@@ -374,10 +409,10 @@ out_value(const struct td_results *r, int o, double *v)
 		*v = r->roll_hz;
 		return r->roll_status == TD_ROLL_OK;
 	case O_CENTER:
-		*v = r->roll_center_in;
+		*v = td_to_units(r->roll_center_in, TD_DIM_LENGTH, units);
 		return 1;
 	case O_HUNT:
-		*v = r->hunting_mph;
+		*v = td_to_units(r->hunting_mph, TD_DIM_SPEED, units);
 		return crit;
 	case O_MARGIN:
 		*v = r->hunting_margin;
@@ -388,8 +423,14 @@ out_value(const struct td_results *r, int o, double *v)
 	}
 }
 
-static const char *const out_unit[O_COUNT] = { "Hz", "Hz", "in", "mph", "",
-	"Hz" };
+static const enum td_dim out_dim[O_COUNT] = { TD_DIM_FREQ, TD_DIM_FREQ,
+	TD_DIM_LENGTH, TD_DIM_SPEED, TD_DIM_NONE, TD_DIM_FREQ };
+
+static const char *
+out_unit(int o)
+{
+	return out_dim[o] == TD_DIM_NONE ? "" : td_dim_unit(out_dim[o], units);
+}
 
 /* The change of output o from the comparison results: "+0.012 Hz
  * (+1.02 %)", or only the percentage when brief. */
@@ -416,10 +457,10 @@ delta_text(const struct pane *p, int o, int brief, char *buf, size_t size)
 	}
 	if (a != 0)
 		snprintf(buf, size, "%s %+.3f%s%s (%+.2f %%)", d, b - a,
-		    out_unit[o][0] ? " " : "", out_unit[o], 100 * (b - a) / a);
+		    out_unit(o)[0] ? " " : "", out_unit(o), 100 * (b - a) / a);
 	else
 		snprintf(buf, size, "%s %+.3f%s%s", d, b - a,
-		    out_unit[o][0] ? " " : "", out_unit[o]);
+		    out_unit(o)[0] ? " " : "", out_unit(o));
 }
 
 static void
@@ -434,9 +475,10 @@ band_text(const struct td_design *d, int o, char *buf, size_t size)
 		snprintf(buf, size, " (%.2f%s%.2f)", d->lim[TD_L_ROLL_HZ_MIN],
 		    dash, d->lim[TD_L_ROLL_HZ_MAX]);
 	else if (o == O_MARGIN)
-		snprintf(buf, size, " (%s%.2f, %g mph)", look.utf8 ?
+		snprintf(buf, size, " (%s%.2f, %.4g %s)", look.utf8 ?
 		    "\xe2\x89\xa5" : ">=", d->lim[TD_L_REQUIRED_MARGIN],
-		    d->lim[TD_L_MAX_SPEED_MPH]);
+		    td_to_units(d->lim[TD_L_MAX_SPEED_MPH], TD_DIM_SPEED, units),
+		    td_dim_unit(TD_DIM_SPEED, units));
 	else
 		buf[0] = '\0';
 }
@@ -468,7 +510,7 @@ value_text(const struct td_results *r, int o, char *buf, size_t size)
 		snprintf(buf, size, "%.3f%s", v, marker(r->margin_band));
 		return r->margin_band == TD_BAND_OK ? TD_R_OK : TD_R_BAND;
 	default:
-		snprintf(buf, size, "%.3f %s", v, out_unit[o]);
+		snprintf(buf, size, "%.3f %s", v, out_unit(o));
 		return TD_R_NORMAL;
 	}
 }
@@ -521,8 +563,9 @@ draw_full(struct pane *p, int gap, int onset)
 		if (o == O_HUNT && out_value(p->r, o, &v)) {
 			out_line(p, "linear critical speed", TD_R_NORMAL, NULL);
 			if (p->r->has_restabilize) {
-				snprintf(val, sizeof(val), "stable again above %.3f mph",
-				    p->r->restabilize_mph);
+				snprintf(val, sizeof(val), "stable again above %.3f %s",
+				    td_to_units(p->r->restabilize_mph, TD_DIM_SPEED,
+				    units), td_dim_unit(TD_DIM_SPEED, units));
 				out_line(p, val, TD_R_NORMAL, NULL);
 			}
 			snprintf(val, sizeof(val), "onset at %.3f Hz", p->r->onset_hz);
@@ -740,6 +783,157 @@ draw_panel(struct td_editor *ed, int x, int y0, int y1, int w)
 	td_tui_put(y1 - 1, x, w, buf, TD_R_NORMAL, 1);
 }
 
+/* ---- the plot panel ---- */
+
+#define PLOT_MAXW 500
+#define PLOT_TALL 24
+static char plot_buf[PLOT_TALL * (PLOT_MAXW * 3 + 1) + 1];
+static int plot_geo[4] = { -1, -1, 0, 0 };
+
+void
+td_tui_plot_geometry(int *y, int *x, int *w, int *h)
+{
+	*y = plot_geo[0];
+	*x = plot_geo[1];
+	*w = plot_geo[2];
+	*h = plot_geo[3];
+}
+
+/* The modes view: the eigenvalues at a speed and the hunting figures. */
+static void
+draw_modes(struct td_editor *ed, int x, int y, int y1, int w)
+{
+	const struct td_results *r = td_editor_results(ed, NULL);
+	const char *su = td_dim_unit(TD_DIM_SPEED, units);
+	const char *fu = td_dim_unit(TD_DIM_FEET, units);
+	const char *pm = look.utf8 ? "\xc2\xb1" : "+-";
+	int wide = w >= 46, n;
+	struct td_mode m[4];
+	char buf[192];
+
+	snprintf(buf, sizeof(buf), "Modes at %.4g %s ([ ] change the speed)",
+	    td_to_units(td_editor_plot_speed(ed), TD_DIM_SPEED, units), su);
+	td_tui_put(y++, x, w, buf, TD_R_HEADER, 1);
+	n = td_editor_modes(ed, m);
+	if (n < 0) {
+		td_tui_put(y, x, w, "no modes: the eigen solver failed",
+		    TD_R_ERROR, 0);
+		return;
+	}
+	if (y < y1)
+		td_tui_put(y++, x, w, wide ?
+		    "Mode     Eigenvalue (1/s)      f (Hz)   Damping" :
+		    "Mode     f (Hz)   Damping", TD_R_HEADER, 0);
+	for (int i = 0; i < n && y < y1; i++) {
+		char f[16], ev[48];
+		if (m[i].oscillatory) {
+			snprintf(f, sizeof(f), "%6.3f", m[i].frequency_hz);
+			snprintf(ev, sizeof(ev), "%.4g %s %.4gi", m[i].re, pm,
+			    m[i].im);
+		} else {
+			snprintf(f, sizeof(f), "%6s", "-");
+			snprintf(ev, sizeof(ev), "%.4g", m[i].re);
+		}
+		if (wide)
+			snprintf(buf, sizeof(buf), "%-8s %-21s %s  %8.4f%s",
+			    td_mode_name(m[i].kind), ev, f, m[i].damping_ratio,
+			    m[i].damping_ratio < 0 ? " unstable" : "");
+		else
+			snprintf(buf, sizeof(buf), "%-8s %s  %8.4f%s",
+			    td_mode_name(m[i].kind), f, m[i].damping_ratio,
+			    m[i].damping_ratio < 0 ? " !" : "");
+		td_tui_put(y++, x, w, buf, m[i].damping_ratio < 0 ? TD_R_BAND :
+		    TD_R_NORMAL, 0);
+	}
+	if (r->hunting_status == TD_HUNT_CRITICAL) {
+		snprintf(buf, sizeof(buf), "Onset %.3f Hz at %.3f %s",
+		    r->onset_hz, td_to_units(r->hunting_mph, TD_DIM_SPEED, units),
+		    su);
+		if (y < y1)
+			td_tui_put(y++, x, w, buf, TD_R_NORMAL, 0);
+		snprintf(buf, sizeof(buf), "Hunting wavelength %.2f %s",
+		    td_to_units(r->wavelength_ft, TD_DIM_FEET, units), fu);
+		if (y < y1)
+			td_tui_put(y++, x, w, buf, TD_R_NORMAL, 0);
+	} else if (y < y1) {
+		td_tui_put(y++, x, w, "Stable at all speeds", TD_R_OK, 0);
+	}
+	if (r->has_kinematic && y < y1) {
+		snprintf(buf, sizeof(buf), "Kinematic wavelength %.2f %s",
+		    td_to_units(r->kinematic_wavelength_ft, TD_DIM_FEET, units),
+		    fu);
+		td_tui_put(y++, x, w, buf, TD_R_NORMAL, 0);
+	}
+	if (r->hunting_status == TD_HUNT_CRITICAL && r->has_restabilize &&
+	    y < y1) {
+		snprintf(buf, sizeof(buf), "Stable again above %.3f %s",
+		    td_to_units(r->restabilize_mph, TD_DIM_SPEED, units), su);
+		td_tui_put(y, x, w, buf, TD_R_NORMAL, 0);
+	}
+}
+
+/* The plot panel in lines y0..y1-1 from column x, w wide: a title (the
+ * y axis label), then the plot as text, or the modes. */
+static void
+draw_plot_panel(struct td_editor *ed, int x, int y0, int y1, int w)
+{
+	int h = y1 - y0 - 1;
+	const struct td_plot *p;
+	char title[192];
+	size_t len;
+	const char *line;
+
+	plot_geo[0] = plot_geo[1] = -1;
+	if (w > PLOT_MAXW)
+		w = PLOT_MAXW;
+	/* Taller than this, a plot this narrow reads no better and costs
+	 * more to draw on every keystroke. */
+	if (h > PLOT_TALL)
+		h = PLOT_TALL;
+	if (w < 1 || h < 0)
+		return;
+	if (ed->plot.view == TD_PV_MODES) {
+		draw_modes(ed, x, y0, y1, w);
+		return;
+	}
+	if (w < TD_PLOT_TEXT_MIN_W || h < TD_PLOT_TEXT_MIN_H) {
+		td_tui_put(y0, x, w, "Plot", TD_R_HEADER, 1);
+		td_tui_put(y0 + 1, x, w, "too small for the plot", TD_R_NORMAL, 0);
+		return;
+	}
+	/* About one point a braille column: two a cell of the plot area,
+	 * which td_plot_text leaves after 10 columns of y labels. */
+	p = td_editor_plot(ed, 2 * (w - 10));
+	if (ed->plot.view == TD_PV_DAMPING)
+		snprintf(title, sizeof(title), "%s of the least damped mode",
+		    p->ylabel);
+	else
+		snprintf(title, sizeof(title), "%s against %s", p->ylabel,
+		    td_params[td_editor_plot_input(ed)].key);
+	td_tui_put(y0, x, w, title, TD_R_HEADER, 1);
+	len = td_plot_text(p, w, h, look.utf8, plot_buf, sizeof(plot_buf));
+	if (len == 0) {
+		td_tui_put(y0 + 1, x, w, "no values to plot", TD_R_NORMAL, 0);
+		return;
+	}
+	line = plot_buf;
+	for (int k = 0; k < h && *line; k++) {
+		const char *nl = strchr(line, '\n');
+		char row[PLOT_MAXW * 3 + 1];
+		size_t n = nl ? (size_t)(nl - line) : strlen(line);
+		if (n >= sizeof(row))
+			n = sizeof(row) - 1;
+		memcpy(row, line, n);
+		row[n] = '\0';
+		td_tui_put(y0 + 1 + k, x, w, row, TD_R_NORMAL, 0);
+		line = nl ? nl + 1 : line + n;
+	}
+	plot_geo[0] = y0 + 1;
+	plot_geo[1] = x;
+	plot_geo[2] = w;
+	plot_geo[3] = h;
+}
+
 static void
 draw_outputs(struct td_editor *ed)
 {
@@ -769,6 +963,10 @@ draw_outputs(struct td_editor *ed)
 		return;
 	}
 	draw_results(&p, head, preview ? TD_R_PREVIEW : TD_R_HEADER, 0);
+	if (lay.plot == 2) {
+		rule(lay.px - 1);
+		draw_plot_panel(ed, lay.px + 1, 1, lay.info_y, lay.pw - 1);
+	}
 	if (lay.panel == 2) {
 		rule(lay.px - 1);
 		draw_panel(ed, lay.px + 1, 1, lay.info_y, lay.pw - 1);
@@ -784,22 +982,32 @@ draw_info(const struct td_editor *ed)
 	/* The reference value comes first, so that it is not cut off. */
 	if (td_editor_ref_differs(ed, row)) {
 		char num[TD_NUM_BUF];
-		td_num_format(td_row_value(&ed->ref, row), num);
+		struct td_design rd = ed->ref;
+		rd.units = units;
+		td_row_format(&rd, row, num);
 		snprintf(ref, sizeof(ref), ", reference %s", num);
 	}
 	if (row < TD_NPARAM) {
 		const struct td_param *p = &td_params[row];
+		const char *unit = td_row_unit(row, units);
 		char range[128];
-		td_param_range(row, range, sizeof(range));
+		if (p->kind == TD_INT || units == TD_UNITS_US)
+			td_param_range(row, range, sizeof(range));
+		else
+			snprintf(range, sizeof(range), "%s up to %.4g %s",
+			    p->kind == TD_GE0 ? "0 or more," : "greater than 0,",
+			    td_to_units(p->max, p->dim, units), unit);
 		snprintf(buf, sizeof(buf), " %s%s (%s, %s): %s", p->key, ref,
-		    p->symbol, p->unit, range);
+		    p->symbol, unit, range);
 	} else {
 		const struct td_limit *l = &td_limits[row - TD_NPARAM];
+		const char *unit = td_row_unit(row, units);
 		char lo[TD_NUM_BUF], hi[TD_NUM_BUF];
-		td_num_format(l->min, lo);
-		td_num_format(l->max, hi);
+		td_format_in(l->min, l->dim, units, lo);
+		td_format_in(l->max, l->dim, units, hi);
 		snprintf(buf, sizeof(buf), " %s%s (design limit, %s): greater "
-		    "than %s, up to %s %s", l->key, ref, l->unit, lo, hi, l->unit);
+		    "than %s, up to %s %s", td_limit_name(row - TD_NPARAM, units),
+		    ref, unit, lo, hi, unit);
 	}
 	td_tui_put(lay.info_y, 0, COLS, buf, TD_R_NORMAL, 1);
 }
@@ -913,6 +1121,8 @@ void
 td_tui_draw(struct td_editor *ed)
 {
 	cursor_y = cursor_x = -1;
+	plot_geo[0] = plot_geo[1] = -1;
+	units = ed->d.units;
 	erase();
 	if (COLS < TD_TUI_MIN_COLS || LINES < TD_TUI_MIN_LINES) {
 		td_tui_draw_small(ed);
@@ -933,6 +1143,8 @@ td_tui_draw(struct td_editor *ed)
 		draw_goal_screen(ed);
 	} else {
 		draw_table(ed);
+		if (lay.plot == 1)
+			draw_plot_panel(ed, 0, lay.ply, lay.ply1, lay.lw);
 		rule(lay.lw);
 		draw_outputs(ed);
 	}

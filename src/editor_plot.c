@@ -1,0 +1,141 @@
+/* The plot panel's state without a terminal: its views, the keys that
+ * choose the output and the speed, and the plot itself, computed again
+ * only when what it shows changed (the damping view costs one eigen
+ * solve a point). */
+#include <string.h>
+
+#include "td_editor.h"
+#include "td_report.h"
+
+const int td_plot_outputs[TD_PLOT_NOUT] = {
+	TD_RF_VERTICAL_HZ, TD_RF_ROLL_HZ, TD_RF_ROLL_CENTER_IN,
+	TD_RF_HUNTING_MPH, TD_RF_HUNTING_MARGIN, TD_RF_ONSET_HZ,
+};
+
+static const char *const view_names[TD_PV_COUNT] = {
+	"damping against speed", "output against input", "modes"
+};
+
+int
+td_editor_plot_input(const struct td_editor *ed)
+{
+	int row = ed->mode == TD_ED_GOAL ? ed->goal.input : ed->row;
+
+	if (row >= 0 && row < TD_NPARAM)
+		return row;
+	return ed->plot.input >= 0 && ed->plot.input < TD_NPARAM ?
+	    ed->plot.input : 0;
+}
+
+double
+td_editor_plot_speed(const struct td_editor *ed)
+{
+	return ed->plot.speed_mph > 0 ? ed->plot.speed_mph :
+	    td_editor_shown(ed)->lim[TD_L_MAX_SPEED_MPH];
+}
+
+int
+td_editor_modes(const struct td_editor *ed, struct td_mode modes[4])
+{
+	double mph = td_editor_plot_speed(ed);
+
+	if (!(mph > 0))
+		return -1;
+	return td_modes(td_editor_shown(ed), mph / TD_MPH_PER_INS, modes);
+}
+
+/* [ and ]: the speed of the modes view, one step of the design's speed
+ * unit at a time, never down to zero. */
+static void
+step_speed(struct td_editor *ed, int dir)
+{
+	enum td_units u = ed->d.units;
+	double v = td_to_units(td_editor_plot_speed(ed), TD_DIM_SPEED, u);
+
+	v += dir * TD_PLOT_SPEED_STEP;
+	if (v < TD_PLOT_SPEED_STEP)
+		v = TD_PLOT_SPEED_STEP;
+	if (v > 1e4)
+		v = 1e4;
+	ed->plot.speed_mph = td_from_units(v, TD_DIM_SPEED, u);
+	td_editor_msg(ed, 0, "Modes at %.4g %s", v, td_dim_unit(TD_DIM_SPEED, u));
+}
+
+int
+td_editor_plot_key(struct td_editor *ed, enum td_action a)
+{
+	struct td_plot_panel *pp = &ed->plot;
+	enum td_units u = ed->d.units;
+	int f;
+
+	if (a == TD_A_PLOT) {
+		pp->open = !pp->open;
+		if (pp->open) {
+			ed->sens.open = 0;
+			td_editor_msg(ed, 0, "Plot: %s; P changes the view",
+			    view_names[pp->view]);
+		}
+		return TD_F_HANDLED | TD_F_REDRAW;
+	}
+	if (!pp->open) {
+		pp->open = 1;
+		ed->sens.open = 0;
+	}
+	switch (a) {
+	case TD_A_PLOT_VIEW:
+		pp->view = (enum td_plot_view)((pp->view + 1) % TD_PV_COUNT);
+		td_editor_msg(ed, 0, "Plot: %s%s", view_names[pp->view],
+		    pp->view == TD_PV_OUTPUT ? "; < and > choose the output" :
+		    pp->view == TD_PV_MODES ? "; [ and ] change the speed" : "");
+		break;
+	case TD_A_PLOT_NEXT_OUT:
+	case TD_A_PLOT_PREV_OUT:
+		pp->view = TD_PV_OUTPUT;
+		pp->output = (pp->output + (a == TD_A_PLOT_NEXT_OUT ? 1 :
+		    TD_PLOT_NOUT - 1)) % TD_PLOT_NOUT;
+		f = td_plot_outputs[pp->output];
+		td_editor_msg(ed, 0, "Plot: %s against %s",
+		    td_rfield_name(f, u), td_params[td_editor_plot_input(ed)].key);
+		break;
+	default: /* TD_A_PLOT_FASTER, TD_A_PLOT_SLOWER */
+		pp->view = TD_PV_MODES;
+		step_speed(ed, a == TD_A_PLOT_FASTER ? 1 : -1);
+		break;
+	}
+	return TD_F_HANDLED | TD_F_REDRAW;
+}
+
+const struct td_plot *
+td_editor_plot(struct td_editor *ed, int n)
+{
+	struct td_plot_panel *pp = &ed->plot;
+	const struct td_design *d = td_editor_shown(ed);
+	int input = td_editor_plot_input(ed);
+
+	if (pp->view == TD_PV_MODES)
+		return NULL;
+	if (n > TD_PLOT_MAX)
+		n = TD_PLOT_MAX;
+	if (n < 2)
+		n = 2;
+	pp->input = input;
+	if (pp->valid && pp->of_view == pp->view && pp->of_n == n &&
+	    (pp->view == TD_PV_DAMPING || (pp->of_input == input &&
+	    pp->of_output == pp->output)) && pp->of.units == d->units &&
+	    memcmp(pp->of.v, d->v, sizeof(d->v)) == 0 &&
+	    memcmp(pp->of.lim, d->lim, sizeof(d->lim)) == 0)
+		return &pp->plot;
+	if (pp->view == TD_PV_DAMPING)
+		td_plot_damping(d, td_editor_results(ed, NULL), n, &pp->plot);
+	else
+		td_plot_output(d, input, td_plot_outputs[pp->output], n,
+		    &pp->plot);
+	pp->of = *d;
+	pp->of_view = pp->view;
+	pp->of_input = input;
+	pp->of_output = pp->output;
+	pp->of_n = n;
+	pp->valid = 1;
+	pp->computed++;
+	return &pp->plot;
+}
