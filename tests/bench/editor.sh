@@ -1,8 +1,9 @@
 #!/bin/sh
 # The editor's speed: instructions per keystroke (recalculation and
 # redraw at 120x40, counted by callgrind), with the sensitivity panel
-# closed and open, and the time to the first full frame (best of five
-# runs).  With the panel open a keystroke must stay under 3 million
+# closed and open, with the plot panel open (its damping view: one eigen
+# solve a point), and the time to the first full frame (best of five
+# runs).  With either panel open a keystroke must stay under 3 million
 # instructions; above that the script fails.  Usage: editor.sh [EDITS];
 # BENCH_KEYS names the benchmark binary (default build/bench-keys).
 set -u
@@ -48,6 +49,11 @@ if command -v valgrind >/dev/null 2>&1; then
 	count " with Table 2 open" panel
 	if [ -n "$per" ] && [ "$per" -ge $LIMIT ]; then
 		echo "editor.sh: over $LIMIT instructions per keystroke with Table 2 open" >&2
+		rc=1
+	fi
+	count " with the plot panel open" plot
+	if [ -n "$per" ] && [ "$per" -ge $LIMIT ]; then
+		echo "editor.sh: over $LIMIT instructions per keystroke with the plot panel open" >&2
 		rc=1
 	fi
 else

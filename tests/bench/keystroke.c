@@ -2,10 +2,12 @@
  * headless 120x40 screen (newterm on /dev/null) through the real key
  * translation, recalculation and drawing code, output included.
  *
- *   bench-keys [EDITS] [panel]   prints keystrokes, first frame (ms),
- *                                us/key; "panel": with the sensitivity
- *                                panel (Table 2) open, recomputed on every
- *                                keystroke that changes the design shown
+ *   bench-keys [EDITS] [panel|plot]  prints keystrokes, first frame
+ *                                (ms), us/key; "panel": with the
+ *                                sensitivity panel (Table 2) open,
+ *                                recomputed on every keystroke that changes
+ *                                the design shown; "plot": with the plot
+ *                                panel's damping view open, likewise
  *
  * Run under valgrind --tool=callgrind --toggle-collect='run_session*' to
  * count the instructions of the keystrokes alone (tests/bench/editor.sh). */
@@ -82,6 +84,7 @@ main(int argc, char **argv)
 	static struct td_editor ed;
 	int edits = argc > 1 ? atoi(argv[1]) : 200;
 	int panel = argc > 2 && strcmp(argv[2], "panel") == 0;
+	int plot = argc > 2 && strcmp(argv[2], "plot") == 0;
 	double first, keys_ms;
 	long n;
 
@@ -96,6 +99,8 @@ main(int argc, char **argv)
 	td_editor_init(&ed, &d, NULL, 0);
 	if (panel)
 		td_tui_feed(&ed, 0, 't');
+	if (plot)
+		td_tui_feed(&ed, 0, 'p');
 	frame(&ed);
 	first = ms_since(&t0);
 
