@@ -202,6 +202,20 @@ check "stdout on a full disk" 74 "cannot write output: No space left on device" 
 rc=$(cat "$T/rc")
 check "closed pipe" 74
 [ -s "$T/err" ] && bad "closed pipe printed: $(cat "$T/err")" || ok
+# and in --table mode, whose output is written row by row as input comes
+awk 'BEGIN { print "wheel_base"; for (i = 0; i < 200000; i++) print 70 + i % 30 }' |
+    ( (cd "$SRC" && "$BIN" --table - 2>"$T/err"); echo $? >"$T/rc") | head -c 1 >/dev/null
+rc=$(cat "$T/rc")
+check "closed pipe in --table" 74
+[ -s "$T/err" ] && bad "closed pipe in --table printed: $(cat "$T/err")" || ok
+# --batch | head -c1: the report may fit in the pipe before head closes
+# it, so 0 or 74, but always quietly
+( (cd "$SRC" && "$BIN" --batch 2>"$T/err"); echo $? >"$T/rc") | head -c 1 >/dev/null
+rc=$(cat "$T/rc")
+{ [ "$rc" = 0 ] || [ "$rc" = 74 ]; } && [ ! -s "$T/err" ] && ok || bad "--batch | head -c1: exit $rc, $(cat "$T/err")"
+# a closed standard output
+(cd "$SRC" && "$BIN" --batch >&- 2>"$T/err"); rc=$?
+check "closed standard output" 74 "cannot write output" "$T/err"
 
 # ---- --table ----
 printf 'lateral_spring_rate,truck_weight\n2066,12000\n3600,11500\n' >"$T/t.csv"
