@@ -1,7 +1,8 @@
 /* Unit tests of the editor without a terminal (cmocka): the line editor,
  * the undo stack, the key table and the key dispatcher with its file
  * actions, the design limits, the sensitivity panel, goal seeking, the
- * reference design, the report and recovery files. */
+ * reference design, the report, recovery files, the plot panel and
+ * units. */
 #include <locale.h>
 #include <math.h>
 #include <setjmp.h>
@@ -1279,6 +1280,232 @@ test_recovery(void **state)
 	unsetenv("XDG_STATE_HOME");
 }
 
+
+/* ---- the plot panel ---- */
+
+static void
+test_plot_panel(void **state)
+{
+	struct td_editor ed;
+	struct td_design d, p;
+	struct td_results r;
+	struct td_mode m[4];
+	static struct td_plot want;
+	const struct td_plot *got;
+	long before;
+	int n;
+
+	(void)state;
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+	assert_false(ed.plot.open);
+	/* The plot panel and Table 2 share a pane: one at a time. */
+	keys(&ed, "t");
+	keys(&ed, "p");
+	assert_true(ed.plot.open);
+	assert_false(ed.sens.open);
+	keys(&ed, "t");
+	assert_false(ed.plot.open);
+	keys(&ed, "p");
+	assert_int_equal(ed.plot.view, TD_PV_DAMPING);
+
+	/* The damping view: 0 to 1.5 times the critical speed, the
+	 * critical and the maximum speed marked. */
+	got = td_editor_plot(&ed, 62);
+	assert_non_null(got);
+	assert_int_equal(ed.plot.computed, 1);
+	assert_int_equal(got->n, 62);
+	assert_true(fabs(got->x[61] - 1.5 * ed.r.hunting_mph) < 1e-9);
+	assert_int_equal(got->nv, 2);
+	assert_true(got->vline[0].at == ed.r.hunting_mph);
+	assert_string_equal(got->vline[0].label, "critical 67.4 mph");
+	assert_true(got->vline[1].at == 80);
+	td_plot_damping(&d, &ed.r, 62, &want);
+	assert_memory_equal(got->y, want.y, sizeof(want.y));
+	/* Nothing changed: not computed again; moving does not change it. */
+	td_editor_plot(&ed, 62);
+	td_editor_key(&ed, TD_K_DOWN);
+	td_editor_plot(&ed, 62);
+	assert_int_equal(ed.plot.computed, 1);
+	/* Another size is another plot. */
+	td_editor_plot(&ed, 40);
+	assert_int_equal(ed.plot.computed, 2);
+
+	/* While a value is typed, the plot is that of the preview. */
+	go_row(&ed, TD_P_LATERAL_SPRING_RATE);
+	keys(&ed, "3600");
+	before = ed.plot.computed;
+	got = td_editor_plot(&ed, 62);
+	assert_int_equal(ed.plot.computed, before + 1);
+	p = d;
+	p.v[TD_P_LATERAL_SPRING_RATE] = 3600;
+	td_compute(&p, &r);
+	td_plot_damping(&p, &r, 62, &want);
+	assert_memory_equal(got->y, want.y, sizeof(want.y));
+	assert_true(got->vline[0].at == r.hunting_mph);
+	td_editor_key(&ed, TD_K_ESC);
+
+	/* The output view: hunting speed against the selected input. */
+	keys(&ed, "P");
+	assert_int_equal(ed.plot.view, TD_PV_OUTPUT);
+	got = td_editor_plot(&ed, 62);
+	td_plot_output(&d, TD_P_LATERAL_SPRING_RATE, TD_RF_HUNTING_MPH, 62,
+	    &want);
+	assert_memory_equal(got->y, want.y, sizeof(want.y));
+	assert_true(got->has_mark);
+	assert_true(got->mark_x == 2066);
+	/* > and < choose the output; a limit row keeps the last input. */
+	keys(&ed, ">");
+	assert_int_equal(td_plot_outputs[ed.plot.output], TD_RF_HUNTING_MARGIN);
+	keys(&ed, "<<");
+	assert_int_equal(td_plot_outputs[ed.plot.output], TD_RF_ROLL_CENTER_IN);
+	keys(&ed, "<<<");
+	assert_int_equal(td_plot_outputs[ed.plot.output], TD_RF_ONSET_HZ);
+	keys(&ed, ">>");
+	assert_int_equal(td_plot_outputs[ed.plot.output], TD_RF_ROLL_HZ);
+	go_row(&ed, TD_ROW_LIMIT(TD_L_MAX_SPEED_MPH));
+	got = td_editor_plot(&ed, 62);
+	assert_int_equal(td_editor_plot_input(&ed), TD_P_LATERAL_SPRING_RATE);
+	td_plot_output(&d, TD_P_LATERAL_SPRING_RATE, TD_RF_ROLL_HZ, 62, &want);
+	assert_memory_equal(got->y, want.y, sizeof(want.y));
+
+	/* The modes view: at the maximum speed, [ and ] step it. */
+	keys(&ed, "P");
+	assert_int_equal(ed.plot.view, TD_PV_MODES);
+	assert_null(td_editor_plot(&ed, 62));
+	assert_true(td_editor_plot_speed(&ed) == 80);
+	n = td_editor_modes(&ed, m);
+	assert_true(n >= 2 && n <= 4);
+	assert_int_equal(m[0].kind, TD_MODE_HUNTING);
+	/* Above the critical speed the hunting mode is unstable. */
+	assert_true(m[0].damping_ratio < 0);
+	keys(&ed, "]");
+	assert_true(td_editor_plot_speed(&ed) == 85);
+	keys(&ed, "[[[[");
+	assert_true(td_editor_plot_speed(&ed) == 65);
+	n = td_editor_modes(&ed, m);
+	assert_true(m[0].kind == TD_MODE_HUNTING && m[0].damping_ratio > 0);
+	/* Never down to zero. */
+	for (int i = 0; i < 30; i++)
+		keys(&ed, "[");
+	assert_true(td_editor_plot_speed(&ed) == 5);
+	/* A view key opens a closed panel on its view. */
+	keys(&ed, "p");
+	assert_false(ed.plot.open);
+	keys(&ed, ">");
+	assert_true(ed.plot.open);
+	assert_int_equal(ed.plot.view, TD_PV_OUTPUT);
+	/* None of this changes the design. */
+	assert_false(td_editor_modified(&ed));
+	td_editor_free(&ed);
+}
+
+/* ---- units ---- */
+
+static void
+test_units(void **state)
+{
+	struct td_editor ed;
+	struct td_design d, back;
+	struct td_error err;
+	char num[TD_NUM_BUF], path[400], *text;
+	FILE *f;
+	long len;
+
+	(void)state;
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+	assert_int_equal(ed.d.units, TD_UNITS_US);
+	td_row_format(&ed.d, TD_P_WHEEL_DIAMETER, num);
+	assert_string_equal(num, "28");
+	assert_string_equal(td_row_unit(TD_P_WHEEL_DIAMETER, ed.d.units), "in");
+
+	/* U: SI, an undoable edit that marks the design modified. */
+	keys(&ed, "U");
+	assert_int_equal(ed.d.units, TD_UNITS_SI);
+	assert_true(td_editor_modified(&ed));
+	td_row_format(&ed.d, TD_P_WHEEL_DIAMETER, num);
+	assert_string_equal(num, "711.2");
+	assert_string_equal(td_row_unit(TD_P_WHEEL_DIAMETER, ed.d.units), "mm");
+	assert_string_equal(td_row_unit(TD_ROW_LIMIT(TD_L_MAX_SPEED_MPH),
+	    ed.d.units), "km/h");
+	td_row_format(&ed.d, TD_ROW_LIMIT(TD_L_MAX_SPEED_MPH), num);
+	assert_string_equal(num, "128.74752");
+	/* The results do not depend on the units. */
+	assert_true(fabs(ed.r.hunting_mph - 67.437) < 5e-4);
+	keys(&ed, "u");
+	assert_int_equal(ed.d.units, TD_UNITS_US);
+	assert_false(td_editor_modified(&ed));
+	assert_memory_equal(ed.d.v, d.v, sizeof(d.v));
+	assert_memory_equal(ed.d.lim, d.lim, sizeof(d.lim));
+	td_editor_key(&ed, TD_CTRL('r'));
+	assert_int_equal(ed.d.units, TD_UNITS_SI);
+
+	/* Typed values: bare numbers in the design's units. */
+	go_row(&ed, TD_P_WHEEL_DIAMETER);
+	keys(&ed, "\n");
+	{
+		char t[256];
+		le_text(&ed.le, t);
+		assert_string_equal(t, "711.2");
+	}
+	td_editor_key(&ed, TD_CTRL('u'));
+	keys(&ed, "762\n");
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_true(fabs(ed.d.v[TD_P_WHEEL_DIAMETER] - 30) < 1e-12);
+	/* A suffix is taken in either units. */
+	keys(&ed, "30 in\n");
+	assert_true(ed.d.v[TD_P_WHEEL_DIAMETER] == 30);
+	/* A suffix of the wrong dimension is refused, saying why. */
+	keys(&ed, "30 kg\n");
+	assert_int_equal(ed.mode, TD_ED_EDIT);
+	assert_true(ed.msg_error);
+	assert_non_null(strstr(ed.msg, "kg"));
+	td_editor_key(&ed, TD_K_ESC);
+	/* Limits too: a bare speed is in km/h. */
+	go_row(&ed, TD_ROW_LIMIT(TD_L_MAX_SPEED_MPH));
+	keys(&ed, "160\n");
+	assert_true(fabs(ed.d.lim[TD_L_MAX_SPEED_MPH] - 160 / 1.609344) < 1e-9);
+	keys(&ed, "100 mph\n");
+	assert_true(ed.d.lim[TD_L_MAX_SPEED_MPH] == 100);
+	td_editor_free(&ed);
+
+	/* In US units a suffix converts too. */
+	td_editor_init(&ed, &d, NULL, 0);
+	go_row(&ed, TD_P_WHEEL_DIAMETER);
+	keys(&ed, "711.2 mm\n");
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_true(fabs(ed.d.v[TD_P_WHEEL_DIAMETER] - 28) < 1e-12);
+	td_editor_free(&ed);
+
+	/* Saving in SI writes SI; opening it shows SI. */
+	snprintf(path, sizeof(path), "%s/si.truck", tmpdir);
+	assert_int_equal(td_preset_save(path, &d, &err), 0);
+	td_editor_init(&ed, &d, path, 0);
+	keys(&ed, "U");
+	td_editor_key(&ed, 's');
+	assert_false(ed.msg_error);
+	assert_false(td_editor_modified(&ed));
+	td_editor_free(&ed);
+	f = fopen(path, "r");
+	assert_non_null(f);
+	text = calloc(1, 65536);
+	assert_non_null(text);
+	len = (long)fread(text, 1, 65535, f);
+	fclose(f);
+	assert_true(len > 0);
+	assert_non_null(strstr(text, "units = si"));
+	assert_non_null(strstr(text, "wheel_diameter = 711.2 mm"));
+	free(text);
+	assert_int_equal(td_preset_load(path, &back, &err), 0);
+	assert_int_equal(back.units, TD_UNITS_SI);
+	td_editor_init(&ed, &back, path, 0);
+	td_row_format(&ed.d, TD_P_WHEEL_DIAMETER, num);
+	assert_string_equal(num, "711.2");
+	assert_false(td_editor_modified(&ed));
+	td_editor_free(&ed);
+}
+
 int
 main(void)
 {
@@ -1304,6 +1531,8 @@ main(void)
 		cmocka_unit_test(test_reference),
 		cmocka_unit_test_setup_teardown(test_report, setup_tmp, teardown_tmp),
 		cmocka_unit_test_setup_teardown(test_recovery, setup_tmp, teardown_tmp),
+		cmocka_unit_test(test_plot_panel),
+		cmocka_unit_test_setup_teardown(test_units, setup_tmp, teardown_tmp),
 	};
 	return cmocka_run_group_tests_name("truckdyn editor", tests, NULL, NULL);
 }
