@@ -807,7 +807,7 @@ draw_modes(struct td_editor *ed, int x, int y, int y1, int w)
 	const char *su = td_dim_unit(TD_DIM_SPEED, units);
 	const char *fu = td_dim_unit(TD_DIM_FEET, units);
 	const char *pm = look.utf8 ? "\xc2\xb1" : "+-";
-	int wide = w >= 46, n;
+	int wide = w >= 51, n;
 	struct td_mode m[4];
 	char buf[192];
 
@@ -822,8 +822,8 @@ draw_modes(struct td_editor *ed, int x, int y, int y1, int w)
 	}
 	if (y < y1)
 		td_tui_put(y++, x, w, wide ?
-		    "Mode     Eigenvalue (1/s)      f (Hz)   Damping" :
-		    "Mode     f (Hz)   Damping", TD_R_HEADER, 0);
+		    "Mode     Eigenvalue (1/s)  f (Hz) Damping" :
+		    "Mode    f (Hz) Damping", TD_R_HEADER, 0);
 	for (int i = 0; i < n && y < y1; i++) {
 		char f[16], ev[48];
 		if (m[i].oscillatory) {
@@ -835,13 +835,13 @@ draw_modes(struct td_editor *ed, int x, int y, int y1, int w)
 			snprintf(ev, sizeof(ev), "%.4g", m[i].re);
 		}
 		if (wide)
-			snprintf(buf, sizeof(buf), "%-8s %-21s %s  %8.4f%s",
+			snprintf(buf, sizeof(buf), "%-8s %-17s %s %7.4f%s",
 			    td_mode_name(m[i].kind), ev, f, m[i].damping_ratio,
 			    m[i].damping_ratio < 0 ? " unstable" : "");
 		else
-			snprintf(buf, sizeof(buf), "%-8s %s  %8.4f%s",
+			snprintf(buf, sizeof(buf), "%-8s%s %7.4f%s",
 			    td_mode_name(m[i].kind), f, m[i].damping_ratio,
-			    m[i].damping_ratio < 0 ? " !" : "");
+			    m[i].damping_ratio < 0 ? " unstable" : "");
 		td_tui_put(y++, x, w, buf, m[i].damping_ratio < 0 ? TD_R_BAND :
 		    TD_R_NORMAL, 0);
 	}

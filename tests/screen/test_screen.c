@@ -14,6 +14,7 @@
 #include <cmocka.h>
 
 #include "td_editor.h"
+#include "td_plot.h"
 #include "td_tui.h"
 
 #define UP "\xe2\x96\xb2"
@@ -403,6 +404,164 @@ test_questions_on_screen(void **state)
 	close_screen();
 }
 
+
+/* The cell at column col of a dump line: a pointer to its UTF-8 bytes. */
+static const char *
+cell_at(const char *line, int col)
+{
+	int c = -1;
+
+	for (const char *p = line; *p; p++)
+		if (((unsigned char)*p & 0xc0) != 0x80 && ++c == col)
+			return p;
+	return NULL;
+}
+
+/* The damping plot of the Table 1 truck: the critical-speed line in the
+ * column td_plot_text gives for the panel's geometry, in every plot row;
+ * at 120x40 beside the results, at 80x24 under the table, in UTF-8 and
+ * in ASCII. */
+static void
+check_marker(int lines, int cols, int utf8)
+{
+	const char *bar = utf8 ? "\xe2\x94\x82" : "|";
+	const struct td_plot *p;
+	char line[2048];
+	int y, x, w, h, col;
+
+	open_screen(lines, cols, 1, utf8);
+	td_tui_feed(&ed, 0, 'p');
+	shot(0);
+	td_tui_plot_geometry(&y, &x, &w, &h);
+	assert_true(y > 0 && x >= 0);
+	assert_true(x + w <= cols && y + h <= lines - 3);
+	assert_non_null(strstr(screen, "critical 67.4 mph"));
+	assert_non_null(strstr(screen, "damping ratio of the least damped mode"));
+	assert_non_null(strstr(screen, "speed (mph)"));
+	p = td_editor_plot(&ed, 2 * (w - 10));
+	assert_true(p->vline[0].at == ed.r.hunting_mph);
+	col = x + td_plot_text_column(p, w, ed.r.hunting_mph);
+	assert_true(col > x + 10 && col < x + w);
+	/* The legend line, then h - 3 plot rows, then the x axis. */
+	for (int k = 1; k <= h - 3; k++) {
+		const char *c;
+		row_of(y + k, line, sizeof(line));
+		c = cell_at(line, col);
+		assert_non_null(c);
+		if (strncmp(c, bar, strlen(bar)) != 0)
+			fail_msg("%dx%d row %d column %d: no marker in '%s'", cols,
+			    lines, y + k, col, line);
+	}
+	/* Nothing of the plot in the column before or after (the line is
+	 * one column wide, not a rule of the pane). */
+	row_of(y + 1, line, sizeof(line));
+	assert_true(strncmp(cell_at(line, col - 1), bar, strlen(bar)) != 0);
+	close_screen();
+}
+
+static void
+test_plot_marker(void **state)
+{
+	(void)state;
+	check_marker(40, 120, 1);
+	check_marker(24, 80, 1);
+	check_marker(24, 80, 0);
+	check_marker(40, 150, 1);
+}
+
+/* Small screens: a smaller plot at 60x16, and never outside the screen
+ * or a crash at any size, in every view, with a value being typed. */
+static void
+test_plot_sizes(void **state)
+{
+	static const char *const views[] = { "p", "pP", "pPP", "pP\r12" };
+	int y, x, w, h;
+
+	(void)state;
+	open_screen(16, 60, 1, 1);
+	td_tui_feed(&ed, 0, 'p');
+	shot(0);
+	td_tui_plot_geometry(&y, &x, &w, &h);
+	assert_int_equal(w, 31);
+	assert_int_equal(h, TD_PLOT_TEXT_MIN_H);
+	assert_non_null(strstr(screen, "critical 67.4"));
+	close_screen();
+	for (size_t v = 0; v < sizeof(views) / sizeof(views[0]); v++) {
+		open_screen(24, 80, 1, 1);
+		feed_text(views[v]);
+		for (int l = 1; l <= 50; l += 7)
+			for (int c = 1; c <= 140; c += 9) {
+				resize_term(l, c);
+				feed_code(KEY_RESIZE, 1);
+				shot(1);
+				td_tui_plot_geometry(&y, &x, &w, &h);
+				if (y >= 0)
+					assert_true(x + w <= c && y + h <= l);
+			}
+		close_screen();
+	}
+}
+
+static void
+test_plot_modes(void **state)
+{
+	(void)state;
+	open_screen(24, 80, 1, 1);
+	feed_text("pPP");
+	shot(0);
+	assert_non_null(strstr(screen, "Modes at 80 mph"));
+	assert_non_null(strstr(screen, "hunting "));
+	assert_non_null(strstr(screen, "lateral "));
+	assert_non_null(strstr(screen, "yaw "));
+	assert_non_null(strstr(screen, "unstable"));
+	assert_non_null(strstr(screen, "Onset 1.169 Hz at 67.437 mph"));
+	assert_non_null(strstr(screen, "Hunting wavelength 84.61 ft"));
+	assert_non_null(strstr(screen, "Kinematic wavelength"));
+	feed_text("[[[");
+	shot(0);
+	assert_non_null(strstr(screen, "Modes at 65 mph"));
+	assert_null(strstr(screen, "unstable"));
+	close_screen();
+}
+
+static void
+test_si_mode(void **state)
+{
+	char line[512];
+
+	(void)state;
+	open_screen(24, 80, 1, 1);
+	td_tui_feed(&ed, 0, 'U');
+	shot(0);
+	row_of(0, line, sizeof(line));
+	assert_non_null(strstr(line, "SI units"));
+	assert_non_null(strstr(line, "[modified]"));
+	row_of(9, line, sizeof(line));
+	assert_non_null(strstr(line, " 8. Wheel diameter"));
+	assert_non_null(strstr(line, "711.2 mm"));
+	assert_non_null(strstr(screen, "108.530 km/h"));
+	assert_non_null(strstr(screen, "3003.995 mm"));
+	assert_non_null(strstr(screen, "128.7 km/h)"));
+	assert_non_null(strstr(screen, " car_weight (Wc, kg): "));
+	/* The plot in SI too. */
+	feed_text("pPP");
+	shot(0);
+	assert_non_null(strstr(screen, "Onset 1.169 Hz at 108.530 km/h"));
+	assert_non_null(strstr(screen, "Hunting wavelength 25.79 m"));
+	feed_text("P");
+	shot(0);
+	assert_non_null(strstr(screen, "critical 108.5 km/h"));
+	assert_non_null(strstr(screen, "speed (km/h)"));
+	/* u: back to US units. */
+	td_tui_feed(&ed, 0, 'u');
+	shot(0);
+	row_of(0, line, sizeof(line));
+	assert_non_null(strstr(line, "US units"));
+	assert_null(strstr(line, "[modified]"));
+	assert_non_null(strstr(screen, "67.437 mph"));
+	close_screen();
+}
+
 int
 main(void)
 {
@@ -417,6 +576,10 @@ main(void)
 		cmocka_unit_test(test_help_lists_every_key),
 		cmocka_unit_test(test_picker),
 		cmocka_unit_test(test_questions_on_screen),
+		cmocka_unit_test(test_plot_marker),
+		cmocka_unit_test(test_plot_sizes),
+		cmocka_unit_test(test_plot_modes),
+		cmocka_unit_test(test_si_mode),
 	};
 	/* The user's preset folder must not leak into the picker. */
 	setenv("XDG_DATA_HOME", "/nonexistent-truckdyn-test", 1);
