@@ -175,6 +175,23 @@ td_editor_ctx(const struct td_editor *ed)
 	}
 }
 
+/* A value typed with a unit suffix, rounded to 12 significant digits in
+ * the design's units, as td_design_set_units() rounds: "711.2 mm" in a
+ * US design is 28 in, not 28.000000000000004. */
+static double
+round_typed(const struct td_design *d, int row, double v)
+{
+	char buf[40];
+	double r;
+	int n = snprintf(buf, sizeof(buf), "%.12g",
+	    td_to_units(v, row_dim(row), d->units));
+	if (n <= 0 || (size_t)n >= sizeof(buf) ||
+	    td_num_parse(buf, (size_t)n, &r) != TD_NUM_OK)
+		return v;
+	r = td_from_units(r, row_dim(row), d->units);
+	return r > 0 || v <= 0 ? r : v;
+}
+
 /* Checks the text being typed; a valid value is previewed at once. */
 static void
 update_preview(struct td_editor *ed)
@@ -199,6 +216,14 @@ update_preview(struct td_editor *ed)
 		ed->msg_error = 1;
 		return;
 	}
+	/* Any letter: a unit suffix (or an exponent, which has few digits
+	 * as typed and comes through the rounding unchanged). */
+	for (int i = 0; i < n; i++)
+		if ((text[i] >= 'a' && text[i] <= 'z') ||
+		    (text[i] >= 'A' && text[i] <= 'Z')) {
+			v = round_typed(&ed->d, ed->row, v);
+			break;
+		}
 	ed->pd = ed->d;
 	*row_slot(&ed->pd, ed->row) = v;
 	if (td_design_check(&ed->pd, ed->msg, sizeof(ed->msg)) != 0) {

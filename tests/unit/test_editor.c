@@ -1473,9 +1473,12 @@ test_units(void **state)
 	/* In US units a suffix converts too. */
 	td_editor_init(&ed, &d, NULL, 0);
 	go_row(&ed, TD_P_WHEEL_DIAMETER);
+	keys(&ed, "30\n");
+	/* 711.2 / 25.4 is 28.000000000000004; rounded as typed, 28. */
 	keys(&ed, "711.2 mm\n");
 	assert_int_equal(ed.mode, TD_ED_TABLE);
-	assert_true(fabs(ed.d.v[TD_P_WHEEL_DIAMETER] - 28) < 1e-12);
+	assert_true(ed.d.v[TD_P_WHEEL_DIAMETER] == 28);
+	assert_string_equal(ed.msg, "wheel_diameter = 28");
 	td_editor_free(&ed);
 
 	/* Saving in SI writes SI; opening it shows SI. */
