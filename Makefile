@@ -127,7 +127,6 @@ check: test-deps all $(UNIT_BIN) $(JSONCHECK) $(MANKEYS)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/faults.sh
 # The editor's tests, built before the recipe above runs.
 check: $(EDITOR_TESTS) $(SCREEN_TESTS)
-check: $(FAULT_SHIM)
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
 SAN_FLAGS = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
@@ -179,6 +178,8 @@ fuzz-regress: $(REPLAY_BINS)
 # Faults while saving: an LD_PRELOAD shim for tests/faults.sh.
 # Built without the sanitizers even in the sanitizer build.
 FAULT_SHIM = build/faults/shim.so
+# after the definition: prerequisites are expanded where they are read
+check: $(FAULT_SHIM)
 $(FAULT_SHIM): tests/faults/shim.c
 	@mkdir -p build/faults
 	$(CC) -std=c11 $(WARN) -O2 -g -fPIC -shared -o $@ tests/faults/shim.c -ldl
