@@ -146,7 +146,7 @@ emit(char *buf, int neg, uint64_t n, int k)
 		unsigned r = (unsigned)(n % 100);
 		n /= 100;
 		p -= 2;
-		memcpy(p, pairs + 2 * r, 2);
+		memcpy(p, pairs + (size_t)2 * r, 2);
 	}
 	if (n >= 10) {
 		p -= 2;
