@@ -46,6 +46,14 @@ count() {
 
 if command -v valgrind >/dev/null 2>&1; then
 	count ""
+	base=$per
+	# 10 000 undo steps must not slow a keystroke by more than 10 %
+	count " with 10000 undo steps" undo
+	if [ -n "$per" ] && [ -n "$base" ]; then
+		awk -v a="$base" -v b="$per" 'BEGIN {
+			printf "undo stack of 10000 steps: %+.2f %% per keystroke\n", (b - a) * 100 / a
+			exit (b - a) * 100 / a > 10 }' || { echo "editor.sh: 10000 undo steps slow a keystroke by more than 10 %" >&2; rc=1; }
+	fi
 	count " with Table 2 open" panel
 	if [ -n "$per" ] && [ "$per" -ge $LIMIT ]; then
 		echo "editor.sh: over $LIMIT instructions per keystroke with Table 2 open" >&2

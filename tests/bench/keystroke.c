@@ -2,7 +2,7 @@
  * headless 120x40 screen (newterm on /dev/null) through the real key
  * translation, recalculation and drawing code, output included.
  *
- *   bench-keys [EDITS] [panel|plot]  prints keystrokes, first frame
+ *   bench-keys [EDITS] [panel|plot|undo]  prints keystrokes, first frame
  *                                (ms), us/key; "panel": with the
  *                                sensitivity panel (Table 2) open,
  *                                recomputed on every keystroke that changes
@@ -75,6 +75,27 @@ run_session(struct td_editor *ed, int edits)
 	return n;
 }
 
+/* n committed edits of the car weight, not drawn: a deep undo stack. */
+static void
+fill_undo(struct td_editor *ed, int n)
+{
+	td_tui_feed(ed, 1, KEY_HOME);
+	for (int i = 0; i < n; i++) {
+		char text[32];
+		snprintf(text, sizeof(text), "%d", 70000 + i % 2000);
+		td_tui_feed(ed, 0, '\r');
+		td_tui_feed(ed, 0, TD_CTRL('u'));
+		for (const char *c = text; *c; c++)
+			td_tui_feed(ed, 0, (unsigned char)*c);
+		td_tui_feed(ed, 0, '\r');
+	}
+	if (td_undo_can_undo(&ed->undo) < (size_t)n) {
+		fprintf(stderr, "bench-keys: only %zu undo steps\n",
+		    td_undo_can_undo(&ed->undo));
+		exit(1);
+	}
+}
+
 int
 main(int argc, char **argv)
 {
@@ -85,6 +106,8 @@ main(int argc, char **argv)
 	int edits = argc > 1 ? atoi(argv[1]) : 200;
 	int panel = argc > 2 && strcmp(argv[2], "panel") == 0;
 	int plot = argc > 2 && strcmp(argv[2], "plot") == 0;
+	/* "undo": the session starts with 10 000 edits on the undo stack */
+	int undo = argc > 2 && strcmp(argv[2], "undo") == 0;
 	double first, keys_ms;
 	long n;
 
@@ -101,6 +124,8 @@ main(int argc, char **argv)
 		td_tui_feed(&ed, 0, 't');
 	if (plot)
 		td_tui_feed(&ed, 0, 'p');
+	if (undo)
+		fill_undo(&ed, 10000);
 	frame(&ed);
 	first = ms_since(&t0);
 
