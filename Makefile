@@ -137,11 +137,12 @@ sanitize:
 $(BENCH_BIN): tests/bench/bench.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -o $@ tests/bench/bench.c $(LIB_A) $(GSL_LIBS) -lm
 
-bench: all $(BENCH_BIN)
+bench: all $(BENCH_BIN) $(BENCH_KEYS)
 	@sh .ci/deps bench
 	$(BENCH_BIN)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/sweep.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/load.sh
+	BENCH_KEYS=$(CURDIR)/$(BENCH_KEYS) sh tests/bench/editor.sh
 
 # Fuzzing with libFuzzer (clang): each target of tests/fuzz/ runs for
 # FUZZ_SECONDS; a crash, leak or sanitizer report fails.  The library is
