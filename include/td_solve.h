@@ -22,6 +22,10 @@ int td_arg_target(const char *arg, struct td_target *t, char *msg,
 /* "hunting_mph >= 90" */
 void td_target_text(const struct td_target *t, char *buf, size_t size);
 
+/* Result field (numeric) of the design with input id set to x: NAN
+ * where that design is not valid or the result does not exist. */
+double td_field_at(const struct td_design *d, int id, double x, int field);
+
 enum td_solve_status {
 	TD_SOLVE_OK,          /* value meets the target */
 	TD_SOLVE_ALREADY,     /* the design meets the bound as it is */

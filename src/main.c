@@ -21,6 +21,7 @@
 #include "td_report.h"
 #include "td_sens.h"
 #include "td_solve.h"
+#include "td_table.h"
 #include "td_tui.h"
 
 enum mode {
@@ -433,60 +434,28 @@ write_row(const struct td_design *d, const struct td_results *r,
 	return write_row_fixed(d, r, have, NULL);
 }
 
-/* One data row of --table.  Returns 0 when valid. */
+/* One data row of --table: its output row, and its messages on stderr.
+ * Returns 0 when valid. */
 static int
-table_row(const struct td_design *base, const int *col_id,
-    const enum td_units *col_units, int ncol, char *line, size_t len,
-    const char *fname, long lineno)
+table_row(const struct td_table *t, const struct td_design *base, char *line,
+    size_t len, const char *fname, long lineno)
 {
-	struct td_cell cells[TD_CSV_MAX_CELLS];
-	struct td_design d = *base;
+	struct td_design d;
 	struct td_results r;
 	unsigned char have[TD_NPARAM];
-	char msg[512];
-	int n = td_csv_split(line, len, cells, TD_CSV_MAX_CELLS);
-	int bad = 0;
+	char msg[2048];
 
-	memset(have, 1, sizeof(have));
-	if (n < 0 || n != ncol) {
-		if (n < 0)
-			fprintf(stderr, "%s:%ld: unbalanced quote in CSV row\n",
-			    fname, lineno);
-		else
-			fprintf(stderr, "%s:%ld: expected %d cells, found %s%d\n",
-			    fname, lineno, ncol, n > TD_CSV_MAX_CELLS ? "more than " : "",
-			    n > TD_CSV_MAX_CELLS ? TD_CSV_MAX_CELLS : n);
-		for (int c = 0; c < ncol; c++)
-			if (col_id[c] >= 0)
-				have[col_id[c]] = 0;
-		write_row(&d, NULL, have);
-		return -1;
+	if (td_table_row(t, base, line, len, &d, &r, have, msg, sizeof(msg)) == 0) {
+		write_row(&d, &r, NULL);
+		return 0;
 	}
-	for (int c = 0; c < ncol; c++) {
-		int id = col_id[c];
-		double v;
-		if (id < 0)
-			continue;
-		if (td_param_parse_in(id, cells[c].p, cells[c].len, col_units[c], &v,
-		    msg, sizeof(msg)) != 0) {
-			fprintf(stderr, "%s:%ld: %s\n", fname, lineno, msg);
-			have[id] = 0;
-			bad = 1;
-			continue;
-		}
-		d.v[id] = v;
+	for (char *m = msg, *nl; m; m = nl ? nl + 1 : NULL) {
+		nl = strchr(m, '\n');
+		fprintf(stderr, "%s:%ld: %.*s\n", fname, lineno,
+		    nl ? (int)(nl - m) : (int)strlen(m), m);
 	}
-	if (!bad && td_design_check(&d, msg, sizeof(msg)) != 0) {
-		fprintf(stderr, "%s:%ld: %s\n", fname, lineno, msg);
-		bad = 1;
-	}
-	if (bad) {
-		write_row(&d, NULL, have);
-		return -1;
-	}
-	td_compute(&d, &r);
-	write_row(&d, &r, NULL);
-	return 0;
+	write_row(&d, NULL, have);
+	return -1;
 }
 
 static void
@@ -500,17 +469,15 @@ static int
 run_table(const struct options *o)
 {
 	struct td_design base;
-	char source[TD_PATH_MAX];
-	struct td_cell cells[TD_CSV_MAX_CELLS];
-	int col_id[TD_CSV_MAX_CELLS];
-	enum td_units col_units[TD_CSV_MAX_CELLS];
+	struct td_table table;
+	char source[TD_PATH_MAX], msg[512];
 	const char *fname = strcmp(o->table, "-") == 0 ? "<stdin>" : o->table;
 	FILE *in;
 	char *line = NULL;
 	size_t cap = 0;
 	ssize_t len;
 	long lineno = 0;
-	int ncol, errors = 0, rc;
+	int errors = 0, rc;
 
 	load_design(o, &base, source, sizeof(source));
 	base.units = o->units;
@@ -548,78 +515,13 @@ run_table(const struct options *o)
 			fclose(in);
 		return TD_EX_DATAERR;
 	}
-	{
-		char *h = line;
-		ssize_t hl = len;
-		int seen[TD_NPARAM] = { 0 };
-		if (hl >= 3 && memcmp(h, "\xef\xbb\xbf", 3) == 0)
-			h += 3, hl -= 3;
-		ncol = td_csv_split(h, (size_t)hl, cells, TD_CSV_MAX_CELLS);
-		if (ncol < 0 || ncol > TD_CSV_MAX_CELLS) {
-			fprintf(stderr, "%s:%ld: bad header: %s\n", fname, lineno,
-			    ncol < 0 ? "unbalanced quote" : "too many columns");
-			free(line);
-			if (in != stdin)
-				fclose(in);
-			return TD_EX_DATAERR;
-		}
-		for (int c = 0; c < ncol; c++) {
-			const char *p = cells[c].p;
-			size_t l = cells[c].len;
-			while (l && (*p == ' ' || *p == '\t'))
-				p++, l--;
-			while (l && (p[l - 1] == ' ' || p[l - 1] == '\t'))
-				l--;
-			col_units[c] = o->units;
-			{
-				/* "key (unit)": the column's values are in that unit */
-				const char *par = memchr(p, '(', l);
-				if (par && p[l - 1] == ')') {
-					size_t kl = (size_t)(par - p);
-					enum td_dim dim;
-					int id;
-					while (kl && (p[kl - 1] == ' ' || p[kl - 1] == '\t'))
-						kl--;
-					id = td_param_findn(p, kl);
-					if (id >= 0 && (td_unit_lookup(par + 1,
-					    (size_t)(p + l - 1 - par - 1), &dim,
-					    &col_units[c]) != 0 || dim != td_params[id].dim)) {
-						fprintf(stderr, "%s:%ld: column '%.*s': %s takes "
-						    "%s or %s\n", fname, lineno, (int)(l < 60 ? l : 60),
-						    p, td_params[id].key,
-						    td_dim_unit(td_params[id].dim, TD_UNITS_US),
-						    td_dim_unit(td_params[id].dim, TD_UNITS_SI));
-						free(line);
-						if (in != stdin)
-							fclose(in);
-						return TD_EX_DATAERR;
-					}
-					if (id >= 0)
-						l = kl;
-				}
-			}
-			col_id[c] = td_param_findn(p, l);
-			if (col_id[c] >= 0 && !seen[col_id[c]]) {
-				seen[col_id[c]] = c + 1;
-				continue;
-			}
-			if (col_id[c] < 0 && td_is_result_column(p, l))
-				continue;
-			{
-				char key[64];
-				const char *hint;
-				snprintf(key, sizeof(key), "%.*s", (int)(l < 60 ? l : 60), p);
-				hint = col_id[c] >= 0 ? NULL : td_param_suggest(key);
-				fprintf(stderr, "%s:%ld: %s column '%s'%s%s%s\n", fname,
-				    lineno, col_id[c] >= 0 ? "duplicate" : "unknown",
-				    key, hint ? "; did you mean '" : "",
-				    hint ? hint : "", hint ? "'?" : "");
-			}
-			free(line);
-			if (in != stdin)
-				fclose(in);
-			return TD_EX_DATAERR;
-		}
+	if (td_table_header(&table, line, (size_t)len, o->units, msg,
+	    sizeof(msg)) != 0) {
+		fprintf(stderr, "%s:%ld: %s\n", fname, lineno, msg);
+		free(line);
+		if (in != stdin)
+			fclose(in);
+		return TD_EX_DATAERR;
 	}
 
 	td_csv_header(stdout, base.units);
@@ -628,8 +530,7 @@ run_table(const struct options *o)
 		strip_eol(line, &len);
 		if (len == 0)
 			continue;
-		if (table_row(&base, col_id, col_units, ncol, line, (size_t)len,
-		    fname, lineno) != 0)
+		if (table_row(&table, &base, line, (size_t)len, fname, lineno) != 0)
 			errors++;
 		if (ferror(stdout))
 			break;

@@ -7,6 +7,7 @@
 #include "td_num.h"
 #include "td_plot.h"
 #include "td_report.h"
+#include "td_solve.h"
 
 static void add_line(struct td_plot_line *lines, int *n, double at,
     const char *fmt, ...) __attribute__((format(printf, 4, 5)));
@@ -60,24 +61,6 @@ td_plot_damping(const struct td_design *d, const struct td_results *r, int n,
 	td_plot_axes(p, 8, 6);
 }
 
-/* The output at input value x, NAN where there is none. */
-static double
-output_at(const struct td_design *base, int id, int field, double x)
-{
-	struct td_design d = *base;
-	struct td_results r;
-	const char *s;
-	char msg[200];
-	double v;
-
-	d.v[id] = x;
-	if (td_param_check(id, x, msg, sizeof(msg)) != 0 ||
-	    td_design_check(&d, msg, sizeof(msg)) != 0)
-		return NAN;
-	td_compute(&d, &r);
-	return td_result_field(&r, field, &v, &s) == 1 ? v : NAN;
-}
-
 void
 td_plot_output(const struct td_design *d, int id, int field, int n,
     struct td_plot *p)
@@ -116,7 +99,7 @@ td_plot_output(const struct td_design *d, int id, int field, int n,
 	for (int i = 0; i < n; i++) {
 		double x = lo + (hi - lo) * i / (n - 1);
 		p->x[i] = td_to_units(x, prm->dim, u);
-		p->y[i] = td_to_units(output_at(d, id, field, x), ydim, u);
+		p->y[i] = td_to_units(td_field_at(d, id, x, field), ydim, u);
 	}
 	switch (field) {
 	case TD_RF_VERTICAL_HZ:
@@ -146,7 +129,7 @@ td_plot_output(const struct td_design *d, int id, int field, int n,
 		break;
 	}
 	p->mark_x = td_to_units(cur, prm->dim, u);
-	p->mark_y = td_to_units(output_at(d, id, field, cur), ydim, u);
+	p->mark_y = td_to_units(td_field_at(d, id, cur, field), ydim, u);
 	p->has_mark = !isnan(p->mark_y);
 	td_plot_axes(p, 8, 6);
 }

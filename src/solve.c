@@ -82,20 +82,43 @@ td_target_text(const struct td_target *t, char *buf, size_t size)
 /* The output at input value x: NaN where the design is not valid or the
  * output does not exist, +inf for a hunting figure of a truck that is
  * stable at all speeds. */
-static double
-eval(const struct td_design *base, int id, int field, double x)
+/* Computes the design with input id at x: 0 and *r, or -1 when that
+ * design is not valid. */
+static int
+design_at(const struct td_design *base, int id, double x, struct td_results *r)
 {
 	struct td_design d = *base;
-	struct td_results r;
 	char msg[256];
-	const char *text;
-	double v;
 
 	d.v[id] = x;
 	if (td_param_check(id, x, msg, sizeof(msg)) != 0 ||
 	    td_design_check(&d, msg, sizeof(msg)) != 0)
+		return -1;
+	td_compute(&d, r);
+	return 0;
+}
+
+double
+td_field_at(const struct td_design *d, int id, double x, int field)
+{
+	struct td_results r;
+	const char *text;
+	double v;
+
+	if (design_at(d, id, x, &r) != 0)
 		return NAN;
-	td_compute(&d, &r);
+	return td_result_field(&r, field, &v, &text) == 1 ? v : NAN;
+}
+
+static double
+eval(const struct td_design *base, int id, int field, double x)
+{
+	struct td_results r;
+	const char *text;
+	double v;
+
+	if (design_at(base, id, x, &r) != 0)
+		return NAN;
 	if (td_result_field(&r, field, &v, &text) == 1)
 		return v;
 	if (r.hunting_status == TD_HUNT_STABLE &&

@@ -1,9 +1,8 @@
 /* Fuzz target: the CSV path of --table.  The input is a CSV file: its
- * first non-empty line is the header, each later line a row.  The header
- * and the rows go through the same library calls, in the same order, as
- * src/main.c's run_table and table_row: td_csv_split, td_param_findn,
- * td_is_result_column, td_param_parse on each cell, td_design_check,
- * td_compute and td_csv_row. */
+ * first non-empty line is the header, each later line a row.  They go
+ * through td_table_header and td_table_row, as src/main.c's run_table
+ * does, and each row is written with td_csv_row; td_csv_split is also
+ * checked on its own. */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -13,6 +12,7 @@
 #include "td_params.h"
 #include "td_physics.h"
 #include "td_report.h"
+#include "td_table.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -54,88 +54,36 @@ check_results(const struct td_results *r)
 }
 
 static void
-row(const struct td_design *base, const int *col_id, int ncol, char *line,
+row(const struct td_table *t, const struct td_design *base, char *line,
     size_t len)
 {
 	struct td_cell cells[TD_CSV_MAX_CELLS];
-	struct td_design d = *base;
+	struct td_design d;
 	struct td_results r;
 	unsigned char have[TD_NPARAM];
-	char msg[512];
-	int n = td_csv_split(line, len, cells, TD_CSV_MAX_CELLS);
-	int bad = 0;
+	char msg[2048], *copy = malloc(len ? len : 1);
+	int n;
 
-	check_split(line, len, cells, n, TD_CSV_MAX_CELLS);
-	memset(have, 1, sizeof(have));
-	if (n < 0 || n != ncol) {
-		for (int c = 0; c < ncol; c++)
-			if (col_id[c] >= 0)
-				have[col_id[c]] = 0;
+	if (!copy)
+		abort();
+	memcpy(copy, line, len);
+	n = td_csv_split(copy, len, cells, TD_CSV_MAX_CELLS);
+	check_split(copy, len, cells, n, TD_CSV_MAX_CELLS);
+	free(copy);
+
+	if (td_table_row(t, base, line, len, &d, &r, have, msg, sizeof(msg)) != 0) {
+		if (!memchr(msg, '\0', sizeof(msg)) || msg[0] == '\0')
+			abort();
 		check_row(&d, NULL, have);
 		return;
 	}
-	for (int c = 0; c < ncol; c++) {
-		int id = col_id[c];
-		double v;
-		if (id < 0)
-			continue;
-		if (td_param_parse(id, cells[c].p, cells[c].len, &v, msg,
-		    sizeof(msg)) != 0) {
-			if (!memchr(msg, '\0', sizeof(msg)))
-				abort();
-			have[id] = 0;
-			bad = 1;
-			continue;
-		}
-		if (td_param_check(id, v, msg, sizeof(msg)) != 0)
-			abort(); /* parse accepted what check refuses */
-		d.v[id] = v;
+	{
+		char why[512];
+		if (td_design_check(&d, why, sizeof(why)) != 0)
+			abort(); /* a row accepted with a design that fails */
 	}
-	if (!bad && td_design_check(&d, msg, sizeof(msg)) != 0)
-		bad = 1;
-	if (bad) {
-		check_row(&d, NULL, have);
-		return;
-	}
-	td_compute(&d, &r);
 	check_results(&r);
 	check_row(&d, &r, NULL);
-}
-
-/* The header: input keys, result columns ignored.  Returns the number of
- * columns, or -1 when run_table refuses the header. */
-static int
-header(char *h, size_t hl, int *col_id)
-{
-	struct td_cell cells[TD_CSV_MAX_CELLS];
-	int seen[TD_NPARAM] = { 0 };
-	int ncol;
-
-	if (hl >= 3 && memcmp(h, "\xef\xbb\xbf", 3) == 0)
-		h += 3, hl -= 3;
-	ncol = td_csv_split(h, hl, cells, TD_CSV_MAX_CELLS);
-	check_split(h, hl, cells, ncol, TD_CSV_MAX_CELLS);
-	if (ncol < 0 || ncol > TD_CSV_MAX_CELLS)
-		return -1;
-	for (int c = 0; c < ncol; c++) {
-		const char *p = cells[c].p;
-		size_t l = cells[c].len;
-		while (l && (*p == ' ' || *p == '\t'))
-			p++, l--;
-		while (l && (p[l - 1] == ' ' || p[l - 1] == '\t'))
-			l--;
-		col_id[c] = td_param_findn(p, l);
-		if (col_id[c] >= TD_NPARAM)
-			abort();
-		if (col_id[c] >= 0 && !seen[col_id[c]]) {
-			seen[col_id[c]] = c + 1;
-			continue;
-		}
-		if (col_id[c] < 0 && td_is_result_column(p, l))
-			continue;
-		return -1;
-	}
-	return ncol;
 }
 
 /* The next line without its end, copied to a buffer of its own size so
@@ -167,10 +115,10 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	const uint8_t *p = data, *end = data + size;
 	struct td_design base;
-	int col_id[TD_CSV_MAX_CELLS];
-	char *line;
+	struct td_table t;
+	char *line, msg[512];
 	size_t len;
-	int ncol;
+	int rc;
 
 	td_design_default(&base);
 	do {
@@ -180,13 +128,19 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	} while (line && len == 0);
 	if (!line)
 		return 0;
-	ncol = header(line, len, col_id);
+	rc = td_table_header(&t, line, len, TD_UNITS_US, msg, sizeof(msg));
 	free(line);
-	if (ncol < 0)
+	if (rc != 0) {
+		if (!memchr(msg, '\0', sizeof(msg)) || msg[0] == '\0')
+			abort();
 		return 0;
+	}
+	for (int c = 0; c < t.ncol; c++)
+		if (t.col_id[c] >= TD_NPARAM)
+			abort();
 	while ((line = next_line(&p, end, &len))) {
 		if (len > 0)
-			row(&base, col_id, ncol, line, len);
+			row(&t, &base, line, len);
 		free(line);
 	}
 	return 0;
