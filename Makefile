@@ -38,7 +38,7 @@ EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c
 	  src/editor_plot.c src/editor_recover.c src/lineedit.c src/undo.c
 # The editor's screen: every curses call lives in these files.
 TUI_SRC = src/tui.c src/tui_draw.c src/tui_screens.c src/tui_term.c
-CLI_SRC = src/main.c src/selftest.c
+CLI_SRC = src/main.c src/cli_run.c src/cli_tools.c src/selftest.c
 
 LIB_OBJ = $(LIB_SRC:src/%.c=$(BUILD)/%.o)
 TUI_OBJ = $(TUI_SRC:src/%.c=$(BUILD)/%.o)
