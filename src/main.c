@@ -67,6 +67,7 @@ print_help(void)
 	    "  -f, --format FMT        text (default), csv, json; markdown for --batch\n"
 	    "  -w, --write FILE        also save the design as a preset (--batch, --solve)\n"
 	    "      --step PCT          --sensitivity step, percent (default 10)\n"
+	    "      --units si|us       show (and take bare numbers) in SI or US units\n"
 	    "      --no-color          editor: no colours (also NO_COLOR)\n"
 	    "  -M, --no-mouse          editor: do not use the mouse\n"
 	    "  -h, --help              show this help\n"
@@ -74,8 +75,8 @@ print_help(void)
 	    "\n"
 	    "PRESET is a path, or a name looked up in ./presets, the user's preset\n"
 	    "folder and %s.\n"
-	    "Exit status: 0 ok, 1 self-test failure, 64 usage, 65 bad data,\n"
-	    "66 missing input, 73 cannot create output, 74 I/O error.\n"
+	    "Exit status: 0 ok, 1 self-test failure or unreachable target, 64 usage,\n"
+	    "65 bad data, 66 missing input, 73 cannot create output, 74 I/O error.\n"
 	    "See truckdyn(1) and truckdyn-preset(5).\n", td_system_preset_dir());
 }
 
@@ -394,7 +395,11 @@ main(int argc, char **argv)
 		to.path = o.preset ? source : NULL;
 		to.no_color = o.no_color;
 		to.no_mouse = o.no_mouse;
-		to.modified = o.nsets > 0;
+		to.modified = o.nsets > 0 || (o.units_set && o.units != d.units);
+		/* --units: the editor shows the design in those units and saves
+		 * it so, as its units key would */
+		if (o.units_set)
+			td_design_set_units(&d, o.units);
 		return td_tui_run(&d, &to);
 	}
 	}

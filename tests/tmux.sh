@@ -746,6 +746,21 @@ t_units() {
 	end_test
 }
 
+# --units si opens the editor in SI, marked modified (saving would change
+# the file's units).
+t_units_option() {
+	new_test units-option
+	start "$RUN --units si lightweight.truck"
+	wait_for "SI units" && wait_for "711.2 mm" && wait_for "108.530 km/h" &&
+	    wait_for "[modified]" || { end_test; return; }
+	keys q
+	wait_for "Save changes to" || { end_test; return; }
+	keys n
+	wait_for "[exit 0]"
+	grep -q '^units' "$T/work/lightweight.truck" && bad "the file was changed"
+	end_test
+}
+
 t_lightweight
 t_row15
 t_row13_marker
@@ -771,6 +786,7 @@ t_no_terminal
 t_save_faults
 t_plot_panel
 t_units
+t_units_option
 
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
