@@ -195,22 +195,18 @@ compute_layout(struct td_editor *ed)
 	lay.plot = 0;
 	lay.rw = COLS * 3 / 10 > 28 ? COLS * 3 / 10 : 28;
 	lay.lw = COLS - lay.rw - 1;
-	if (plot && COLS >= 120) {
-		/* Wide: table | outputs | plot. */
-		lay.plot = 2;
+	if ((plot || panel) && COLS >= 120) {
+		/* Wide: table | outputs | the plot or Table 2. */
+		if (plot)
+			lay.plot = 2;
+		else
+			lay.panel = 2;
 		lay.rw = 30;
 		lay.pw = 42 + (COLS - 120) / 2;
 		lay.lw = COLS - lay.rw - lay.pw - 2;
 		lay.px = lay.lw + 1 + lay.rw + 1;
 	} else if (plot) {
 		lay.plot = 1;
-	} else if (panel && COLS >= 120) {
-		/* Wide: table | outputs | Table 2. */
-		lay.panel = 2;
-		lay.rw = 30;
-		lay.pw = 42 + (COLS - 120) / 2;
-		lay.lw = COLS - lay.rw - lay.pw - 2;
-		lay.px = lay.lw + 1 + lay.rw + 1;
 	} else if (panel) {
 		/* Narrow: a slimmer table, Table 2 under compact outputs. */
 		lay.panel = 1;
