@@ -31,7 +31,7 @@ JANSSON_LIBS  = $(shell $(PKG_CONFIG) --libs jansson 2>/dev/null || echo -ljanss
 LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
-	  src/units.c src/table.c \
+	  src/units.c src/table.c src/save.c \
 	  $(EDITOR_SRC)
 # The editor's state, keys, line editor and undo: no curses either.
 EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
@@ -89,6 +89,12 @@ $(EDITOR_TESTS): tests/unit/test_editor.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_editor.c $(LIB_A) \
 		$(CMOCKA_LIBS) $(GSL_LIBS) -lm
 
+# Every result finite over the whole allowed range of the inputs.
+FINITE_TESTS = $(BUILD)/finite-tests
+$(FINITE_TESTS): tests/unit/test_finite.c tests/unit/finite_check.h $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_finite.c $(LIB_A) \
+		$(CMOCKA_LIBS) $(GSL_LIBS) -lm
+
 SCREEN_TESTS = $(BUILD)/screen-tests
 $(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
@@ -121,12 +127,13 @@ check: test-deps all $(UNIT_BIN) $(JSONCHECK) $(MANKEYS)
 	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
 		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
 	$(EDITOR_TESTS)
+	$(FINITE_TESTS)
 	$(SCREEN_TESTS)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/tmux.sh
 	$(MAKE) --no-print-directory fuzz-regress
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/faults.sh
 # The editor's tests, built before the recipe above runs.
-check: $(EDITOR_TESTS) $(SCREEN_TESTS)
+check: $(EDITOR_TESTS) $(FINITE_TESTS) $(SCREEN_TESTS)
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
 SAN_FLAGS = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
@@ -148,7 +155,7 @@ bench: all $(BENCH_BIN) $(BENCH_KEYS)
 # FUZZ_SECONDS; a crash, leak or sanitizer report fails.  The library is
 # built apart with the fuzzer's coverage; its preset folder is relative,
 # so that the editor target stays in its temporary folder.
-FUZZ_TARGETS = preset csv_row args roundtrip lineedit editor
+FUZZ_TARGETS = preset csv_row args roundtrip lineedit editor design
 FUZZ_SECONDS ?= 60
 FUZZ_CC   ?= clang
 FUZZ_SAN   = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
@@ -167,7 +174,7 @@ fuzz: $(FUZZ_BINS)
 # The regression inputs and the seeds, replayed through each target by
 # a plain driver built with $(CC): no clang needed.
 REPLAY_BINS = $(FUZZ_TARGETS:%=$(BUILD)/replay_%)
-$(REPLAY_BINS): $(BUILD)/replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(LIB_A) | $(BUILD)
+$(REPLAY_BINS): $(BUILD)/replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c tests/unit/finite_check.h $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< tests/fuzz/replay.c $(LIB_A) $(GSL_LIBS) -lm
 fuzz-regress: $(REPLAY_BINS)
 	@for t in $(FUZZ_TARGETS); do \

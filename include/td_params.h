@@ -10,34 +10,36 @@
 
 #include "td_units.h"
 
-/* Lower bound kinds. */
-#define TD_GT0 0 /* value > 0 */
-#define TD_GE0 1 /* value >= 0 */
+/* Range kinds. */
+#define TD_GT0 0 /* positive: min <= value <= max */
+#define TD_GE0 1 /* 0, or min <= value <= max */
 #define TD_INT 2 /* integer in [min, max] */
 
 /* X(id, item, key, label, symbol, unit, default, lower kind, min, max,
  *   dimension, SI unit)
- * Units, defaults and ranges are the thesis's (US customary); ranges keep
- * the model finite (see truckdyn-preset(5)). */
+ * Units, defaults and ranges are the thesis's (US customary).  The ranges
+ * reach from about 1e-6 to 1e6 times the Table 1 value, and keep every
+ * result of the model finite over the whole of them (a test draws
+ * designs across them, corners included): see truckdyn-preset(5). */
 #define TD_PARAMS(X) \
-	X(CAR_WEIGHT, 1, "car_weight", "Total car weight", "Wc", "lb", 71820, TD_GT0, 0, 1e12, TD_DIM_WEIGHT, "kg") \
-	X(TRUCK_WEIGHT, 2, "truck_weight", "Total truck weight", "Wt", "lb/truck", 12000, TD_GT0, 0, 1e12, TD_DIM_WEIGHT, "kg/truck") \
-	X(UNSPRUNG_WEIGHT, 3, "unsprung_weight", "Truck unsprung weight", "Wu", "lb/truck", 4000, TD_GT0, 0, 1e12, TD_DIM_WEIGHT, "kg/truck") \
-	X(CAR_ROLL_RADIUS, 4, "car_roll_radius", "Car roll radius of gyration", "rho_c", "in", 50, TD_GT0, 0, 1e9, TD_DIM_LENGTH, "mm") \
-	X(TRUCK_YAW_RADIUS, 5, "truck_yaw_radius", "Truck yaw radius of gyration", "rho_t", "in", 30, TD_GT0, 0, 1e9, TD_DIM_LENGTH, "mm") \
-	X(VERTICAL_SPRING_SPACING, 6, "vertical_spring_spacing", "Vertical spring spacing", "2Ls", "in", 71, TD_GT0, 0, 1e9, TD_DIM_LENGTH, "mm") \
-	X(CG_TO_LATERAL_SPRING, 7, "cg_to_lateral_spring", "Car C.G. to lateral spring", "h", "in", 29, TD_GT0, 0, 1e9, TD_DIM_LENGTH, "mm") \
-	X(WHEEL_DIAMETER, 8, "wheel_diameter", "Wheel diameter", "d", "in", 28, TD_GT0, 0, 1e9, TD_DIM_LENGTH, "mm") \
-	X(TRACK_GAUGE, 9, "track_gauge", "Track gauge", "2a", "in", 59, TD_GT0, 0, 1e9, TD_DIM_LENGTH, "mm") \
-	X(WHEEL_BASE, 10, "wheel_base", "Truck wheel base", "2b", "in", 82, TD_GT0, 0, 1e9, TD_DIM_LENGTH, "mm") \
-	X(CONING_RATIO, 11, "coning_ratio", "Wheel coning ratio", "lambda", "in/in", 0.05, TD_GE0, 0, 1e5, TD_DIM_RATIO, "mm/mm") \
+	X(CAR_WEIGHT, 1, "car_weight", "Total car weight", "Wc", "lb", 71820, TD_GT0, 1e-3, 1e12, TD_DIM_WEIGHT, "kg") \
+	X(TRUCK_WEIGHT, 2, "truck_weight", "Total truck weight", "Wt", "lb/truck", 12000, TD_GT0, 1e-3, 1e12, TD_DIM_WEIGHT, "kg/truck") \
+	X(UNSPRUNG_WEIGHT, 3, "unsprung_weight", "Truck unsprung weight", "Wu", "lb/truck", 4000, TD_GT0, 1e-3, 1e12, TD_DIM_WEIGHT, "kg/truck") \
+	X(CAR_ROLL_RADIUS, 4, "car_roll_radius", "Car roll radius of gyration", "rho_c", "in", 50, TD_GT0, 1e-5, 1e9, TD_DIM_LENGTH, "mm") \
+	X(TRUCK_YAW_RADIUS, 5, "truck_yaw_radius", "Truck yaw radius of gyration", "rho_t", "in", 30, TD_GT0, 1e-5, 1e9, TD_DIM_LENGTH, "mm") \
+	X(VERTICAL_SPRING_SPACING, 6, "vertical_spring_spacing", "Vertical spring spacing", "2Ls", "in", 71, TD_GT0, 1e-5, 1e9, TD_DIM_LENGTH, "mm") \
+	X(CG_TO_LATERAL_SPRING, 7, "cg_to_lateral_spring", "Car C.G. to lateral spring", "h", "in", 29, TD_GT0, 1e-5, 1e9, TD_DIM_LENGTH, "mm") \
+	X(WHEEL_DIAMETER, 8, "wheel_diameter", "Wheel diameter", "d", "in", 28, TD_GT0, 1e-5, 1e9, TD_DIM_LENGTH, "mm") \
+	X(TRACK_GAUGE, 9, "track_gauge", "Track gauge", "2a", "in", 59, TD_GT0, 1e-5, 1e9, TD_DIM_LENGTH, "mm") \
+	X(WHEEL_BASE, 10, "wheel_base", "Truck wheel base", "2b", "in", 82, TD_GT0, 1e-5, 1e9, TD_DIM_LENGTH, "mm") \
+	X(CONING_RATIO, 11, "coning_ratio", "Wheel coning ratio", "lambda", "in/in", 0.05, TD_GE0, 1e-8, 1e5, TD_DIM_RATIO, "mm/mm") \
 	X(LEVEL_VALVES, 12, "level_valves", "Level valves per car", "n", "count", 3, TD_INT, 2, 4, TD_DIM_NONE, "count") \
-	X(VERTICAL_SPRING_RATE, 13, "vertical_spring_rate", "Vertical spring rate", "Kv", "lb/in/spring", 2550, TD_GT0, 0, 1e12, TD_DIM_LIN_STIFF, "N/mm/spring") \
-	X(ROLL_SPRING_RATE, 14, "roll_spring_rate", "Roll vertical spring rate", "Kr", "lb/in/spring", 1693.9, TD_GT0, 0, 1e12, TD_DIM_LIN_STIFF, "N/mm/spring") \
-	X(LATERAL_SPRING_RATE, 15, "lateral_spring_rate", "Lateral spring rate", "Ky", "lb/in/truck", 2066, TD_GT0, 0, 1e12, TD_DIM_LIN_STIFF, "N/mm/truck") \
-	X(YAW_SPRING_RATE, 16, "yaw_spring_rate", "Yaw spring rate", "Ktheta", "in-lb/rad/truck", 529000, TD_GE0, 0, 1e18, TD_DIM_ROT_STIFF, "N·m/rad/truck") \
-	X(LATERAL_DAMPING, 17, "lateral_damping", "Lateral damper constant", "Dy", "lb-sec/in/truck", 413, TD_GE0, 0, 1e12, TD_DIM_LIN_DAMP, "N·s/mm/truck") \
-	X(YAW_DAMPING, 18, "yaw_damping", "Yaw damper constant", "Dtheta", "in-lb-sec/rad/truck", 761000, TD_GE0, 0, 1e18, TD_DIM_ROT_DAMP, "N·m·s/rad/truck")
+	X(VERTICAL_SPRING_RATE, 13, "vertical_spring_rate", "Vertical spring rate", "Kv", "lb/in/spring", 2550, TD_GT0, 1e-3, 1e12, TD_DIM_LIN_STIFF, "N/mm/spring") \
+	X(ROLL_SPRING_RATE, 14, "roll_spring_rate", "Roll vertical spring rate", "Kr", "lb/in/spring", 1693.9, TD_GT0, 1e-3, 1e12, TD_DIM_LIN_STIFF, "N/mm/spring") \
+	X(LATERAL_SPRING_RATE, 15, "lateral_spring_rate", "Lateral spring rate", "Ky", "lb/in/truck", 2066, TD_GT0, 1e-3, 1e12, TD_DIM_LIN_STIFF, "N/mm/truck") \
+	X(YAW_SPRING_RATE, 16, "yaw_spring_rate", "Yaw spring rate", "Ktheta", "in-lb/rad/truck", 529000, TD_GE0, 1e-1, 1e18, TD_DIM_ROT_STIFF, "N·m/rad/truck") \
+	X(LATERAL_DAMPING, 17, "lateral_damping", "Lateral damper constant", "Dy", "lb-sec/in/truck", 413, TD_GE0, 1e-4, 1e12, TD_DIM_LIN_DAMP, "N·s/mm/truck") \
+	X(YAW_DAMPING, 18, "yaw_damping", "Yaw damper constant", "Dtheta", "in-lb-sec/rad/truck", 761000, TD_GE0, 1e-1, 1e18, TD_DIM_ROT_DAMP, "N·m·s/rad/truck")
 
 enum td_param_id {
 #define TD_X_ENUM(id, item, key, label, sym, unit, def, kind, lo, hi, dim, si) TD_P_##id,
@@ -157,8 +159,10 @@ const char *td_limit_name(int id, enum td_units u);
 /* A limit's value parsed the same way. */
 int td_limit_parse_in(int id, const char *text, size_t len,
     enum td_units bare, double *out, char *msg, size_t size);
-/* The allowed range in words, for messages and the help screen. */
+/* The allowed range in words, for messages and the help screen:
+ * "1e-5 to 1e9 in", "0, or 1e-8 to 1e5 in/in", "2, 3 or 4"; in units u. */
 void td_param_range(int id, char *buf, size_t size);
+void td_param_range_in(int id, enum td_units u, char *buf, size_t size);
 /* Checks every input and limit, and the rules that join them (the
  * unsprung weight less than the truck weight, each band's lower limit
  * below its upper one).  Same contract as td_param_check. */

@@ -15,8 +15,10 @@
  * Returns 0, or -1 with err filled and *d unspecified. */
 int td_preset_parse(const char *buf, size_t len, const char *fname,
     struct td_design *d, struct td_error *err);
-/* Reads a file: TD_EX_NOINPUT when it is missing, unreadable or a
- * directory, else as td_preset_parse. */
+/* Reads a file: TD_EX_NOINPUT when it is missing, unreadable or not a
+ * regular file (a FIFO or a terminal is refused without waiting), else
+ * as td_preset_parse.  Temporary files that a killed save of it left
+ * are removed first (td_save_cleanup). */
 int td_preset_load(const char *path, struct td_design *d,
     struct td_error *err);
 
@@ -24,14 +26,17 @@ int td_preset_load(const char *path, struct td_design *d,
  * units, numbers that read back bit-identical.  Returns the length, or
  * -1 when size is too small. */
 int td_preset_format(const struct td_design *d, char *buf, size_t size);
-/* Saves atomically: a temporary file in the same directory, fsync,
- * rename, then fsync of the directory.  On failure the old file is
- * untouched, no temporary file is left, and err says why with
- * TD_EX_CANTCREAT or TD_EX_IOERR. */
+/* Saves the preset text by td_save_file() (td_save.h): atomically,
+ * through symbolic links, refusing what is not a regular file; flags as
+ * there (TD_SAVE_FORCE).  On failure the old file is untouched, no
+ * temporary file is left, and err says why with TD_EX_CANTCREAT or
+ * TD_EX_IOERR. */
+int td_preset_write(const char *path, const struct td_design *d, int flags,
+    struct td_error *err);
+/* td_preset_write() with no flags. */
 int td_preset_save(const char *path, const struct td_design *d,
     struct td_error *err);
-/* Writes data[0..len) to path by the same method, with the same
- * guarantees and messages; td_preset_save is this on the preset text. */
+/* td_save_file() with no flags. */
 int td_atomic_write(const char *path, const char *data, size_t len,
     struct td_error *err);
 

@@ -141,34 +141,46 @@ td_param_suggest(const char *key)
 	return NULL;
 }
 
-/* Range limits are round numbers: 1e12 reads better than 13 digits. */
+/* Range limits are round numbers: 1e12 reads better than 13 digits, and
+ * 1e-5 better than 0.00001. */
 static void
 format_limit(double x, char *buf)
 {
-	if (x >= 1e6 && x == pow(10, round(log10(x))))
-		snprintf(buf, TD_NUM_BUF, "1e%d", (int)round(log10(x)));
+	double e = round(log10(x));
+
+	if ((x >= 1e6 || x < 1e-2) && x == pow(10, e))
+		snprintf(buf, TD_NUM_BUF, "1e%d", (int)e);
 	else
 		td_num_format(x, buf);
 }
 
 void
-td_param_range(int id, char *buf, size_t size)
+td_param_range_in(int id, enum td_units u, char *buf, size_t size)
 {
 	const struct td_param *p = &td_params[id];
-	char hi[TD_NUM_BUF];
+	char lo[TD_NUM_BUF], hi[TD_NUM_BUF];
+	const char *unit = p->unit;
 
-	format_limit(p->max, hi);
-	switch (p->kind) {
-	case TD_INT:
+	if (p->kind == TD_INT) {
 		snprintf(buf, size, "%g, %g or %g", p->min, p->min + 1, p->max);
-		break;
-	case TD_GE0:
-		snprintf(buf, size, "0 to %s %s", hi, p->unit);
-		break;
-	default:
-		snprintf(buf, size, "greater than 0, up to %s %s", hi, p->unit);
-		break;
+		return;
 	}
+	if (u == TD_UNITS_US) {
+		format_limit(p->min, lo);
+		format_limit(p->max, hi);
+	} else {
+		snprintf(lo, sizeof(lo), "%.4g", p->min * td_dim_factor(p->dim));
+		snprintf(hi, sizeof(hi), "%.4g", p->max * td_dim_factor(p->dim));
+		unit = p->si_unit;
+	}
+	snprintf(buf, size, "%s%s to %s %s", p->kind == TD_GE0 ? "0, or " : "",
+	    lo, hi, unit);
+}
+
+void
+td_param_range(int id, char *buf, size_t size)
+{
+	td_param_range_in(id, TD_UNITS_US, buf, size);
 }
 
 int
@@ -187,10 +199,10 @@ td_param_check(int id, double value, char *msg, size_t size)
 			    value == floor(value);
 			break;
 		case TD_GE0:
-			ok = value >= 0 && value <= p->max;
+			ok = value == 0 || (value >= p->min && value <= p->max);
 			break;
 		default:
-			ok = value > 0 && value <= p->max;
+			ok = value >= p->min && value <= p->max;
 			break;
 		}
 	}
@@ -356,24 +368,6 @@ value_parse(const char *key, enum td_dim dim, const char *text, size_t len,
 	return 0;
 }
 
-/* The allowed range of input id in units u, for messages. */
-static void
-range_in(int id, enum td_units u, char *buf, size_t size)
-{
-	const struct td_param *p = &td_params[id];
-	char hi[TD_NUM_BUF];
-
-	if (u == TD_UNITS_US || p->kind == TD_INT) {
-		td_param_range(id, buf, size);
-		return;
-	}
-	snprintf(hi, sizeof(hi), "%.4g", p->max * td_dim_factor(p->dim));
-	if (p->kind == TD_GE0)
-		snprintf(buf, size, "0 to %s %s", hi, p->si_unit);
-	else
-		snprintf(buf, size, "greater than 0, up to %s %s", hi, p->si_unit);
-}
-
 int
 td_param_parse_in(int id, const char *text, size_t len, enum td_units bare,
     double *out, char *msg, size_t size)
@@ -385,7 +379,7 @@ td_param_parse_in(int id, const char *text, size_t len, enum td_units bare,
 	shown(txt, text, len);
 	if (value_parse(p->key, p->dim, text, len, bare, out, &given, why,
 	    sizeof(why)) != 0) {
-		range_in(id, bare, range, sizeof(range));
+		td_param_range_in(id, bare, range, sizeof(range));
 		snprintf(msg, size, "%s = '%s': %s; allowed: %s", p->key, txt, why,
 		    range);
 		return -1;
@@ -393,7 +387,7 @@ td_param_parse_in(int id, const char *text, size_t len, enum td_units bare,
 	if (given == TD_UNITS_US)
 		return td_param_check(id, *out, msg, size);
 	if (td_param_check(id, *out, msg, size) != 0) {
-		range_in(id, TD_UNITS_SI, range, sizeof(range));
+		td_param_range_in(id, TD_UNITS_SI, range, sizeof(range));
 		snprintf(msg, size, "%s = %s is out of range; allowed: %s", p->key,
 		    txt, range);
 		return -1;

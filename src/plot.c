@@ -89,6 +89,8 @@ td_plot_output(const struct td_design *d, int id, int field, int n,
 	}
 	if (hi > prm->max)
 		hi = prm->max;
+	if (lo > 0 && lo < prm->min)
+		lo = prm->min;
 	snprintf(p->title, sizeof(p->title), "%s: %s against %s",
 	    d->name[0] ? d->name : "design", td_rfield_name(field, u), prm->key);
 	snprintf(p->xlabel, sizeof(p->xlabel), "%s (%s)", prm->key,

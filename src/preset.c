@@ -8,6 +8,7 @@
 
 #include "td_num.h"
 #include "td_preset.h"
+#include "td_save.h"
 #include "td_units.h"
 
 static int
@@ -67,6 +68,9 @@ td_text_check(const char *s, size_t len, size_t max)
 		if (n == 0)
 			return "not valid UTF-8";
 		if (n == 1 && (u[i] < 0x20 || u[i] == 0x7f) && u[i] != '\t')
+			return "control character in text";
+		/* C1 controls, U+0080 to U+009F */
+		if (n == 2 && u[i] == 0xc2 && u[i + 1] < 0xa0)
 			return "control character in text";
 		i += n;
 	}
@@ -328,25 +332,16 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 int
 td_preset_load(const char *path, struct td_design *d, struct td_error *err)
 {
-	struct stat st;
 	char *buf;
 	size_t got = 0;
 	int fd, rc;
 
 	td_error_clear(err);
-	fd = open(path, O_RDONLY | O_CLOEXEC);
-	if (fd < 0) {
-		td_error_add(err, TD_EX_NOINPUT, "%s: cannot open: %s", path,
-		    strerror(errno));
+	fd = td_open_regular(path, err);
+	if (fd < 0)
 		return -1;
-	}
-	if (fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
-		td_error_add(err, TD_EX_NOINPUT, "%s: %s", path,
-		    S_ISDIR(st.st_mode) ? "is a directory, not a preset file" :
-		    strerror(errno));
-		close(fd);
-		return -1;
-	}
+	/* what a killed save of this file left behind */
+	(void)td_save_cleanup(path);
 	buf = malloc(TD_PRESET_MAX_BYTES + 1);
 	if (!buf) {
 		close(fd);
@@ -448,125 +443,22 @@ td_preset_format(const struct td_design *d, char *buf, size_t size)
 	return (int)n;
 }
 
-/* errno to exit code: could not create the file vs. failed while writing. */
-static int
-save_code(int e)
-{
-	return (e == ENOSPC || e == EIO || e == EDQUOT || e == EFBIG) ?
-	    TD_EX_IOERR : TD_EX_CANTCREAT;
-}
-
-static int
-write_all(int fd, const char *p, size_t n)
-{
-	while (n > 0) {
-		ssize_t w = write(fd, p, n);
-		if (w < 0 && errno == EINTR)
-			continue;
-		if (w < 0)
-			return -1;
-		if (w == 0) {
-			errno = EIO;
-			return -1;
-		}
-		p += w;
-		n -= (size_t)w;
-	}
-	return 0;
-}
-
 int
 td_atomic_write(const char *path, const char *data, size_t len,
     struct td_error *err)
 {
-	char *tmp, *dir, *slash;
-	const char *step;
-	struct stat st;
-	mode_t mode, mask;
-	int fd, e;
-	size_t plen = strlen(path);
-
-	td_error_clear(err);
-	/* The temporary file sits beside the target: rename is atomic only
-	 * within one file system. */
-	tmp = malloc(plen * 2 + 32);
-	if (!tmp) {
-		td_error_add(err, TD_EX_SOFTWARE, "%s: out of memory", path);
-		return -1;
-	}
-	dir = tmp + plen + 16;
-	slash = strrchr(path, '/');
-	if (!slash) {
-		strcpy(dir, ".");
-		snprintf(tmp, plen + 16, ".%s.XXXXXX", path);
-	} else {
-		size_t dl = slash == path ? 1 : (size_t)(slash - path);
-		memcpy(dir, path, dl);
-		dir[dl] = '\0';
-		snprintf(tmp, plen + 16, "%.*s.%s.XXXXXX",
-		    (int)(slash - path + 1), path, slash + 1);
-	}
-
-	/* Keep an existing file's permissions; a new one gets 0666 & ~umask. */
-	mask = umask(0);
-	umask(mask);
-	mode = (stat(path, &st) == 0) ? (st.st_mode & 07777) : (0666 & ~mask);
-	if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
-		td_error_add(err, TD_EX_CANTCREAT, "%s: is a directory", path);
-		free(tmp);
-		return -1;
-	}
-
-	fd = mkstemp(tmp);
-	if (fd < 0) {
-		e = errno;
-		td_error_add(err, save_code(e), "%s: cannot create file in %s: %s",
-		    path, dir, strerror(e));
-		free(tmp);
-		return -1;
-	}
-	step = "write";
-	if (write_all(fd, data, len) != 0)
-		goto fail;
-	step = "set permissions on";
-	if (fchmod(fd, mode) != 0)
-		goto fail;
-	step = "sync";
-	if (fsync(fd) != 0)
-		goto fail;
-	step = "close";
-	if (close(fd) != 0) {
-		fd = -1;
-		goto fail;
-	}
-	fd = -1;
-	step = "rename";
-	if (rename(tmp, path) != 0)
-		goto fail;
-	/* Make the rename itself durable; failure here loses nothing. */
-	{
-		int dfd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-		if (dfd >= 0) {
-			(void)fsync(dfd);
-			close(dfd);
-		}
-	}
-	free(tmp);
-	return 0;
-
-fail:
-	e = errno;
-	if (fd >= 0)
-		close(fd);
-	unlink(tmp);
-	td_error_add(err, save_code(e), "%s: cannot %s the new file: %s; "
-	    "the old file is unchanged", path, step, strerror(e));
-	free(tmp);
-	return -1;
+	return td_save_file(path, data, len, 0, err);
 }
 
 int
 td_preset_save(const char *path, const struct td_design *d,
+    struct td_error *err)
+{
+	return td_preset_write(path, d, 0, err);
+}
+
+int
+td_preset_write(const char *path, const struct td_design *d, int flags,
     struct td_error *err)
 {
 	char text[16384];
@@ -578,5 +470,5 @@ td_preset_save(const char *path, const struct td_design *d,
 		td_error_add(err, TD_EX_SOFTWARE, "%s: preset text too long", path);
 		return -1;
 	}
-	return td_atomic_write(path, text, (size_t)len, err);
+	return td_save_file(path, text, (size_t)len, flags, err);
 }

@@ -248,6 +248,8 @@ td_solve(const struct td_design *d, int id, const struct td_target *t,
 		double lo = scale / 1e6, hi = scale * 1e6;
 		if (hi > p->max)
 			hi = p->max;
+		if (lo < p->min)
+			lo = p->min;
 		if (p->kind == TD_GE0)
 			xs[n++] = 0;
 		for (int i = 0; i <= GRID_PER_DECADE * GRID_DECADES; i++) {

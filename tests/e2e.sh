@@ -92,6 +92,12 @@ if [ -n "${MANKEYS:-}" ]; then
 		grep -qxF -- "$row" "$SRC/man/truckdyn.1" && ok || bad "truckdyn.1 lacks the key row: $row"
 	done <"$T/keys"
 	[ "$(lines "$T/keys")" -gt 15 ] && ok || bad "key table too short"
+	# each input's allowed range, in the paragraph of its key
+	"$MANKEYS" ranges | while IFS="$tab" read -r k allowed; do
+		sed -n "/^\.BR $k \"/,/^\.TP/p" "$SRC/man/truckdyn-preset.5" |
+		    grep -qxF -- "$allowed" || echo "$k: $allowed"
+	done >"$T/ranges"
+	[ ! -s "$T/ranges" ] && ok || bad "truckdyn-preset.5 lacks the ranges: $(cat "$T/ranges")"
 else
 	bad "MANKEYS not set: the man page key table is not checked"
 fi

@@ -162,5 +162,145 @@ for point in mid-write after-write after-fsync before-rename after-rename; do
 	rm -f "$T"/d/.design.truck.*
 done
 
+
+# ---- What the target path holds ----
+# plain_save TARGET [OPTIONS...]: a save of the changed design to TARGET.
+plain_save() {
+	tgt=$1
+	shift
+	"$BIN" --batch --set lateral_spring_rate=3600 "$@" --write "$tgt" \
+	    "$T/old.truck" >"$T/out" 2>"$T/err"
+	rc=$?
+}
+S=$T/s
+mkdir -p "$S"
+# refused NAME PATH KIND: a save over something that is not a regular file
+# is refused, and the thing is still what it was.
+refused() {
+	name=$1 tgt=$2 kind=$3 before=$(stat -L -c %F "$2" 2>/dev/null)
+	plain_save "$tgt"
+	[ "$rc" = 73 ] && ok || bad "$name: exit $rc, expected 73"
+	grep -qF "truckdyn: $tgt: is $kind; not replaced" "$T/err" && ok ||
+	    bad "$name: message: $(cat "$T/err")"
+	[ "$(stat -L -c %F "$tgt" 2>/dev/null)" = "$before" ] && ok ||
+	    bad "$name: the target became $(stat -L -c %F "$tgt" 2>/dev/null)"
+}
+mkfifo "$S/fifo"
+refused "a FIFO" "$S/fifo" "a FIFO"
+mkdir "$S/folder"
+refused "a folder" "$S/folder" "a directory"
+if [ "$(id -u)" = 0 ]; then
+	# a device of our own, never the machine's /dev/null
+	mknod "$S/null" c 1 3
+	refused "a character device (as root)" "$S/null" "a character device"
+	[ -c "$S/null" ] && ok || bad "the device node is gone"
+else
+	refused "/dev/null" /dev/null "a character device"
+fi
+# A link to a descriptor: here standard output is a file, so point it
+# at a pipe instead, as a shell's "| cat" would.
+ln -s /proc/self/fd/1 "$S/stdout"
+"$BIN" --batch --write "$S/stdout" "$T/old.truck" 2>"$T/err" | cat >/dev/null
+grep -qF "$S/stdout: is a FIFO; not replaced" "$T/err" && ok ||
+    bad "a link to standard output: $(cat "$T/err")"
+[ -L "$S/stdout" ] && ok || bad "the link to standard output was replaced"
+
+# A symbolic link: the file it points to is saved, in its own folder,
+# and the link stays a link.
+mkdir -p "$S/real" "$S/links"
+cp "$T/old.truck" "$S/real/target.truck"
+ln -s ../real/target.truck "$S/links/link.truck"
+ln -s link.truck "$S/links/chain.truck"
+plain_save "$S/links/chain.truck"
+name="save through a chain of links"
+[ "$rc" = 0 ] && ok || bad "$name: exit $rc: $(cat "$T/err")"
+[ -L "$S/links/link.truck" ] && [ -L "$S/links/chain.truck" ] && ok ||
+    bad "$name: a link was replaced by a file"
+cmp -s "$S/real/target.truck" "$T/new.truck" && ok || bad "$name: the target has not the new content"
+[ -z "$(ls -A "$S/links" | grep -v '^link.truck$\|^chain.truck$')" ] && ok ||
+    bad "$name: files left beside the link: $(ls -A "$S/links")"
+# A dangling link: the file is created where it points, as editors do.
+ln -s made.truck "$S/links/dangling.truck"
+plain_save "$S/links/dangling.truck"
+[ "$rc" = 0 ] && [ -L "$S/links/dangling.truck" ] && cmp -s "$S/links/made.truck" "$T/new.truck" &&
+    ok || bad "save through a dangling link: exit $rc, $(cat "$T/err")"
+ln -s loop.b "$S/loop.a"
+ln -s loop.a "$S/loop.b"
+plain_save "$S/loop.a"
+[ "$rc" = 73 ] && grep -qF "$S/loop.a: Too many levels of symbolic links" "$T/err" && ok ||
+    bad "a loop of links: exit $rc, $(cat "$T/err")"
+
+# Read-only files and hard links are refused without --force.
+cp "$T/old.truck" "$S/ro.truck"
+chmod 444 "$S/ro.truck"
+plain_save "$S/ro.truck"
+[ "$rc" = 73 ] && grep -qF "truckdyn: $S/ro.truck: is read-only (mode 0444); not replaced" "$T/err" &&
+    ok || bad "read-only file: exit $rc, $(cat "$T/err")"
+cmp -s "$S/ro.truck" "$T/old.truck" && ok || bad "read-only file: it changed"
+cp "$T/old.truck" "$S/one.truck"
+ln "$S/one.truck" "$S/two.truck"
+plain_save "$S/two.truck"
+[ "$rc" = 73 ] && grep -qF "$S/two.truck: has 1 other hard link, which would keep the old content; not replaced" "$T/err" &&
+    ok || bad "hard link: exit $rc, $(cat "$T/err")"
+[ "$(stat -c %h "$S/one.truck")" = 2 ] && cmp -s "$S/one.truck" "$T/old.truck" && ok ||
+    bad "hard link: the link was split or changed"
+
+# Permission bits are kept, set-ID bits never; the owner where we may.
+cp "$T/old.truck" "$S/mode.truck"
+chmod 6750 "$S/mode.truck"
+plain_save "$S/mode.truck"
+[ "$rc" = 0 ] && [ "$(stat -c %a "$S/mode.truck")" = 750 ] && ok ||
+    bad "set-ID bits: exit $rc, mode $(stat -c %a "$S/mode.truck")"
+if [ "$(id -u)" = 0 ]; then
+	cp "$T/old.truck" "$S/owned.truck"
+	chown nobody:nogroup "$S/owned.truck"
+	chmod 640 "$S/owned.truck"
+	plain_save "$S/owned.truck"
+	[ "$rc" = 0 ] && [ "$(stat -c '%U:%G %a' "$S/owned.truck")" = "nobody:nogroup 640" ] && ok ||
+	    bad "owner (as root): exit $rc, $(stat -c '%U:%G %a' "$S/owned.truck")"
+	cmp -s "$S/owned.truck" "$T/new.truck" && ok || bad "owner (as root): not saved"
+fi
+
+# Names of 248 to 255 bytes save, with a short temporary name.
+for len in 248 255; do
+	long=$S/$(head -c $((len - 6)) /dev/zero | tr '\0' n).truck
+	plain_save "$long"
+	[ "$rc" = 0 ] && cmp -s "$long" "$T/new.truck" && ok ||
+	    bad "a name of $len bytes: exit $rc, $(cat "$T/err")"
+	rm -f "$long"
+done
+[ -z "$(ls -A "$S" | grep '^\.')" ] && ok || bad "long names: temporary files left: $(ls -A "$S" | grep '^\.')"
+
+# Stale temporary files of killed saves are removed at the next save and
+# at the next open of the file; nothing else is.
+cp "$T/old.truck" "$F"
+for i in 1 2 3 4 5 6 7 8; do
+	env LD_PRELOAD="$SHIM" TD_FAULT=kill:after-fsync \
+	    "$BIN" --batch --set lateral_spring_rate=3600 --write "$F" "$F" >/dev/null 2>&1
+done
+[ "$(temps | wc -l)" = 8 ] && ok || bad "killed saves: expected 8 temporary files, found $(temps | wc -l)"
+touch -d '1 minute ago' "$T"/d/.design.truck.*
+echo keep >"$T/d/.design.truck.short"        # not the pattern
+echo keep >"$T/d/.design.truck.Future"
+touch -d '+1 hour' "$T/d/.design.truck.Future" # newer than the process
+echo keep >"$T/d/.other.truck.AbCd12"         # another file's
+touch -d '1 minute ago' "$T/d/.other.truck.AbCd12"
+plain_save "$F"
+[ "$rc" = 0 ] && cmp -s "$F" "$T/new.truck" && ok || bad "save after killed saves: exit $rc"
+[ "$(temps | sort | tr '\n' ' ')" = ".design.truck.Future .design.truck.short " ] && ok ||
+    bad "stale temporary files after the save: $(temps | tr '\n' ' ')"
+[ -f "$T/d/.other.truck.AbCd12" ] && ok || bad "another file's temporary file was removed"
+echo stale >"$T/d/.design.truck.Zz0099"
+touch -d '1 minute ago' "$T/d/.design.truck.Zz0099"
+"$BIN" --batch "$F" >/dev/null 2>&1
+[ ! -e "$T/d/.design.truck.Zz0099" ] && ok || bad "a stale temporary file survived opening the file"
+rm -f "$T"/d/.design.truck.* "$T/d/.other.truck.AbCd12"
+
+# A read never waits on a FIFO, and is refused as not a preset file.
+timeout 10 "$BIN" --batch "$S/fifo" >"$T/out" 2>"$T/err"
+rc=$?
+[ "$rc" = 66 ] && grep -qF "$S/fifo: is a FIFO, not a preset file" "$T/err" && ok ||
+    bad "reading a FIFO: exit $rc, $(cat "$T/err")"
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

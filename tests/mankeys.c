@@ -1,7 +1,9 @@
 /* Prints the editor's key table as the rows of the key table in
  * truckdyn(1), troff-escaped: the test that keeps the man page in step
- * with the table, and the source of those rows. */
+ * with the table, and the source of those rows.  With "ranges", prints
+ * each input's key and its "Allowed:" line of truckdyn-preset(5). */
 #include <stdio.h>
+#include <string.h>
 
 #include "td_editor.h"
 
@@ -16,8 +18,18 @@ troff(const char *s)
 }
 
 int
-main(void)
+main(int argc, char **argv)
 {
+	if (argc > 1 && strcmp(argv[1], "ranges") == 0) {
+		for (int i = 0; i < TD_NPARAM; i++) {
+			char range[128];
+			td_param_range(i, range, sizeof(range));
+			printf("%s\tAllowed: ", td_params[i].key);
+			troff(range);
+			printf(".\n");
+		}
+		return 0;
+	}
 	for (size_t i = 0; i < td_nkeytable; i++) {
 		const struct td_keybind *k = &td_keytable[i];
 		if (!(k->ctx & TD_CTX_TABLE) || !k->names || !k->help)

@@ -28,6 +28,7 @@ for t in "$@"; do
 	args|target) max=512 ;;
 	lineedit) max=4096 ;;
 	editor) max=1024 ;;
+	design) max=64 ;;
 	*) max=4096 ;;
 	esac
 	mkdir -p "$out/corpus/$t" "$seeds/$t"

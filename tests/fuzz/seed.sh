@@ -11,7 +11,7 @@ C=$SRC/tests/fuzz/corpus
 LW=$SRC/presets/lightweight.truck
 tab=$(printf '\t')
 [ -x "$BIN" ] || { echo "seed.sh: no truckdyn binary at $BIN (make first)" >&2; exit 1; }
-for t in preset roundtrip csv_row args lineedit editor; do
+for t in preset roundtrip csv_row args lineedit editor design; do
 	rm -rf "${C:?}/$t"
 	mkdir -p "$C/$t"
 done
@@ -117,3 +117,15 @@ printf '\001o\201\r\r' >"$C/editor/hand-open-bad"
 printf '\000jj\r\177\177\177\177\17711999\r' >"$C/editor/hand-unsprung"
 n=$(find "$C" -type f | wc -l)
 echo "seed.sh: $n seeds in $C"
+
+# Designs at the corners of the allowed range and in between: two bytes
+# a position per input, then three bytes of "0 where allowed" bits.
+design_seed() { # NAME BYTE-FOR-POSITIONS BYTE-FOR-ZERO-BITS
+	{ i=0; while [ $i -lt 36 ]; do printf "\\$2"; i=$((i + 1)); done
+	  printf "\\$3\\$3\\$3"; } >"$C/design/$1"
+}
+design_seed low 000 000
+design_seed low-zero 000 377
+design_seed high 377 000
+design_seed middle 200 000
+design_seed quarter 100 125

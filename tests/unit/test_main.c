@@ -213,11 +213,11 @@ test_params_messages(void **state)
 	assert_int_not_equal(td_param_parse(TD_P_CAR_WEIGHT, "abc", 3, &v, msg,
 	    sizeof(msg)), 0);
 	assert_string_equal(msg, "car_weight = 'abc': not a decimal number; "
-	    "allowed: greater than 0, up to 1e12 lb");
+	    "allowed: 1e-3 to 1e12 lb");
 	assert_int_not_equal(td_param_parse(TD_P_CONING_RATIO, "-0.1", 4, &v, msg,
 	    sizeof(msg)), 0);
 	assert_string_equal(msg, "coning_ratio = -0.1 is out of range; "
-	    "allowed: 0 to 100000 in/in");
+	    "allowed: 0, or 1e-8 to 100000 in/in");
 	td_design_default(&d);
 	d.v[TD_P_UNSPRUNG_WEIGHT] = 12000;
 	assert_int_not_equal(td_design_check(&d, msg, sizeof(msg)), 0);
@@ -943,8 +943,8 @@ test_units(void **state)
 	assert_int_not_equal(td_param_parse(TD_P_CAR_WEIGHT, "1 mm", 4, &v, msg,
 	    sizeof(msg)), 0);
 	assert_string_equal(msg, "car_weight = '1 mm': 'mm' is a unit of a length, "
-	    "but car_weight is a weight (or mass): use lb or kg; allowed: greater "
-	    "than 0, up to 1e12 lb");
+	    "but car_weight is a weight (or mass): use lb or kg; allowed: 1e-3 to "
+	    "1e12 lb");
 	/* a bare number in the editor's units */
 	assert_int_equal(td_param_parse_in(TD_P_WHEEL_DIAMETER, "711.2", 5,
 	    TD_UNITS_SI, &v, msg, sizeof(msg)), 0);
@@ -1086,7 +1086,7 @@ test_preset_errors(void **state)
 	expect_error(edit_line("yaw_damping", "yaw_damping = lots"),
 	    "t.truck:58: yaw_damping = 'lots': not a decimal number");
 	expect_error(edit_line("wheel_diameter", "wheel_diameter = -28"),
-	    "t.truck:28: wheel_diameter = -28 is out of range; allowed: greater than 0");
+	    "t.truck:28: wheel_diameter = -28 is out of range; allowed: 1e-5 to 1e9 in");
 	expect_error(edit_line("level_valves", "level_valves = 5"),
 	    "level_valves = 5 is out of range; allowed: 2, 3 or 4");
 	expect_error(edit_line("coning_ratio", "coning_ratio = nan"),
