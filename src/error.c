@@ -1,5 +1,6 @@
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "td_error.h"
@@ -11,6 +12,30 @@ td_error_clear(struct td_error *err)
 	err->count = 0;
 	err->len = 0;
 	err->msg[0] = '\0';
+}
+
+/* Moves back from i to the start of a UTF-8 character. */
+static size_t
+char_start(const char *s, size_t i)
+{
+	while (i > 0 && ((unsigned char)s[i] & 0xc0) == 0x80)
+		i--;
+	return i;
+}
+
+/* Copies a line too long for the room left, keeping its start and its
+ * end (where a message says what went wrong) around "...". */
+static size_t
+elide(char *dst, size_t room, const char *line, size_t len)
+{
+	size_t half = (room - 4) / 2;
+	size_t head = char_start(line, half);
+	size_t tail = char_start(line, len - half + 3);
+
+	memcpy(dst, line, head);
+	memcpy(dst + head, "...", 3);
+	memcpy(dst + head + 3, line + tail, len - tail);
+	return head + 3 + (len - tail);
 }
 
 void
@@ -33,11 +58,21 @@ td_error_add(struct td_error *err, int code, const char *fmt, ...)
 	if (n < 0)
 		n = 0;
 	if ((size_t)n >= room - 1) {
-		/* Cut: the note replaces the line that does not fit, and
-		 * further lines are refused. */
-		memcpy(err->msg + err->len, more, sizeof(more));
-		err->len = sizeof(err->msg) - 1;
-		return;
+		char *line = err->count == 1 ? malloc((size_t)n + 1) : NULL;
+		if (!line) {
+			/* Cut: the note replaces the line that does not fit, and
+			 * further lines are refused. */
+			memcpy(err->msg + err->len, more, sizeof(more));
+			err->len = sizeof(err->msg) - 1;
+			return;
+		}
+		/* The first message always shows, its middle elided (a path of
+		 * thousands of bytes), so that the reason is never lost. */
+		va_start(ap, fmt);
+		vsnprintf(line, (size_t)n + 1, fmt, ap);
+		va_end(ap);
+		n = (int)elide(err->msg + err->len, room - 1, line, (size_t)n);
+		free(line);
 	}
 	err->len += (size_t)n;
 	err->msg[err->len++] = '\n';

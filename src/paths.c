@@ -76,6 +76,11 @@ td_preset_resolve(const char *arg, char *out, size_t size, char *why,
 
 	/* A path, or anything that exists, is taken as given; a directory
 	 * is left for the reader to refuse with a clear message. */
+	if (strlen(arg) >= size) {
+		snprintf(why, why_size, "path too long (at most %zu bytes)",
+		    size - 1);
+		return -1;
+	}
 	if (strchr(arg, '/') || access(arg, F_OK) == 0) {
 		snprintf(out, size, "%s", arg);
 		return 0;

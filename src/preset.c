@@ -117,6 +117,12 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 		    "%s: contains NUL bytes; not a text preset file", fname);
 		return -1;
 	}
+	/* Lines ended by CR alone (classic Mac OS) would read as one line. */
+	if (memchr(buf, '\r', len) && !memchr(buf, '\n', len)) {
+		td_error_add(err, TD_EX_DATAERR, "%s: has CR line endings; a "
+		    "preset's lines end with LF (or CR LF)", fname);
+		return -1;
+	}
 
 	while (p < end) {
 		const char *eol = memchr(p, '\n', (size_t)(end - p));
@@ -171,7 +177,17 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 			continue;
 		}
 
-		if (ke - kb == 5 && memcmp(kb, "units", 5) == 0 && !in_limits) {
+		if (in_limits && ((ke - kb == 5 && memcmp(kb, "units", 5) == 0) ||
+		    (ke - kb == 4 && memcmp(kb, "name", 4) == 0) ||
+		    (ke - kb == 11 && memcmp(kb, "description", 11) == 0))) {
+			char key[16];
+			echo(key, sizeof(key), kb, ke);
+			td_error_add(err, TD_EX_DATAERR,
+			    "%s:%d: '%s' describes the whole file: it goes before "
+			    "[limits]", fname, line, key);
+			continue;
+		}
+		if (ke - kb == 5 && memcmp(kb, "units", 5) == 0) {
 			if (units_line) {
 				td_error_add(err, TD_EX_DATAERR,
 				    "%s:%d: duplicate key 'units' (first set on line %d)",
