@@ -15,8 +15,9 @@ BIN       ?= truckdyn
 
 CFLAGS    ?= -O2 -g
 WARN       = -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wformat=2
-CPPFLAGS_TD = -Iinclude -D_XOPEN_SOURCE=700 -DTD_VERSION='"$(VERSION)"' \
-	      -DTD_PRESET_DIR='"$(PRESETDIR)"'
+# The configured paths and the version live in $(BUILD)/config.h, which
+# is rewritten only when one of them changes: what uses them rebuilds.
+CPPFLAGS_TD = -Iinclude -I$(BUILD) -D_XOPEN_SOURCE=700
 ALL_CFLAGS = -std=c11 $(WARN) $(CPPFLAGS_TD) $(CPPFLAGS) $(CFLAGS)
 
 # ncursesw (the wide-character build); its own _XOPEN_SOURCE is ours already.
@@ -31,7 +32,7 @@ JANSSON_LIBS  = $(shell $(PKG_CONFIG) --libs jansson 2>/dev/null || echo -ljanss
 LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
-	  src/units.c src/table.c src/save.c \
+	  src/units.c src/table.c src/save.c src/builtin.c \
 	  $(EDITOR_SRC)
 # The editor's state, keys, line editor and undo: no curses either.
 EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
@@ -40,7 +41,7 @@ EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c
 TUI_SRC = src/tui.c src/tui_draw.c src/tui_screens.c src/tui_term.c
 CLI_SRC = src/main.c src/cli_run.c src/cli_tools.c src/selftest.c
 
-LIB_OBJ = $(LIB_SRC:src/%.c=$(BUILD)/%.o)
+LIB_OBJ = $(LIB_SRC:src/%.c=$(BUILD)/%.o) $(BUILD)/presets.o
 TUI_OBJ = $(TUI_SRC:src/%.c=$(BUILD)/%.o)
 CLI_OBJ = $(CLI_SRC:src/%.c=$(BUILD)/%.o)
 LIB_A   = $(BUILD)/libtruckdyn.a
@@ -60,10 +61,23 @@ deps:
 test-deps:
 	@sh .ci/deps check
 
-$(BUILD)/%.o: src/%.c | $(BUILD)
+$(BUILD)/%.o: src/%.c | $(BUILD)/config.h
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -MMD -MP -c $< -o $@
 
-$(TUI_OBJ): $(BUILD)/%.o: src/%.c | $(BUILD)
+.PHONY: FORCE
+$(BUILD)/config.h: FORCE | $(BUILD)
+	@{ printf '#define TD_VERSION "%s"\n' '$(VERSION)'; \
+	   printf '#define TD_PRESET_DIR "%s"\n' '$(PRESETDIR)'; } >$@.new
+	@if cmp -s $@.new $@; then rm -f $@.new; else mv $@.new $@; fi
+
+# The shipped presets, built into the binary.
+PRESETS = $(wildcard presets/*.truck)
+$(BUILD)/presets.c: $(PRESETS) src/embed.sh | $(BUILD)
+	sh src/embed.sh $(PRESETS) >$@.new && mv $@.new $@
+$(BUILD)/presets.o: $(BUILD)/presets.c
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+$(TUI_OBJ): $(BUILD)/%.o: src/%.c | $(BUILD)/config.h
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) -MMD -MP -c $< -o $@
 
 $(BUILD):
@@ -132,6 +146,8 @@ check: test-deps all $(UNIT_BIN) $(JSONCHECK) $(MANKEYS)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/tmux.sh
 	$(MAKE) --no-print-directory fuzz-regress
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/faults.sh
+	MAKE="$(MAKE) --no-print-directory" BUILD=$(BUILD) BIN=$(BIN) \
+		CC="$(CC)" CFLAGS="$(CFLAGS)" LDFLAGS="$(LDFLAGS)" sh tests/install.sh
 # The editor's tests, built before the recipe above runs.
 check: $(EDITOR_TESTS) $(FINITE_TESTS) $(SCREEN_TESTS)
 
@@ -206,12 +222,16 @@ lint:
 			$(CURSES_CFLAGS) $(GSL_CFLAGS) || exit 1; \
 	done
 
+# The man pages name the configured preset folder.
+MAN_SUBST = sed -e 's|/usr/local/share/truckdyn/presets|$(PRESETDIR)|g'
 install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANPREFIX)/man1 \
 		$(DESTDIR)$(MANPREFIX)/man5 $(DESTDIR)$(PRESETDIR)
 	install -m 755 $(BIN) $(DESTDIR)$(BINDIR)/truckdyn
-	install -m 644 man/truckdyn.1 $(DESTDIR)$(MANPREFIX)/man1/truckdyn.1
-	install -m 644 man/truckdyn-preset.5 $(DESTDIR)$(MANPREFIX)/man5/truckdyn-preset.5
+	$(MAN_SUBST) man/truckdyn.1 >$(BUILD)/truckdyn.1
+	$(MAN_SUBST) man/truckdyn-preset.5 >$(BUILD)/truckdyn-preset.5
+	install -m 644 $(BUILD)/truckdyn.1 $(DESTDIR)$(MANPREFIX)/man1/truckdyn.1
+	install -m 644 $(BUILD)/truckdyn-preset.5 $(DESTDIR)$(MANPREFIX)/man5/truckdyn-preset.5
 	install -m 644 presets/*.truck $(DESTDIR)$(PRESETDIR)/
 
 uninstall:

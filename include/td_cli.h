@@ -4,10 +4,6 @@
 
 #include "td_params.h"
 
-#ifndef TD_VERSION
-#define TD_VERSION "1.0.0"
-#endif
-
 /* Built-in reference checks; prints a line per check.  Returns the
  * number of failures. */
 int td_self_test(FILE *out);

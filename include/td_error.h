@@ -35,4 +35,8 @@ void td_error_clear(struct td_error *err);
 void td_error_add(struct td_error *err, int code, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 
+/* Levenshtein distance between two short strings (keys, names), or
+ * (size_t)-1 when either is longer than 63 bytes: for "did you mean". */
+size_t td_edit_distance(const char *a, const char *b);
+
 #endif

@@ -3,6 +3,7 @@
 #define TD_PATHS_H
 
 #include <stddef.h>
+#include <sys/types.h>
 
 #define TD_PATH_MAX 4096
 #define TD_PRESET_SUFFIX ".truck"
@@ -15,17 +16,24 @@ int td_user_state_dir(char *buf, size_t size);
 /* The installed preset folder, fixed at build time. */
 const char *td_system_preset_dir(void);
 
-/* The folders searched for a bare preset name, in order.  Returns how
- * many were written (at most 3). */
+/* The folders searched for a bare preset name, in order: ./presets, the
+ * user's folder, the installed folder beside the binary
+ * (BINDIR/../share/truckdyn/presets) and the configured one (the last two
+ * listed once when they are the same).  Returns how many were written. */
+#define TD_PRESET_DIRS_MAX 4
 int td_preset_dirs(char dirs[][TD_PATH_MAX], int max);
 
-/* Turns a PRESET argument into a path: a path to an existing file as it
- * is, else NAME or NAME.truck in each preset folder.  Returns 0, or -1
- * with the folders searched described in why. */
+/* Turns a PRESET argument into a path: "built-in" as it is, a path to an
+ * existing file as it is, else NAME or NAME.truck in each preset folder,
+ * else "built-in:NAME" for a shipped preset (td_builtin.h).  Returns 0,
+ * or -1 with the folders searched, the nearest shipped name and the list
+ * of shipped presets in why. */
 int td_preset_resolve(const char *arg, char *out, size_t size, char *why,
     size_t why_size);
 
-/* Creates a folder and its parents (mode 0755).  Returns 0 or -1/errno. */
+/* Creates a folder and its parents (mode 0755, or mode).  Returns 0 or
+ * -1/errno.  Existing folders keep their mode. */
 int td_mkdirs(const char *path);
+int td_mkdirs_mode(const char *path, mode_t mode);
 
 #endif

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "td_args.h"
+#include "td_builtin.h"
 #include "td_cli.h"
 #include "td_error.h"
 #include "td_num.h"
@@ -20,6 +21,7 @@
 #include "td_tui.h"
 
 #include "cli.h"
+#include "config.h"
 
 const char *cli_progname = "truckdyn";
 
@@ -392,7 +394,8 @@ main(int argc, char **argv)
 			return TD_EX_USAGE;
 		}
 		cli_load_design(&o, &d, source, sizeof(source));
-		to.path = o.preset ? source : NULL;
+		/* a design built into the binary has no file to save to */
+		to.path = o.preset && !td_is_builtin_source(source) ? source : NULL;
 		to.no_color = o.no_color;
 		to.no_mouse = o.no_mouse;
 		to.modified = o.nsets > 0 || (o.units_set && o.units != d.units);

@@ -5,6 +5,7 @@
 #include "td_units.h"
 
 #include "td_num.h"
+#include "td_error.h"
 #include "td_params.h"
 
 const struct td_param td_params[TD_NPARAM] = {
@@ -88,35 +89,6 @@ td_param_find(const char *key)
 	return td_param_findn(key, strlen(key));
 }
 
-/* Levenshtein distance, capped: keys are short. */
-static size_t
-edit_distance(const char *a, const char *b)
-{
-	size_t la = strlen(a), lb = strlen(b);
-	size_t row[64];
-
-	if (la > 63 || lb > 63)
-		return (size_t)-1;
-	for (size_t j = 0; j <= lb; j++)
-		row[j] = j;
-	for (size_t i = 1; i <= la; i++) {
-		size_t diag = row[0];
-		row[0] = i;
-		for (size_t j = 1; j <= lb; j++) {
-			size_t up = row[j];
-			size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-			size_t best = diag + cost;
-			if (row[j] + 1 < best)
-				best = row[j] + 1;
-			if (row[j - 1] + 1 < best)
-				best = row[j - 1] + 1;
-			row[j] = best;
-			diag = up;
-		}
-	}
-	return row[lb];
-}
-
 const char *
 td_param_suggest(const char *key)
 {
@@ -126,7 +98,7 @@ td_param_suggest(const char *key)
 
 	for (int i = 0; i < TD_NPARAM; i++) {
 		const char *k = td_params[i].key;
-		size_t d = edit_distance(key, k);
+		size_t d = td_edit_distance(key, k);
 		/* A prefix of a key ("lateral_spring") is a good guess too. */
 		if (len >= 3 && strncmp(k, key, len) == 0)
 			d = d < 2 ? d : 2;

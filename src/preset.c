@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "td_builtin.h"
 #include "td_num.h"
 #include "td_preset.h"
 #include "td_save.h"
@@ -353,6 +354,20 @@ td_preset_load(const char *path, struct td_design *d, struct td_error *err)
 	int fd, rc;
 
 	td_error_clear(err);
+	if (td_is_builtin_source(path)) {
+		const struct td_embedded *e = path[strlen(TD_BUILTIN_NAME)] == ':' ?
+		    td_embedded_find(path + strlen(TD_BUILTIN_NAME) + 1) : NULL;
+		if (!e && path[strlen(TD_BUILTIN_NAME)] == '\0') {
+			td_design_default(d);
+			return 0;
+		}
+		if (!e) {
+			td_error_add(err, TD_EX_NOINPUT, "%s: no such built-in preset",
+			    path);
+			return -1;
+		}
+		return td_preset_parse(e->text, e->len, path, d, err);
+	}
 	fd = td_open_regular(path, err);
 	if (fd < 0)
 		return -1;

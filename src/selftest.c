@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "td_builtin.h"
 #include "td_cli.h"
 #include "td_num.h"
 #include "td_paths.h"
@@ -186,56 +187,40 @@ check_eigen(FILE *out)
 	    "eigenvalues of Eq. 19-20 cross at the critical speed", detail);
 }
 
+/* The shipped presets, as built into the binary: each reads, and reads
+ * back the same after writing. */
 static void
 check_presets(FILE *out)
 {
-	char dirs[3][TD_PATH_MAX];
-	int nd = td_preset_dirs(dirs, 3), found = 0;
+	for (int i = 0; i < td_nembedded; i++) {
+		char path[TD_PATH_MAX], text[16384], detail[TD_ERR_MSG_MAX + 64];
+		char what[TD_PATH_MAX + 32];
+		struct td_design a, b;
+		struct td_error err;
+		int len, ok;
 
-	/* The shipped presets: ./presets in a source tree, else the installed
-	 * folder.  The user's own folder is not the self-test's business. */
-	for (int i = 0; i < nd && !found; i++) {
-		DIR *dir;
-		struct dirent *e;
-		if (i == 1 && nd == 3)
-			continue;
-		if (!(dir = opendir(dirs[i])))
-			continue;
-		while ((e = readdir(dir))) {
-			char path[TD_PATH_MAX + 300], text[16384], detail[TD_ERR_MSG_MAX + 64];
-			struct td_design a, b;
-			struct td_error err;
-			size_t l = strlen(e->d_name);
-			int len, ok;
-			if (l < 7 || strcmp(e->d_name + l - 6, TD_PRESET_SUFFIX) != 0)
-				continue;
-			if ((size_t)snprintf(path, sizeof(path), "%s/%s", dirs[i],
-			    e->d_name) >= sizeof(path))
-				continue;
-			found++;
-			ok = td_preset_load(path, &a, &err) == 0;
-			detail[0] = '\0';
-			if (!ok)
-				memcpy(detail, err.msg, sizeof(err.msg));
-			len = ok ? td_preset_format(&a, text, sizeof(text)) : -1;
-			ok = ok && len > 0 &&
-			    td_preset_parse(text, (size_t)len, path, &b, &err) == 0 &&
-			    memcmp(a.v, b.v, sizeof(a.v)) == 0 &&
-			    strcmp(a.name, b.name) == 0 &&
-			    strcmp(a.description, b.description) == 0;
-			if (!ok && !detail[0])
-				snprintf(detail, sizeof(detail), "values differ after writing");
-			{
-				char what[TD_PATH_MAX + 340];
-				snprintf(what, sizeof(what), "round trip of %s", path);
-				check(out, ok, what, detail);
-			}
-		}
-		closedir(dir);
+		snprintf(path, sizeof(path), "%s:%s", TD_BUILTIN_NAME,
+		    td_embedded[i].name);
+		ok = td_preset_load(path, &a, &err) == 0;
+		detail[0] = '\0';
+		if (!ok)
+			memcpy(detail, err.msg, sizeof(err.msg));
+		len = ok ? td_preset_format(&a, text, sizeof(text)) : -1;
+		ok = ok && len > 0 &&
+		    td_preset_parse(text, (size_t)len, path, &b, &err) == 0 &&
+		    memcmp(a.v, b.v, sizeof(a.v)) == 0 &&
+		    memcmp(a.lim, b.lim, sizeof(a.lim)) == 0 &&
+		    strcmp(a.name, b.name) == 0 &&
+		    strcmp(a.description, b.description) == 0;
+		if (!ok && !detail[0])
+			snprintf(detail, sizeof(detail), "values differ after writing");
+		snprintf(what, sizeof(what), "round trip of the preset %s",
+		    td_embedded[i].name);
+		check(out, ok, what, detail);
 	}
-	if (!found)
+	if (td_nembedded == 0)
 		check(out, 0, "round trip of the shipped presets",
-		    "no presets found in ./presets or the installed folder");
+		    "no presets are built in");
 }
 
 static void
