@@ -39,4 +39,11 @@ void td_error_add(struct td_error *err, int code, const char *fmt, ...)
  * (size_t)-1 when either is longer than 63 bytes: for "did you mean". */
 size_t td_edit_distance(const char *a, const char *b);
 
+/* Text from input made safe to show on a terminal: printable ASCII and
+ * valid UTF-8 as they are, any other byte (C0 and C1 controls, DEL, ESC,
+ * invalid UTF-8) as \xNN.  At most max bytes of in are shown, "..." when
+ * cut; out (size bytes) is always terminated.  Returns the length. */
+size_t td_safe_text(char *out, size_t size, const char *in, size_t len,
+    size_t max);
+
 #endif

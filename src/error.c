@@ -107,3 +107,55 @@ td_edit_distance(const char *a, const char *b)
 	}
 	return row[lb];
 }
+
+size_t
+td_safe_text(char *out, size_t size, const char *in, size_t len, size_t max)
+{
+	static const char hex[] = "0123456789abcdef";
+	const unsigned char *u = (const unsigned char *)in;
+	size_t n = 0, i = 0;
+
+	if (size == 0)
+		return 0;
+	while (i < len && i < max) {
+		size_t cl = 1;
+		int ok;
+		if (u[i] >= 0x20 && u[i] < 0x7f) {
+			ok = 1;
+		} else if (u[i] >= 0xc2 && u[i] <= 0xf4) {
+			/* a whole UTF-8 sequence, not a C1 control (U+0080-9F) */
+			cl = u[i] < 0xe0 ? 2 : u[i] < 0xf0 ? 3 : 4;
+			ok = i + cl <= len && !(u[i] == 0xc2 && u[i + 1] < 0xa0);
+			for (size_t k = 1; ok && k < cl; k++)
+				ok = (u[i + k] & 0xc0) == 0x80;
+			if (ok && cl == 3)
+				ok = !(u[i] == 0xe0 && u[i + 1] < 0xa0) &&
+				    !(u[i] == 0xed && u[i + 1] >= 0xa0);
+			if (ok && cl == 4)
+				ok = !(u[i] == 0xf0 && u[i + 1] < 0x90) &&
+				    !(u[i] == 0xf4 && u[i + 1] >= 0x90);
+		} else {
+			ok = 0;
+		}
+		if (!ok)
+			cl = 1;
+		if (n + (ok ? cl : 4) + 4 > size)
+			break;
+		if (ok) {
+			memcpy(out + n, in + i, cl);
+			n += cl;
+		} else {
+			out[n++] = '\\';
+			out[n++] = 'x';
+			out[n++] = hex[u[i] >> 4];
+			out[n++] = hex[u[i] & 15];
+		}
+		i += cl;
+	}
+	if (i < len) {
+		memcpy(out + n, "...", 3);
+		n += 3;
+	}
+	out[n] = '\0';
+	return n;
+}

@@ -235,13 +235,7 @@ td_param_unit(int id, enum td_units u)
 static void
 shown(char *out, const char *text, size_t len)
 {
-	size_t n = 0;
-
-	while (n < len && n < 40) {
-		unsigned char c = (unsigned char)text[n];
-		out[n++] = (c >= 0x20 && c < 0x7f) || c >= 0x80 ? (char)c : '?';
-	}
-	strcpy(out + n, n < len ? "..." : "");
+	td_safe_text(out, 48, text, len, 40);
 }
 
 /* Splits "NUMBER [UNIT]": the number's end by the decimal grammar. */

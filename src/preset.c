@@ -78,20 +78,11 @@ td_text_check(const char *s, size_t len, size_t max)
 	return NULL;
 }
 
-/* A short, printable echo of what was found, for messages. */
+/* A short echo of what was found, safe to show, for messages. */
 static void
 echo(char *out, size_t size, const char *b, const char *e)
 {
-	size_t n = 0;
-	for (; b < e && n + 4 < size; b++) {
-		unsigned char c = (unsigned char)*b;
-		out[n++] = (c >= 0x20 && c < 0x7f) ? (char)c : '?';
-	}
-	if (b < e && n + 4 <= size) {
-		memcpy(out + n, "...", 3);
-		n += 3;
-	}
-	out[n] = '\0';
+	td_safe_text(out, size, b, (size_t)(e - b), (size_t)-1);
 }
 
 int
