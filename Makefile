@@ -26,12 +26,19 @@ GSL_CFLAGS   := $(shell $(PKG_CONFIG) --cflags gsl 2>/dev/null)
 GSL_LIBS     := $(shell $(PKG_CONFIG) --libs gsl 2>/dev/null || echo -lgsl -lgslcblas)
 CMOCKA_LIBS   = $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
 JANSSON_LIBS  = $(shell $(PKG_CONFIG) --libs jansson 2>/dev/null || echo -ljansson)
+# UDUNITS-2 parses typed units; Debian's package names it "udunits" to
+# pkg-config, and its header is in the default include path.
+UDUNITS_CFLAGS := $(shell $(PKG_CONFIG) --cflags udunits2 2>/dev/null || $(PKG_CONFIG) --cflags udunits 2>/dev/null)
+UDUNITS_LIBS  := $(shell $(PKG_CONFIG) --libs udunits2 2>/dev/null || $(PKG_CONFIG) --libs udunits 2>/dev/null || echo -ludunits2)
+GMP_LIBS      = $(shell $(PKG_CONFIG) --libs gmp 2>/dev/null || echo -lgmp)
+# What every program linked with the library needs.
+LIB_LIBS = $(UDUNITS_LIBS) $(GSL_LIBS) -lm
 
 # The library: physics, parameters, presets, reports.  No curses here.
 LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
-	  src/units.c src/table.c \
+	  src/units.c src/unitparse.c src/human.c src/typical.c src/table.c \
 	  $(EDITOR_SRC)
 # The editor's state, keys, line editor and undo: no curses either.
 EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
@@ -63,6 +70,9 @@ test-deps:
 $(BUILD)/%.o: src/%.c | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -MMD -MP -c $< -o $@
 
+$(BUILD)/unitparse.o: src/unitparse.c | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(UDUNITS_CFLAGS) -MMD -MP -c $< -o $@
+
 $(TUI_OBJ): $(BUILD)/%.o: src/%.c | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) -MMD -MP -c $< -o $@
 
@@ -75,31 +85,42 @@ $(LIB_A): $(LIB_OBJ)
 
 $(BIN): $(CLI_OBJ) $(TUI_OBJ) $(LIB_A)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJ) $(TUI_OBJ) $(LIB_A) \
-		$(CURSES_LIBS) $(GSL_LIBS) -lm
+		$(CURSES_LIBS) $(LIB_LIBS)
 
 run: all
 	./$(BIN)
 
 $(UNIT_BIN): $(UNIT_SRC) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -DSRCDIR='"$(CURDIR)"' -o $@ $(UNIT_SRC) $(LIB_A) \
-		$(CMOCKA_LIBS) $(JANSSON_LIBS) $(GSL_LIBS) -lm
+		$(CMOCKA_LIBS) $(JANSSON_LIBS) $(LIB_LIBS)
+
+# Units, numbers for people and plausibility, checked against exact
+# rational arithmetic (GMP).
+UNITS_TESTS = $(BUILD)/units-tests
+$(UNITS_TESTS): tests/unit/test_units.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_units.c $(LIB_A) \
+		$(CMOCKA_LIBS) $(GMP_LIBS) $(LIB_LIBS)
+
+MANTYPICAL = $(BUILD)/mantypical
+$(MANTYPICAL): tests/mantypical.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mantypical.c $(LIB_A) $(LIB_LIBS)
 
 EDITOR_TESTS = $(BUILD)/editor-tests
 $(EDITOR_TESTS): tests/unit/test_editor.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_editor.c $(LIB_A) \
-		$(CMOCKA_LIBS) $(GSL_LIBS) -lm
+		$(CMOCKA_LIBS) $(LIB_LIBS)
 
 SCREEN_TESTS = $(BUILD)/screen-tests
 $(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
 		tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) \
-		$(CMOCKA_LIBS) $(CURSES_LIBS) $(GSL_LIBS) -lm
+		$(CMOCKA_LIBS) $(CURSES_LIBS) $(LIB_LIBS)
 
 BENCH_KEYS = $(BUILD)/bench-keys
 $(BENCH_KEYS): tests/bench/keystroke.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
 		tests/bench/keystroke.c $(TUI_OBJ) $(LIB_A) \
-		$(CURSES_LIBS) $(GSL_LIBS) -lm
+		$(CURSES_LIBS) $(LIB_LIBS)
 
 unit: test-deps $(UNIT_BIN)
 	$(UNIT_BIN)
@@ -110,14 +131,16 @@ e2e: test-deps all $(JSONCHECK) $(MANKEYS)
 
 MANKEYS = $(BUILD)/mankeys
 $(MANKEYS): tests/mankeys.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mankeys.c $(LIB_A) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mankeys.c $(LIB_A) $(LIB_LIBS)
 
 JSONCHECK = $(BUILD)/jsoncheck
 $(JSONCHECK): tests/jsoncheck.c | $(BUILD)
 	$(CC) $(ALL_CFLAGS) -o $@ tests/jsoncheck.c $(JANSSON_LIBS)
 
-check: test-deps all $(UNIT_BIN) $(JSONCHECK) $(MANKEYS)
+check: test-deps all $(UNIT_BIN) $(UNITS_TESTS) $(JSONCHECK) $(MANKEYS) $(MANTYPICAL)
 	$(UNIT_BIN)
+	$(UNITS_TESTS)
+	TRUCKDYN=$(CURDIR)/$(BIN) MANTYPICAL=$(CURDIR)/$(MANTYPICAL) sh tests/e2e_units.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
 		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
 	$(EDITOR_TESTS)
@@ -135,7 +158,7 @@ sanitize:
 		CFLAGS="$(SAN_FLAGS)" LDFLAGS="$(SAN_FLAGS)"
 
 $(BENCH_BIN): tests/bench/bench.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -o $@ tests/bench/bench.c $(LIB_A) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -o $@ tests/bench/bench.c $(LIB_A) $(LIB_LIBS)
 
 bench: all $(BENCH_BIN) $(BENCH_KEYS)
 	@sh .ci/deps bench
@@ -160,7 +183,7 @@ fuzz-lib:
 		CFLAGS="-O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link" $(FUZZ_LIB)
 $(FUZZ_BINS): build/fuzz/fuzz_%: tests/fuzz/fuzz_%.c fuzz-lib
 	$(FUZZ_CC) $(ALL_CFLAGS) -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $< \
-		$(FUZZ_LIB) $(GSL_LIBS) -lm
+		$(FUZZ_LIB) $(LIB_LIBS)
 fuzz: $(FUZZ_BINS)
 	sh tests/fuzz/run.sh $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
@@ -168,7 +191,7 @@ fuzz: $(FUZZ_BINS)
 # a plain driver built with $(CC): no clang needed.
 REPLAY_BINS = $(FUZZ_TARGETS:%=$(BUILD)/replay_%)
 $(REPLAY_BINS): $(BUILD)/replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< tests/fuzz/replay.c $(LIB_A) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< tests/fuzz/replay.c $(LIB_A) $(LIB_LIBS)
 fuzz-regress: $(REPLAY_BINS)
 	@for t in $(FUZZ_TARGETS); do \
 		set -- tests/fuzz/corpus/$$t; \
@@ -196,7 +219,7 @@ lint:
 	@# file to the next and reports va_lists it has not seen started
 	@for f in $(LINT_SRC); do \
 		clang-tidy --quiet $$f -- -std=c11 -Iinclude -D_XOPEN_SOURCE=700 \
-			$(CURSES_CFLAGS) $(GSL_CFLAGS) || exit 1; \
+			$(CURSES_CFLAGS) $(GSL_CFLAGS) $(UDUNITS_CFLAGS) || exit 1; \
 	done
 
 install: all

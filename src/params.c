@@ -4,6 +4,7 @@
 
 #include "td_units.h"
 
+#include "td_human.h"
 #include "td_num.h"
 #include "td_params.h"
 
@@ -66,6 +67,21 @@ td_limits_default(const struct td_design *d)
 	return 1;
 }
 
+/* A value for a message, at most 6 significant digits, unless that
+ * makes it look like the bound a or b it is compared with: then in full
+ * ("1000000000000.5", not "1e12", above a limit of 1e12). */
+static void
+msg_value(double v, double a, double b, char *buf)
+{
+	char t[TD_NUM_BUF];
+
+	td_num_short(v, buf);
+	if (v != a && td_num_short(a, t) && strcmp(t, buf) == 0)
+		td_num_format(v, buf);
+	else if (v != b && td_num_short(b, t) && strcmp(t, buf) == 0)
+		td_num_format(v, buf);
+}
+
 int
 td_limit_check(int id, double value, char *msg, size_t size)
 {
@@ -74,8 +90,8 @@ td_limit_check(int id, double value, char *msg, size_t size)
 
 	if (isfinite(value) && value > l->min && value <= l->max)
 		return 0;
-	td_num_format(value, given);
-	td_num_format(l->max, hi);
+	msg_value(value, l->min, l->max, given);
+	td_num_short(l->max, hi);
 	snprintf(msg, size, "%s = %s is out of range; allowed: greater than 0, "
 	    "up to %s %s", l->key, given, hi, l->unit);
 	return -1;
@@ -141,23 +157,13 @@ td_param_suggest(const char *key)
 	return NULL;
 }
 
-/* Range limits are round numbers: 1e12 reads better than 13 digits. */
-static void
-format_limit(double x, char *buf)
-{
-	if (x >= 1e6 && x == pow(10, round(log10(x))))
-		snprintf(buf, TD_NUM_BUF, "1e%d", (int)round(log10(x)));
-	else
-		td_num_format(x, buf);
-}
-
 void
 td_param_range(int id, char *buf, size_t size)
 {
 	const struct td_param *p = &td_params[id];
 	char hi[TD_NUM_BUF];
 
-	format_limit(p->max, hi);
+	td_num_short(p->max, hi);
 	switch (p->kind) {
 	case TD_INT:
 		snprintf(buf, size, "%g, %g or %g", p->min, p->min + 1, p->max);
@@ -196,7 +202,7 @@ td_param_check(int id, double value, char *msg, size_t size)
 	}
 	if (ok)
 		return 0;
-	td_num_format(value, given);
+	msg_value(value, p->min, p->max, given);
 	td_param_range(id, range, sizeof(range));
 	snprintf(msg, size, "%s = %s is out of range; allowed: %s",
 	    p->key, given, range);
@@ -221,8 +227,8 @@ td_design_check(const struct td_design *d, char *msg, size_t size)
 		int lo = bands[b][0], hi = bands[b][1];
 		if (!(d->lim[lo] < d->lim[hi])) {
 			char a[TD_NUM_BUF], c[TD_NUM_BUF];
-			td_num_format(d->lim[lo], a);
-			td_num_format(d->lim[hi], c);
+			msg_value(d->lim[lo], d->lim[hi], d->lim[hi], a);
+			msg_value(d->lim[hi], d->lim[lo], d->lim[lo], c);
 			snprintf(msg, size, "%s = %s must be less than %s = %s",
 			    td_limits[lo].key, a, td_limits[hi].key, c);
 			return -1;
@@ -230,8 +236,9 @@ td_design_check(const struct td_design *d, char *msg, size_t size)
 	}
 	if (!(d->v[TD_P_UNSPRUNG_WEIGHT] < d->v[TD_P_TRUCK_WEIGHT])) {
 		char u[TD_NUM_BUF], t[TD_NUM_BUF];
-		td_num_format(d->v[TD_P_UNSPRUNG_WEIGHT], u);
-		td_num_format(d->v[TD_P_TRUCK_WEIGHT], t);
+		double uw = d->v[TD_P_UNSPRUNG_WEIGHT], tw = d->v[TD_P_TRUCK_WEIGHT];
+		msg_value(uw, tw, tw, u);
+		msg_value(tw, uw, uw, t);
 		snprintf(msg, size,
 		    "unsprung_weight = %s must be less than truck_weight = %s",
 		    u, t);
@@ -288,16 +295,17 @@ number_end(const char *s, size_t len)
 	return digits ? i : len; /* no number: let the parser say why */
 }
 
-/* The value of a key of dimension dim: number, optional unit.  Writes
- * the reason into why on failure. */
+/* The value of a key of dimension dim, whose own units are label and
+ * si_label: number, optional unit.  Writes the reason into why on
+ * failure; returns -1 for a bad number or an unknown unit, -2 for a unit
+ * that does not fit (its message says what would, so no range follows). */
 static int
-value_parse(const char *key, enum td_dim dim, const char *text, size_t len,
-    enum td_units bare, double *out, enum td_units *given, char *why,
-    size_t size)
+value_parse(const char *key, enum td_dim dim, const char *label,
+    const char *si_label, const char *text, size_t len, enum td_units bare,
+    double *out, enum td_units *given, char *why, size_t size)
 {
 	size_t ne = number_end(text, len), se = len, ss = ne;
 	enum td_num_status st;
-	enum td_units u = bare;
 	double v;
 
 	while (ss < se && (text[ss] == ' ' || text[ss] == '\t'))
@@ -310,8 +318,7 @@ value_parse(const char *key, enum td_dim dim, const char *text, size_t len,
 		return -1;
 	}
 	if (ss < se) {
-		enum td_dim ud;
-		char suf[48];
+		struct td_unit_given g;
 		/* a unit starts with a letter and holds no digit: anything else
 		 * after the number ("1693,9", "0x3b", "5 # note") is a bad number */
 		int unitlike = (text[ss] >= 'a' && text[ss] <= 'z') ||
@@ -323,34 +330,18 @@ value_parse(const char *key, enum td_dim dim, const char *text, size_t len,
 			snprintf(why, size, "%s", td_num_strerror(TD_NUM_BAD));
 			return -1;
 		}
-		shown(suf, text + ss, se - ss);
-		if (td_unit_lookup(text + ss, se - ss, &ud, &u) != 0) {
-			snprintf(why, size, "unknown unit '%s'", suf);
-			if (dim != TD_DIM_NONE)
-				snprintf(why + strlen(why), size - strlen(why),
-				    "; %s takes %s or %s", key, td_dim_unit(dim, TD_UNITS_US),
-				    td_dim_unit(dim, TD_UNITS_SI));
-			else
-				snprintf(why + strlen(why), size - strlen(why),
-				    "; %s takes a plain number", key);
-			return -1;
-		}
-		if (ud != dim) {
-			if (dim == TD_DIM_NONE)
-				snprintf(why, size, "'%s' is a unit of %s, but %s is a "
-				    "plain number", suf, td_dim_what(ud), key);
-			else
-				snprintf(why, size, "'%s' is a unit of %s, but %s is %s: "
-				    "use %s or %s", suf, td_dim_what(ud), key,
-				    td_dim_what(dim), td_dim_unit(dim, TD_UNITS_US),
-				    td_dim_unit(dim, TD_UNITS_SI));
-			return -1;
-		}
+		int rc = td_unit_parse(text + ss, se - ss, dim, key, label,
+		    si_label, &g, why, size);
+		if (rc != 0)
+			return rc;
+		*given = g.system;
+		st = td_xread(text, ne, &g.f, out);
+	} else {
+		*given = bare;
+		st = td_units_read(text, ne, dim, bare, out);
 	}
-	*given = u;
-	*out = td_from_units(v, dim, u);
-	if (!isfinite(*out)) {
-		snprintf(why, size, "%s", td_num_strerror(TD_NUM_OVERFLOW));
+	if (st != TD_NUM_OK) {
+		snprintf(why, size, "%s", td_num_strerror(st));
 		return -1;
 	}
 	return 0;
@@ -367,7 +358,7 @@ range_in(int id, enum td_units u, char *buf, size_t size)
 		td_param_range(id, buf, size);
 		return;
 	}
-	snprintf(hi, sizeof(hi), "%.4g", p->max * td_dim_factor(p->dim));
+	td_num_short(td_to_units(p->max, p->dim, TD_UNITS_SI), hi);
 	if (p->kind == TD_GE0)
 		snprintf(buf, size, "0 to %s %s", hi, p->si_unit);
 	else
@@ -381,10 +372,15 @@ td_param_parse_in(int id, const char *text, size_t len, enum td_units bare,
 	const struct td_param *p = &td_params[id];
 	char why[200], range[128], txt[48];
 	enum td_units given;
+	int rc;
 
 	shown(txt, text, len);
-	if (value_parse(p->key, p->dim, text, len, bare, out, &given, why,
-	    sizeof(why)) != 0) {
+	if ((rc = value_parse(p->key, p->dim, p->unit, p->si_unit, text, len,
+	    bare, out, &given, why, sizeof(why))) != 0) {
+		if (rc == -2) {
+			snprintf(msg, size, "%s = '%s': %s", p->key, txt, why);
+			return -1;
+		}
 		range_in(id, bare, range, sizeof(range));
 		snprintf(msg, size, "%s = '%s': %s; allowed: %s", p->key, txt, why,
 		    range);
@@ -415,12 +411,13 @@ td_limit_parse_in(int id, const char *text, size_t len, enum td_units bare,
 	const struct td_limit *l = &td_limits[id];
 	char why[200], txt[48];
 	enum td_units given;
+	int rc;
 
 	shown(txt, text, len);
-	if (value_parse(l->key, l->dim, text, len, bare, out, &given, why,
-	    sizeof(why)) != 0) {
-		snprintf(msg, size, "%s = '%s': %s; allowed: greater than 0",
-		    l->key, txt, why);
+	if ((rc = value_parse(l->key, l->dim, l->unit, l->si_unit, text, len,
+	    bare, out, &given, why, sizeof(why))) != 0) {
+		snprintf(msg, size, "%s = '%s': %s%s", l->key, txt, why,
+		    rc == -2 ? "" : "; allowed: greater than 0");
 		return -1;
 	}
 	return td_limit_check(id, *out, msg, size);
@@ -433,45 +430,13 @@ td_limit_parse(int id, const char *text, size_t len, double *out, char *msg,
 	return td_limit_parse_in(id, text, len, TD_UNITS_US, out, msg, size);
 }
 
-/* x rounded to 12 significant digits in units u of dimension dim, back in
- * the thesis's units. */
-static double
-round_in(double x, enum td_dim dim, enum td_units u)
-{
-	char buf[40];
-	double y;
-	int n;
-
-	if (x == 0 || td_dim_factor(dim) == 1)
-		return x;
-	n = snprintf(buf, sizeof(buf), "%.12e", td_to_units(x, dim, u));
-	if (td_num_parse(buf, (size_t)n, &y) != TD_NUM_OK)
-		return x;
-	y = td_from_units(y, dim, u);
-	return isfinite(y) ? y : x;
-}
-
+/* Only the units change: every value is kept as it is.  Saving writes
+ * each value as the shortest decimal in the new units that reads back as
+ * exactly the same value (td_format_in). */
 void
 td_design_set_units(struct td_design *d, enum td_units u)
 {
-	char msg[256];
-
-	if (d->units == u)
-		return;
 	d->units = u;
-	for (int i = 0; i < TD_NPARAM; i++) {
-		double y = round_in(d->v[i], td_params[i].dim, u);
-		if (td_param_check(i, y, msg, sizeof(msg)) == 0)
-			d->v[i] = y;
-	}
-	for (int i = 0; i < TD_NLIMIT; i++) {
-		double y = round_in(d->lim[i], td_limits[i].dim, u);
-		if (td_limit_check(i, y, msg, sizeof(msg)) == 0)
-			d->lim[i] = y;
-	}
-	/* rounding must not break a rule that joins two inputs */
-	if (!(d->v[TD_P_UNSPRUNG_WEIGHT] < d->v[TD_P_TRUCK_WEIGHT]))
-		d->v[TD_P_UNSPRUNG_WEIGHT] = nextafter(d->v[TD_P_TRUCK_WEIGHT], 0);
 }
 
 const char *

@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "td_error.h"
+#include "td_human.h"
 #include "td_num.h"
 #include "td_physics.h"
 #include "td_report.h"
@@ -201,14 +202,17 @@ describe_unreachable(const struct td_design *d, int id,
 	const struct td_param *p = &td_params[id];
 	const char *unit = td_rfields[t->field].unit;
 	char tt[128], lo[TD_NUM_BUF], hi[TD_NUM_BUF], range[200];
+	char rlo[TD_NUM_BUF], rhi[TD_NUM_BUF];
 
 	(void)d;
 	td_target_text(t, tt, sizeof(tt));
-	td_num_format(s->search_lo, lo);
-	td_num_format(s->search_hi, hi);
+	td_num_short(s->search_lo, lo);
+	td_num_short(s->search_hi, hi);
+	td_num_short(s->reach_lo, rlo);
+	td_num_short(s->reach_hi, rhi);
 	if (s->have_reach)
-		snprintf(range, sizeof(range), "%s ranges from %.6g to %.6g%s%s%s",
-		    td_rfields[t->field].name, s->reach_lo, s->reach_hi,
+		snprintf(range, sizeof(range), "%s ranges from %s to %s%s%s%s",
+		    td_rfields[t->field].name, rlo, rhi,
 		    unit[0] ? " " : "", unit,
 		    s->reach_unbounded ? " and is unbounded (stable at all "
 		    "speeds) for some values" : "");

@@ -1,28 +1,44 @@
+#include <locale.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "td_human.h"
 #include "td_num.h"
 
 #include "td_units.h"
 
+/* Each dimension's units: the thesis's (US) and the SI unit shown, each
+ * as an exact factor to SI base units.  A weight is a mass here (lb in
+ * kg); unitparse.c reads weights given as forces. */
+#define X1 { 1, 1, 0 }
+#define X_LB { 45359237, 1, -8 }                     /* 0.45359237 kg */
+#define X_IN { 254, 1, -4 }                          /* 0.0254 m */
+#define X_LBF_PER_IN { 44482216152605, 254, -9 }     /* 4.4482216152605 N / 0.0254 m */
+#define X_LBF_IN { 11298482902761670.0L, 1, -17 }    /* 4.4482216152605 N * 0.0254 m */
 static const struct {
-	const char *us, *si, *what;
-	double factor;
+	const char *us, *si, *what, *examples;
+	struct td_xfactor us_si, si_si;
 } dims[TD_NDIM] = {
-	[TD_DIM_NONE] = { "", "", "a pure number", 1 },
-	[TD_DIM_RATIO] = { "in/in", "mm/mm", "a ratio", 1 },
-	[TD_DIM_WEIGHT] = { "lb", "kg", "a weight (or mass)", TD_LB_KG },
-	[TD_DIM_LENGTH] = { "in", "mm", "a length", TD_IN_MM },
-	[TD_DIM_LIN_STIFF] = { "lb/in", "N/mm", "a spring rate", TD_LBF_N / TD_IN_MM },
+	[TD_DIM_NONE] = { "", "", "a plain number", "a plain number", X1, X1 },
+	[TD_DIM_RATIO] = { "in/in", "mm/mm", "a ratio",
+	    "a plain number, in/in or mm/mm", X1, X1 },
+	[TD_DIM_WEIGHT] = { "lb", "kg", "a weight", "lb, kg or kN", X_LB, X1 },
+	[TD_DIM_LENGTH] = { "in", "mm", "a length", "in, mm or m", X_IN,
+	    { 1, 1, -3 } },
+	[TD_DIM_LIN_STIFF] = { "lb/in", "N/mm", "a spring rate",
+	    "lb/in, N/mm or kN/m", X_LBF_PER_IN, { 1, 1, 3 } },
 	[TD_DIM_ROT_STIFF] = { "in-lb/rad", "N·m/rad", "a torsional spring rate",
-	    TD_LBF_N * TD_IN_MM / 1000 },
+	    "in-lb/rad, N·m/rad or kN·m/rad", X_LBF_IN, X1 },
 	[TD_DIM_LIN_DAMP] = { "lb-sec/in", "N·s/mm", "a damper constant",
-	    TD_LBF_N / TD_IN_MM },
+	    "lb-sec/in, N·s/mm or kN·s/m", X_LBF_PER_IN, { 1, 1, 3 } },
 	[TD_DIM_ROT_DAMP] = { "in-lb-sec/rad", "N·m·s/rad",
-	    "a torsional damper constant", TD_LBF_N * TD_IN_MM / 1000 },
-	[TD_DIM_SPEED] = { "mph", "km/h", "a speed", 1.609344 },
-	[TD_DIM_FREQ] = { "Hz", "Hz", "a frequency", 1 },
-	[TD_DIM_FEET] = { "ft", "m", "a length", 0.3048 },
+	    "a torsional damper constant",
+	    "in-lb-sec/rad, N·m·s/rad or kN·m·s/rad", X_LBF_IN, X1 },
+	[TD_DIM_SPEED] = { "mph", "km/h", "a speed", "mph or km/h",
+	    { 1609344, 3600, -3 }, { 1, 3600, 3 } },
+	[TD_DIM_FREQ] = { "Hz", "Hz", "a frequency", "Hz", X1, X1 },
+	[TD_DIM_FEET] = { "ft", "m", "a length", "ft or m", { 3048, 1, -4 }, X1 },
 };
 
 /* Spellings accepted on input, with separators already removed. */
@@ -56,10 +72,74 @@ static const struct {
 	{ "ft", TD_DIM_FEET, TD_UNITS_US }, { "m", TD_DIM_FEET, TD_UNITS_SI },
 };
 
+/* 10^n, n >= 0: exact up to 10^27 (5^27 < 2^64). */
+static long double
+pow10_ld(int n)
+{
+	static const long double p[] = {
+		1e0L, 1e1L, 1e2L, 1e3L, 1e4L, 1e5L, 1e6L, 1e7L, 1e8L, 1e9L,
+		1e10L, 1e11L, 1e12L, 1e13L, 1e14L, 1e15L, 1e16L, 1e17L, 1e18L,
+		1e19L, 1e20L, 1e21L, 1e22L, 1e23L, 1e24L, 1e25L, 1e26L, 1e27L
+	};
+	long double r = 1;
+
+	for (; n > 27; n -= 27)
+		r *= p[27];
+	return r * p[n];
+}
+
+long double
+td_xscale(long double x, const struct td_xfactor *f)
+{
+	long double r = x * f->num / f->den;
+	return f->e10 >= 0 ? r * pow10_ld(f->e10) : r / pow10_ld(-f->e10);
+}
+
+long double
+td_xscale_inv(long double x, const struct td_xfactor *f)
+{
+	long double r = x * f->den / f->num;
+	return f->e10 >= 0 ? r / pow10_ld(f->e10) : r * pow10_ld(-f->e10);
+}
+
+struct td_xfactor
+td_xmul(const struct td_xfactor *a, const struct td_xfactor *b)
+{
+	struct td_xfactor r = { a->num * b->num, a->den * b->den, a->e10 + b->e10 };
+	return r;
+}
+
+struct td_xfactor
+td_xdiv(const struct td_xfactor *a, const struct td_xfactor *b)
+{
+	struct td_xfactor r = { a->num * b->den, a->den * b->num, a->e10 - b->e10 };
+	return r;
+}
+
+const struct td_xfactor *
+td_dim_us_si(enum td_dim dim)
+{
+	return &dims[dim].us_si;
+}
+
+const struct td_xfactor *
+td_dim_si_si(enum td_dim dim)
+{
+	return &dims[dim].si_si;
+}
+
+/* The factor from the US unit of dim to its SI unit shown. */
+static struct td_xfactor
+us_to_si(enum td_dim dim)
+{
+	return td_xdiv(&dims[dim].us_si, &dims[dim].si_si);
+}
+
 double
 td_dim_factor(enum td_dim dim)
 {
-	return dims[dim].factor;
+	struct td_xfactor f = us_to_si(dim);
+	return (double)td_xscale(1, &f);
 }
 
 const char *
@@ -74,16 +154,84 @@ td_dim_what(enum td_dim dim)
 	return dims[dim].what;
 }
 
+const char *
+td_dim_examples(enum td_dim dim)
+{
+	return dims[dim].examples;
+}
+
+/* No conversion: the units are the same, or the factor is 1. */
+static int
+same_units(enum td_dim dim, enum td_units u)
+{
+	return u == TD_UNITS_US || (dims[dim].us_si.num == dims[dim].si_si.num &&
+	    dims[dim].us_si.den == dims[dim].si_si.den &&
+	    dims[dim].us_si.e10 == dims[dim].si_si.e10);
+}
+
 double
 td_to_units(double us, enum td_dim dim, enum td_units u)
 {
-	return u == TD_UNITS_SI ? us * dims[dim].factor : us;
+	struct td_xfactor f;
+
+	if (same_units(dim, u))
+		return us;
+	f = us_to_si(dim);
+	return (double)td_xscale(us, &f);
 }
 
 double
 td_from_units(double v, enum td_dim dim, enum td_units u)
 {
-	return u == TD_UNITS_SI ? v / dims[dim].factor : v;
+	struct td_xfactor f;
+
+	if (same_units(dim, u))
+		return v;
+	f = us_to_si(dim);
+	return (double)td_xscale_inv(v, &f);
+}
+
+int
+td_xread(const char *text, size_t len, const struct td_xfactor *f, double *out)
+{
+	char buf[512];
+	locale_t c, old;
+	enum td_num_status st;
+	long double x, y;
+	double d;
+
+	st = td_num_parse(text, len, &d);
+	if (st != TD_NUM_OK)
+		return st;
+	if (len >= sizeof(buf)) /* td_num_parse takes no number this long */
+		return TD_NUM_TOOLONG;
+	memcpy(buf, text, len);
+	buf[len] = '\0';
+	c = td_c_locale();
+	old = c ? uselocale(c) : (locale_t)0;
+	x = strtold(buf, NULL);
+	if (c)
+		uselocale(old);
+	y = td_xscale(x, f);
+	d = (double)y;
+	if (!isfinite(d))
+		return TD_NUM_OVERFLOW;
+	if (d == 0 && x != 0)
+		return TD_NUM_UNDERFLOW;
+	*out = d == 0 ? 0 : d; /* never -0 */
+	return TD_NUM_OK;
+}
+
+int
+td_units_read(const char *text, size_t len, enum td_dim dim, enum td_units u,
+    double *out)
+{
+	struct td_xfactor f;
+
+	if (same_units(dim, u))
+		return td_num_parse(text, len, out);
+	f = td_xdiv(&dims[dim].si_si, &dims[dim].us_si);
+	return td_xread(text, len, &f, out);
 }
 
 int
@@ -137,32 +285,33 @@ td_units_parse(const char *s, size_t len, enum td_units *u)
 int
 td_format_in(double us, enum td_dim dim, enum td_units u, char *buf)
 {
-	double y0, y;
-	size_t best = 0;
+	struct td_decimal d21, d;
+	struct td_xfactor f;
 	char cand[TD_NUM_BUF];
 
-	if (u == TD_UNITS_US || dims[dim].factor == 1) {
+	if (same_units(dim, u) || !isfinite(us)) {
 		td_num_format(us, buf);
-		return 1;
+		return isfinite(us);
 	}
-	/* The SI value nearest the exact product is within an ulp or two of
-	 * y0; of the neighbours that convert back to us, take the shortest. */
-	y0 = us * dims[dim].factor;
-	td_num_format(y0, buf);
-	y = y0;
-	for (int k = 0; k < 4; k++)
-		y = nextafter(y, -INFINITY);
-	for (int k = -4; k <= 4; k++) {
-		size_t len = td_num_format(y, cand);
+	/* The SI value to 21 digits, then the fewest of its digits that read
+	 * back as us: "711.2" for 28 in, 17 or so digits for a value that
+	 * came from US units. */
+	f = us_to_si(dim);
+	td_decimal_of_ld(td_xscale(us, &f), 21, &d21);
+	for (int p = 1; p <= 21; p++) {
 		double back;
-		y = nextafter(y, INFINITY);
-		if (td_num_parse(cand, len, &back) != TD_NUM_OK ||
-		    back / dims[dim].factor != us)
-			continue;
-		if (!best || len < best) {
+		size_t len;
+		d = d21;
+		td_decimal_round(&d, p);
+		len = td_decimal_text(&d, cand, sizeof(cand));
+		if (len >= sizeof(cand))
+			break;
+		if (td_units_read(cand, len, dim, u, &back) == TD_NUM_OK &&
+		    back == us) {
 			memcpy(buf, cand, len + 1);
-			best = len;
+			return 1;
 		}
 	}
-	return best > 0;
+	td_num_format(td_to_units(us, dim, u), buf);
+	return 0;
 }

@@ -430,7 +430,7 @@ run --sweep wheel_diameter=700:720:3 --units si
 check "--sweep in SI" 0 "wheel_diameter (mm)"
 cut -d, -f8 "$T/out" | tr '\n' ' ' | grep -qx 'wheel_diameter (mm) 700 710 720 ' && ok || bad "SI sweep values"
 run --batch --set 'wheel_diameter=711.2 mm'
-check "--set with a unit" 0 "28.000000000000004"
+check "--set with a unit" 0 " 8. Wheel diameter (in)                                      28  wheel_diameter"
 run --batch --units si --set wheel_diameter=711.2
 check "--set bare number in --units si" 0 " 8. Wheel diameter (mm)                                   711.2"
 run --solve lateral_spring_rate --target 'hunting_kmh>=145' --units si

@@ -903,19 +903,21 @@ test_units(void **state)
 	double v;
 	int len;
 	(void)state;
-	/* exact factors */
+	/* exact factors, correctly rounded: 4.4482216152605 * 0.0254 in
+	 * doubles is an ulp below the exact 0.11298482902761670 */
 	assert_true(td_dim_factor(TD_DIM_LENGTH) == 25.4);
 	assert_true(td_dim_factor(TD_DIM_WEIGHT) == 0.45359237);
-	assert_true(td_dim_factor(TD_DIM_LIN_STIFF) == 4.4482216152605 / 25.4);
-	assert_true(td_dim_factor(TD_DIM_ROT_DAMP) == 4.4482216152605 * 0.0254);
+	assert_true(td_dim_factor(TD_DIM_LIN_STIFF) ==
+	    strtod("0.17512683524647637795275590551181", NULL));
+	assert_true(td_dim_factor(TD_DIM_ROT_DAMP) == 0.1129848290276167);
 	assert_true(td_dim_factor(TD_DIM_SPEED) == 1.609344);
 	/* suffixes, with every spelling of a compound unit */
 	assert_int_equal(td_param_parse(TD_P_WHEEL_DIAMETER, "711.2 mm", 8, &v, msg,
 	    sizeof(msg)), 0);
-	assert_true(v == 711.2 / 25.4);
+	assert_true(v == 28); /* exactly: 711.2 / 25.4 in doubles is an ulp off */
 	assert_int_equal(td_param_parse(TD_P_CAR_WEIGHT, "32577kg", 7, &v, msg,
 	    sizeof(msg)), 0);
-	assert_true(v == 32577 / 0.45359237);
+	assert_true(v == strtod("71819.991151967569472123175264", NULL));
 	{
 		static const char *const spell[] = {
 			"59768.7 N·m/rad", "59768.7 N*m/rad", "59768.7 Nm/rad",
@@ -942,13 +944,12 @@ test_units(void **state)
 	}
 	assert_int_not_equal(td_param_parse(TD_P_CAR_WEIGHT, "1 mm", 4, &v, msg,
 	    sizeof(msg)), 0);
-	assert_string_equal(msg, "car_weight = '1 mm': 'mm' is a unit of a length, "
-	    "but car_weight is a weight (or mass): use lb or kg; allowed: greater "
-	    "than 0, up to 1e12 lb");
+	assert_string_equal(msg, "car_weight = '1 mm': 'mm' is a length, not a "
+	    "weight: use lb, kg or kN");
 	/* a bare number in the editor's units */
 	assert_int_equal(td_param_parse_in(TD_P_WHEEL_DIAMETER, "711.2", 5,
 	    TD_UNITS_SI, &v, msg, sizeof(msg)), 0);
-	assert_true(v == 711.2 / 25.4);
+	assert_true(v == 28);
 
 	/* Table 1 through SI and back: identical inputs and results */
 	td_design_default(&d);
