@@ -160,9 +160,14 @@ sanitize:
 $(BENCH_BIN): tests/bench/bench.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -o $@ tests/bench/bench.c $(LIB_A) $(LIB_LIBS)
 
-bench: all $(BENCH_BIN) $(BENCH_KEYS)
+BENCH_UNITS = $(BUILD)/bench-units
+$(BENCH_UNITS): tests/bench/units.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) -O2 -o $@ tests/bench/units.c $(LIB_A) $(LIB_LIBS)
+
+bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_UNITS)
 	@sh .ci/deps bench
 	$(BENCH_BIN)
+	$(BENCH_UNITS)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/sweep.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/load.sh
 	BENCH_KEYS=$(CURDIR)/$(BENCH_KEYS) sh tests/bench/editor.sh

@@ -88,7 +88,7 @@ td_decimal_round(struct td_decimal *dec, int p)
 {
 	int i;
 
-	if (dec->n <= p)
+	if (dec->n <= p || p >= TD_DEC_DIGITS)
 		return;
 	if (p <= 0) {
 		dec->n = 0;

@@ -76,9 +76,8 @@ msg_value(double v, double a, double b, char *buf)
 	char t[TD_NUM_BUF];
 
 	td_num_short(v, buf);
-	if (v != a && td_num_short(a, t) && strcmp(t, buf) == 0)
-		td_num_format(v, buf);
-	else if (v != b && td_num_short(b, t) && strcmp(t, buf) == 0)
+	if ((v != a && td_num_short(a, t) && strcmp(t, buf) == 0) ||
+	    (v != b && td_num_short(b, t) && strcmp(t, buf) == 0))
 		td_num_format(v, buf);
 }
 
@@ -338,6 +337,10 @@ value_parse(const char *key, enum td_dim dim, const char *label,
 		st = td_xread(text, ne, &g.f, out);
 	} else {
 		*given = bare;
+		if (bare == TD_UNITS_US) {
+			*out = v; /* the thesis's units: parsed once, as it was */
+			return 0;
+		}
 		st = td_units_read(text, ne, dim, bare, out);
 	}
 	if (st != TD_NUM_OK) {
