@@ -63,6 +63,14 @@ size_t td_num_fit(double x, int width, char *buf);
  * length. */
 size_t td_num_short(double x, char *buf);
 
+/* Where to break a message for a line of width columns: the number of
+ * bytes of s that go on the first line (all of s when it fits; else up to
+ * the last blank within width, or width characters when there is none).
+ * The rest starts after that blank.  Characters are UTF-8, one column
+ * each (the messages' only non-ASCII ones are the middle dot and the
+ * degree sign). */
+size_t td_text_break(const char *s, size_t width);
+
 /* The C locale, for reading and writing numbers whatever the user's
  * locale (uselocale(3)); (locale_t)0 if it cannot be had. */
 locale_t td_c_locale(void);

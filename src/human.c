@@ -290,3 +290,20 @@ td_num_short(double x, char *buf)
 		return td_decimal_plain(&d, buf, TD_NUM_BUF);
 	return td_decimal_sci(&d, TD_DEC_PEOPLE, buf, TD_NUM_BUF);
 }
+
+size_t
+td_text_break(const char *s, size_t width)
+{
+	size_t cols = 0, blank = 0, i;
+
+	for (i = 0; s[i]; i++) {
+		if (((unsigned char)s[i] & 0xc0) == 0x80)
+			continue; /* a continuation byte */
+		if (cols == width)
+			return blank ? blank : i;
+		if (s[i] == ' ')
+			blank = i;
+		cols++;
+	}
+	return i;
+}

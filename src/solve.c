@@ -285,11 +285,12 @@ td_solve(const struct td_design *d, int id, const struct td_target *t,
 
 	if (!s->reach_unbounded && s->have_reach &&
 	    s->reach_hi - s->reach_lo <= 1e-12 * fabs(s->reach_hi)) {
-		char tt[128];
+		char tt[128], stays[TD_NUM_BUF];
 		td_target_text(t, tt, sizeof(tt));
+		td_num_short(s->reach_lo, stays);
 		snprintf(s->msg, sizeof(s->msg), "%s does not depend on %s: it stays "
-		    "%.6g %s whatever its value, so %s cannot be met by changing it",
-		    td_rfields[t->field].name, p->key, s->reach_lo,
+		    "%s %s whatever its value, so %s cannot be met by changing it",
+		    td_rfields[t->field].name, p->key, stays,
 		    td_rfields[t->field].unit, tt);
 		s->status = TD_SOLVE_NO_EFFECT;
 		return s->status;

@@ -613,6 +613,28 @@ test_unit_messages(void **state)
 	assert_true(fabs(v - 180 / M_PI * 1000 / 0.1129848290276167) < 1e-9 * v);
 }
 
+/* A long message breaks at a blank into lines that fit. */
+static void
+test_text_break(void **state)
+{
+	const char *m = "yaw_damping = '761000 in-lb/rad/truck': 'in-lb/rad' is "
+	    "a torsional spring rate, not a torsional damper constant: use "
+	    "in-lb-sec/rad, N·m·s/rad or kN·m·s/rad";
+	size_t n = td_text_break(m, 80), n2;
+	(void)state;
+
+	assert_true(n <= 80 && m[n] == ' ');
+	assert_int_equal(n, 79);
+	n2 = td_text_break(m + n + 1, 80);
+	assert_int_equal(m[n + 1 + n2], '\0'); /* two lines */
+	assert_true(columns(m + n + 1) <= 80);
+	assert_int_equal(td_text_break("short", 80), 5);
+	assert_int_equal(td_text_break("abcdefgh", 3), 3); /* no blank */
+	assert_int_equal(td_text_break("ab cd", 5), 5);
+	assert_int_equal(td_text_break("ab cde", 5), 2);
+	assert_int_equal(td_text_break("N·m·s x", 5), 7); /* 5 columns, 7 bytes */
+}
+
 /* ---- numbers for people ---- */
 
 static void
@@ -858,6 +880,7 @@ main(void)
 		cmocka_unit_test(test_format_round_trip),
 		cmocka_unit_test(test_units_switch),
 		cmocka_unit_test(test_unit_messages),
+		cmocka_unit_test(test_text_break),
 		cmocka_unit_test(test_num_fit),
 		cmocka_unit_test(test_num_short),
 		cmocka_unit_test(test_messages_short),
