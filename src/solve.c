@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "td_error.h"
+#include "td_human.h"
 #include "td_num.h"
 #include "td_physics.h"
 #include "td_report.h"
@@ -201,14 +202,17 @@ describe_unreachable(const struct td_design *d, int id,
 	const struct td_param *p = &td_params[id];
 	const char *unit = td_rfields[t->field].unit;
 	char tt[128], lo[TD_NUM_BUF], hi[TD_NUM_BUF], range[200];
+	char rlo[TD_NUM_BUF], rhi[TD_NUM_BUF];
 
 	(void)d;
 	td_target_text(t, tt, sizeof(tt));
-	td_num_format(s->search_lo, lo);
-	td_num_format(s->search_hi, hi);
+	td_num_short(s->search_lo, lo);
+	td_num_short(s->search_hi, hi);
+	td_num_short(s->reach_lo, rlo);
+	td_num_short(s->reach_hi, rhi);
 	if (s->have_reach)
-		snprintf(range, sizeof(range), "%s ranges from %.6g to %.6g%s%s%s",
-		    td_rfields[t->field].name, s->reach_lo, s->reach_hi,
+		snprintf(range, sizeof(range), "%s ranges from %s to %s%s%s%s",
+		    td_rfields[t->field].name, rlo, rhi,
 		    unit[0] ? " " : "", unit,
 		    s->reach_unbounded ? " and is unbounded (stable at all "
 		    "speeds) for some values" : "");
@@ -283,11 +287,12 @@ td_solve(const struct td_design *d, int id, const struct td_target *t,
 
 	if (!s->reach_unbounded && s->have_reach &&
 	    s->reach_hi - s->reach_lo <= 1e-12 * fabs(s->reach_hi)) {
-		char tt[128];
+		char tt[128], stays[TD_NUM_BUF];
 		td_target_text(t, tt, sizeof(tt));
+		td_num_short(s->reach_lo, stays);
 		snprintf(s->msg, sizeof(s->msg), "%s does not depend on %s: it stays "
-		    "%.6g %s whatever its value, so %s cannot be met by changing it",
-		    td_rfields[t->field].name, p->key, s->reach_lo,
+		    "%s %s whatever its value, so %s cannot be met by changing it",
+		    td_rfields[t->field].name, p->key, stays,
 		    td_rfields[t->field].unit, tt);
 		s->status = TD_SOLVE_NO_EFFECT;
 		return s->status;
