@@ -24,6 +24,10 @@ CURSES_CFLAGS = $(filter-out -D_XOPEN_SOURCE=% -D_DEFAULT_SOURCE,$(shell $(PKG_C
 CURSES_LIBS  := $(shell $(PKG_CONFIG) --libs ncursesw 2>/dev/null || echo -lncursesw)
 GSL_CFLAGS   := $(shell $(PKG_CONFIG) --cflags gsl 2>/dev/null)
 GSL_LIBS     := $(shell $(PKG_CONFIG) --libs gsl 2>/dev/null || echo -lgsl -lgslcblas)
+NLOPT_CFLAGS := $(shell $(PKG_CONFIG) --cflags nlopt 2>/dev/null)
+NLOPT_LIBS   := $(shell $(PKG_CONFIG) --libs nlopt 2>/dev/null || echo -lnlopt)
+# What a program linked with the library needs.
+LIB_LIBS      = $(NLOPT_LIBS) $(GSL_LIBS)
 CMOCKA_LIBS   = $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
 JANSSON_LIBS  = $(shell $(PKG_CONFIG) --libs jansson 2>/dev/null || echo -ljansson)
 
@@ -31,8 +35,10 @@ JANSSON_LIBS  = $(shell $(PKG_CONFIG) --libs jansson 2>/dev/null || echo -ljanss
 LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
-	  src/units.c src/table.c \
+	  src/units.c src/table.c $(OPT_SRC) \
 	  $(EDITOR_SRC)
+# The optimiser and the design map.
+OPT_SRC = src/round.c
 # The editor's state, keys, line editor and undo: no curses either.
 EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
 	  src/editor_plot.c src/editor_recover.c src/lineedit.c src/undo.c
@@ -61,7 +67,7 @@ test-deps:
 	@sh .ci/deps check
 
 $(BUILD)/%.o: src/%.c | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) $(NLOPT_CFLAGS) -MMD -MP -c $< -o $@
 
 $(TUI_OBJ): $(BUILD)/%.o: src/%.c | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) -MMD -MP -c $< -o $@
@@ -75,31 +81,31 @@ $(LIB_A): $(LIB_OBJ)
 
 $(BIN): $(CLI_OBJ) $(TUI_OBJ) $(LIB_A)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJ) $(TUI_OBJ) $(LIB_A) \
-		$(CURSES_LIBS) $(GSL_LIBS) -lm
+		$(CURSES_LIBS) $(LIB_LIBS) -lm
 
 run: all
 	./$(BIN)
 
 $(UNIT_BIN): $(UNIT_SRC) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -DSRCDIR='"$(CURDIR)"' -o $@ $(UNIT_SRC) $(LIB_A) \
-		$(CMOCKA_LIBS) $(JANSSON_LIBS) $(GSL_LIBS) -lm
+		$(CMOCKA_LIBS) $(JANSSON_LIBS) $(LIB_LIBS) -lm
 
 EDITOR_TESTS = $(BUILD)/editor-tests
 $(EDITOR_TESTS): tests/unit/test_editor.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_editor.c $(LIB_A) \
-		$(CMOCKA_LIBS) $(GSL_LIBS) -lm
+		$(CMOCKA_LIBS) $(LIB_LIBS) -lm
 
 SCREEN_TESTS = $(BUILD)/screen-tests
 $(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
 		tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) \
-		$(CMOCKA_LIBS) $(CURSES_LIBS) $(GSL_LIBS) -lm
+		$(CMOCKA_LIBS) $(CURSES_LIBS) $(LIB_LIBS) -lm
 
 BENCH_KEYS = $(BUILD)/bench-keys
 $(BENCH_KEYS): tests/bench/keystroke.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
 		tests/bench/keystroke.c $(TUI_OBJ) $(LIB_A) \
-		$(CURSES_LIBS) $(GSL_LIBS) -lm
+		$(CURSES_LIBS) $(LIB_LIBS) -lm
 
 unit: test-deps $(UNIT_BIN)
 	$(UNIT_BIN)
@@ -110,7 +116,7 @@ e2e: test-deps all $(JSONCHECK) $(MANKEYS)
 
 MANKEYS = $(BUILD)/mankeys
 $(MANKEYS): tests/mankeys.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mankeys.c $(LIB_A) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mankeys.c $(LIB_A) $(LIB_LIBS) -lm
 
 JSONCHECK = $(BUILD)/jsoncheck
 $(JSONCHECK): tests/jsoncheck.c | $(BUILD)
@@ -135,7 +141,7 @@ sanitize:
 		CFLAGS="$(SAN_FLAGS)" LDFLAGS="$(SAN_FLAGS)"
 
 $(BENCH_BIN): tests/bench/bench.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -o $@ tests/bench/bench.c $(LIB_A) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -o $@ tests/bench/bench.c $(LIB_A) $(LIB_LIBS) -lm
 
 bench: all $(BENCH_BIN) $(BENCH_KEYS)
 	@sh .ci/deps bench
@@ -160,7 +166,7 @@ fuzz-lib:
 		CFLAGS="-O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link" $(FUZZ_LIB)
 $(FUZZ_BINS): build/fuzz/fuzz_%: tests/fuzz/fuzz_%.c fuzz-lib
 	$(FUZZ_CC) $(ALL_CFLAGS) -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $< \
-		$(FUZZ_LIB) $(GSL_LIBS) -lm
+		$(FUZZ_LIB) $(LIB_LIBS) -lm
 fuzz: $(FUZZ_BINS)
 	sh tests/fuzz/run.sh $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
@@ -168,7 +174,7 @@ fuzz: $(FUZZ_BINS)
 # a plain driver built with $(CC): no clang needed.
 REPLAY_BINS = $(FUZZ_TARGETS:%=$(BUILD)/replay_%)
 $(REPLAY_BINS): $(BUILD)/replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< tests/fuzz/replay.c $(LIB_A) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< tests/fuzz/replay.c $(LIB_A) $(LIB_LIBS) -lm
 fuzz-regress: $(REPLAY_BINS)
 	@for t in $(FUZZ_TARGETS); do \
 		set -- tests/fuzz/corpus/$$t; \
