@@ -64,6 +64,12 @@ double td_vertical_hz(const struct td_design *d);
 /* Returns TD_ROLL_OK or TD_ROLL_UNSTABLE; *hz is set only when OK. */
 enum td_roll_status td_roll(const struct td_design *d, double *hz,
     double *center_in);
+/* The roll frequency with the sign of the roll stiffness: positive
+ * exactly where td_roll() says OK, and then its frequency; negative, with
+ * the same formula on the stiffness's magnitude, where the carbody is
+ * unstable in roll.  Continuous through the loss of roll stability, which
+ * an optimiser needs.  Sets *center_in like td_roll(). */
+double td_roll_signed_hz(const struct td_design *d, double *center_in);
 
 /* The truck terms of Eq. 16-20 shared by every hunting calculation. */
 struct td_truck {

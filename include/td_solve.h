@@ -19,6 +19,9 @@ struct td_target {
  * name of the JSON output.  Returns 0, or TD_EX_USAGE with msg. */
 int td_arg_target(const char *arg, struct td_target *t, char *msg,
     size_t size);
+/* The same, the messages naming option opt ("--require"). */
+int td_arg_target_opt(const char *opt, const char *arg, struct td_target *t,
+    char *msg, size_t size);
 /* "hunting_mph >= 90" */
 void td_target_text(const struct td_target *t, char *buf, size_t size);
 

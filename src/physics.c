@@ -15,15 +15,15 @@ td_vertical_hz(const struct td_design *d)
 	return sqrt(V(d, VERTICAL_SPRING_RATE) / mc) / TD_PI;
 }
 
-enum td_roll_status
-td_roll(const struct td_design *d, double *hz, double *center_in)
+double
+td_roll_signed_hz(const struct td_design *d, double *center_in)
 {
 	double kv = V(d, VERTICAL_SPRING_RATE), kr = V(d, ROLL_SPRING_RATE);
 	double ky = V(d, LATERAL_SPRING_RATE), h = V(d, CG_TO_LATERAL_SPRING);
 	double wc = V(d, CAR_WEIGHT), rho = V(d, CAR_ROLL_RADIUS);
 	double ls = V(d, VERTICAL_SPRING_SPACING) / 2;
 	double mc = wc / TD_G;
-	double k1, k2, r, ra, num;
+	double k1, k2, r, ra, num, f;
 
 	/* One centred valve per truck interconnects its air springs (roll
 	 * rate); independent valves give the vertical rate. */
@@ -45,9 +45,18 @@ td_roll(const struct td_design *d, double *hz, double *center_in)
 	ra = r - h;
 	*center_in = r;
 	num = 2 * (k1 + k2) * ls * ls + 2 * ky * ra * ra - wc * r;
-	if (!(num > 0))
+	f = sqrt(fabs(num) / (mc * (r * r + rho * rho))) / (2 * TD_PI);
+	return num > 0 ? f : -f;
+}
+
+enum td_roll_status
+td_roll(const struct td_design *d, double *hz, double *center_in)
+{
+	double f = td_roll_signed_hz(d, center_in);
+
+	if (!(f > 0))
 		return TD_ROLL_UNSTABLE;
-	*hz = sqrt(num / (mc * (r * r + rho * rho))) / (2 * TD_PI);
+	*hz = f;
 	return TD_ROLL_OK;
 }
 

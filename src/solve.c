@@ -16,6 +16,13 @@
 int
 td_arg_target(const char *arg, struct td_target *t, char *msg, size_t size)
 {
+	return td_arg_target_opt("--target", arg, t, msg, size);
+}
+
+int
+td_arg_target_opt(const char *opt, const char *arg, struct td_target *t,
+    char *msg, size_t size)
+{
 	const char *op = strpbrk(arg, "<>=");
 	const char *num;
 	size_t klen;
@@ -23,8 +30,8 @@ td_arg_target(const char *arg, struct td_target *t, char *msg, size_t size)
 	int si;
 
 	if (!op || op == arg) {
-		snprintf(msg, size, "--target expects OUTPUT=VALUE, OUTPUT>=VALUE or "
-		    "OUTPUT<=VALUE, got '%.80s'", arg);
+		snprintf(msg, size, "%s expects OUTPUT=VALUE, OUTPUT>=VALUE or "
+		    "OUTPUT<=VALUE, got '%.80s'", opt, arg);
 		return TD_EX_USAGE;
 	}
 	klen = (size_t)(op - arg);
@@ -35,8 +42,8 @@ td_arg_target(const char *arg, struct td_target *t, char *msg, size_t size)
 		t->op = op[0] == '>' ? TD_TGT_GE : TD_TGT_LE;
 		num = op + 2;
 	} else {
-		snprintf(msg, size, "--target: use >= or <=, not '%c', in '%.80s'",
-		    op[0], arg);
+		snprintf(msg, size, "%s: use >= or <=, not '%c', in '%.80s'",
+		    opt, op[0], arg);
 		return TD_EX_USAGE;
 	}
 	t->field = td_result_findn(arg, klen);
@@ -55,12 +62,12 @@ td_arg_target(const char *arg, struct td_target *t, char *msg, size_t size)
 			if (!td_rfields[i].is_text)
 				n += (size_t)snprintf(names + n, sizeof(names) - n,
 				    "%s%s", n ? ", " : "", td_rfields[i].name);
-		snprintf(msg, size, "--target: unknown output '%.*s' (use %s)",
+		snprintf(msg, size, "%s: unknown output '%.*s' (use %s)", opt,
 		    (int)(klen < 60 ? klen : 60), arg, names);
 		return TD_EX_USAGE;
 	}
 	if (td_num_parse(num, strlen(num), &v) != TD_NUM_OK) {
-		snprintf(msg, size, "--target: '%.40s' is not a number in '%.80s'",
+		snprintf(msg, size, "%s: '%.40s' is not a number in '%.80s'", opt,
 		    num, arg);
 		return TD_EX_USAGE;
 	}
