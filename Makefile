@@ -38,7 +38,8 @@ LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  src/units.c src/table.c $(OPT_SRC) \
 	  $(EDITOR_SRC)
 # The optimiser and the design map.
-OPT_SRC = src/round.c
+OPT_SRC = src/round.c src/optimize.c src/optimize_args.c src/optimize_solve.c \
+	  src/optimize_result.c
 # The editor's state, keys, line editor and undo: no curses either.
 EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
 	  src/editor_plot.c src/editor_recover.c src/lineedit.c src/undo.c
@@ -95,6 +96,11 @@ $(EDITOR_TESTS): tests/unit/test_editor.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_editor.c $(LIB_A) \
 		$(CMOCKA_LIBS) $(LIB_LIBS) -lm
 
+OPT_TESTS = $(BUILD)/optimize-tests
+$(OPT_TESTS): tests/unit/test_optimize.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_optimize.c $(LIB_A) \
+		$(CMOCKA_LIBS) $(LIB_LIBS) -lm
+
 SCREEN_TESTS = $(BUILD)/screen-tests
 $(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
@@ -127,12 +133,13 @@ check: test-deps all $(UNIT_BIN) $(JSONCHECK) $(MANKEYS)
 	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
 		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
 	$(EDITOR_TESTS)
+	$(OPT_TESTS)
 	$(SCREEN_TESTS)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/tmux.sh
 	$(MAKE) --no-print-directory fuzz-regress
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/faults.sh
 # The editor's tests, built before the recipe above runs.
-check: $(EDITOR_TESTS) $(SCREEN_TESTS)
+check: $(EDITOR_TESTS) $(SCREEN_TESTS) $(OPT_TESTS)
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
 SAN_FLAGS = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
