@@ -39,7 +39,7 @@ LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  $(EDITOR_SRC)
 # The optimiser and the design map.
 OPT_SRC = src/round.c src/optimize.c src/optimize_args.c src/optimize_solve.c \
-	  src/optimize_result.c
+	  src/optimize_result.c src/map.c src/map_svg.c src/map_text.c
 # The editor's state, keys, line editor and undo: no curses either.
 EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
 	  src/editor_plot.c src/editor_recover.c src/lineedit.c src/undo.c
@@ -101,6 +101,11 @@ $(OPT_TESTS): tests/unit/test_optimize.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_optimize.c $(LIB_A) \
 		$(CMOCKA_LIBS) $(LIB_LIBS) -lm
 
+MAP_TESTS = $(BUILD)/map-tests
+$(MAP_TESTS): tests/unit/test_map.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_map.c $(LIB_A) \
+		$(CMOCKA_LIBS) $(LIB_LIBS) -lm
+
 SCREEN_TESTS = $(BUILD)/screen-tests
 $(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
@@ -134,12 +139,13 @@ check: test-deps all $(UNIT_BIN) $(JSONCHECK) $(MANKEYS)
 		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
 	$(EDITOR_TESTS)
 	$(OPT_TESTS)
+	$(MAP_TESTS)
 	$(SCREEN_TESTS)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/tmux.sh
 	$(MAKE) --no-print-directory fuzz-regress
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/faults.sh
 # The editor's tests, built before the recipe above runs.
-check: $(EDITOR_TESTS) $(SCREEN_TESTS) $(OPT_TESTS)
+check: $(EDITOR_TESTS) $(SCREEN_TESTS) $(OPT_TESTS) $(MAP_TESTS)
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
 SAN_FLAGS = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all

@@ -64,10 +64,25 @@ void td_plot_axes(struct td_plot *p, int max_xticks, int max_yticks);
 #define TD_PLOT_TEXT_MIN_H 8
 size_t td_plot_text(const struct td_plot *p, int width, int height, int utf8,
     char *out, size_t size);
+/* The frame of such a text plot around cells drawn by the caller: the
+ * legend line (cut to the width), each plot row with its y tick label,
+ * the axis and cell(ctx, row, col, &o) for each of the width - 10 cells
+ * (which writes one character of one column at *o and advances it), the
+ * x ticks and the x label.  The axes are p's (xmin .. xmax, ymin .. ymax,
+ * the ticks, xlabel); the rest of p is not read.  Returns the bytes
+ * written, or 0 as td_plot_text(). */
+typedef void (*td_text_cell_fn)(void *ctx, int row, int col, char **o);
+size_t td_text_frame(const struct td_plot *p, int width, int height,
+    int utf8, const char *legend, td_text_cell_fn cell, void *ctx,
+    char *out, size_t size);
+/* Writes code point cp as UTF-8 at *o and advances it. */
+void td_utf8_put(char **o, unsigned cp);
 /* The column (0-based, in the whole text width) at which x is drawn. */
 int td_plot_text_column(const struct td_plot *p, int width, double x);
 
 /* The plot as a standalone SVG document. */
 void td_plot_svg(FILE *f, const struct td_plot *p);
+/* Text with the XML special characters escaped, for SVG. */
+void td_svg_text(FILE *f, const char *s);
 
 #endif

@@ -212,8 +212,8 @@ td_plot_axes(struct td_plot *p, int max_xticks, int max_yticks)
 #define MT 50
 #define MB 60
 
-static void
-xml_text(FILE *f, const char *s)
+void
+td_svg_text(FILE *f, const char *s)
 {
 	for (; *s; s++) {
 		switch (*s) {
@@ -265,10 +265,10 @@ td_plot_svg(FILE *f, const struct td_plot *p)
 	    "viewBox=\"0 0 %d %d\" font-family=\"sans-serif\" font-size=\"12\">\n",
 	    W, H, W, H);
 	fputs("<title>", f);
-	xml_text(f, p->title);
+	td_svg_text(f, p->title);
 	fputs("</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n", f);
 	fprintf(f, "<text x=\"%d\" y=\"24\" font-size=\"15\">", ML);
-	xml_text(f, p->title);
+	td_svg_text(f, p->title);
 	fputs("</text>\n", f);
 	/* axes, ticks and grid */
 	fprintf(f, "<g stroke=\"#ccc\" stroke-width=\"1\">\n");
@@ -295,10 +295,10 @@ td_plot_svg(FILE *f, const struct td_plot *p)
 	}
 	fprintf(f, "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">", (ML + W - MR) / 2,
 	    H - 16);
-	xml_text(f, p->xlabel);
+	td_svg_text(f, p->xlabel);
 	fprintf(f, "</text>\n<text transform=\"translate(20 %d) rotate(-90)\" "
 	    "text-anchor=\"middle\">", (MT + H - MB) / 2);
-	xml_text(f, p->ylabel);
+	td_svg_text(f, p->ylabel);
 	fputs("</text>\n", f);
 	/* reference lines */
 	for (int i = 0; i < p->nh; i++) {
@@ -307,7 +307,7 @@ td_plot_svg(FILE *f, const struct td_plot *p)
 		    "stroke=\"#c00\" stroke-dasharray=\"6 4\"/>\n<text x=\"%d\" "
 		    "y=\"%.1f\" fill=\"#c00\" text-anchor=\"end\">", ML, y, W - MR, y,
 		    W - MR - 4, y - 4);
-		xml_text(f, p->hline[i].label);
+		td_svg_text(f, p->hline[i].label);
 		fputs("</text>\n", f);
 	}
 	for (int i = 0; i < p->nv; i++) {
@@ -315,7 +315,7 @@ td_plot_svg(FILE *f, const struct td_plot *p)
 		fprintf(f, "<line x1=\"%.1f\" y1=\"%d\" x2=\"%.1f\" y2=\"%d\" "
 		    "stroke=\"#06c\" stroke-dasharray=\"6 4\"/>\n<text x=\"%.1f\" "
 		    "y=\"%d\" fill=\"#06c\">", x, MT, x, H - MB, x + 4, MT + 14 + 14 * i);
-		xml_text(f, p->vline[i].label);
+		td_svg_text(f, p->vline[i].label);
 		fputs("</text>\n", f);
 	}
 	/* the curve; gaps where there is no value */

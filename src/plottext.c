@@ -42,8 +42,8 @@ dot(struct canvas *c, int dx, int dy)
 	c->dots[dy / 4][dx / 2] |= bits[dy % 4][dx % 2];
 }
 
-static void
-put_utf8(char **o, unsigned cp)
+void
+td_utf8_put(char **o, unsigned cp)
 {
 	if (cp < 0x80) {
 		*(*o)++ = (char)cp;
@@ -68,11 +68,11 @@ tick_text(char *buf, size_t size, double v)
 }
 
 size_t
-td_plot_text(const struct td_plot *p, int width, int height, int utf8,
-    char *out, size_t size)
+td_text_frame(const struct td_plot *p, int width, int height, int utf8,
+    const char *legend, td_text_cell_fn cell, void *ctx, char *out,
+    size_t size)
 {
-	static struct canvas c;
-	char *o = out, legend[MAXW * 3];
+	char *o = out;
 	int h = height - 3, w = width - LEFT - 1; /* legend, 2 axis lines */
 	size_t need;
 
@@ -83,6 +83,104 @@ td_plot_text(const struct td_plot *p, int width, int height, int utf8,
 	/* worst case: 3 bytes a cell, a newline a line */
 	need = (size_t)height * ((size_t)width * 3 + 1) + 1;
 	if (size < need)
+		return 0;
+	{
+		/* the legend, cut to the width, counting columns, not bytes */
+		int cols = 0;
+		for (const unsigned char *s = (const unsigned char *)legend; *s; s++) {
+			if ((*s & 0xc0) != 0x80) {
+				if (cols == width)
+					break;
+				cols++;
+			}
+			*o++ = (char)*s;
+		}
+		while (cols++ < width)
+			*o++ = ' ';
+		*o++ = '\n';
+	}
+
+	/* the plot rows with the y ticks at their rows */
+	for (int y = 0; y < h; y++) {
+		char label[LEFT + 1] = "";
+		for (int t = 0; t < p->nyt; t++) {
+			int row = (int)lround((p->ymax - p->yt[t]) / (p->ymax - p->ymin) *
+			    (h - 1));
+			if (row == y)
+				tick_text(label, sizeof(label) - 1, p->yt[t]);
+		}
+		o += sprintf(o, "%*s", LEFT, label);
+		if (utf8)
+			td_utf8_put(&o, 0x2502);
+		else
+			*o++ = '|';
+		for (int x = 0; x < w; x++)
+			cell(ctx, y, x, &o);
+		*o++ = '\n';
+	}
+
+	/* x axis: ticks under their columns, then the label */
+	{
+		char row[MAXW + 1];
+		memset(row, ' ', (size_t)width);
+		row[width] = '\0';
+		for (int t = 0; t < p->nxt; t++) {
+			char label[16];
+			int col = td_plot_text_column(p, width, p->xt[t]), len;
+			tick_text(label, sizeof(label), p->xt[t]);
+			len = (int)strlen(label);
+			col -= len / 2;
+			if (col + len > width)
+				col = width - len;
+			if (col < 0 || (t && row[col > 0 ? col - 1 : 0] != ' '))
+				continue; /* no room: leave this tick out */
+			memcpy(row + col, label, (size_t)len);
+		}
+		o += sprintf(o, "%s\n", row);
+		o += sprintf(o, "%*s%-*.*s\n", LEFT + 1, "", width - LEFT - 1,
+		    width - LEFT - 1, p->xlabel);
+	}
+	*o = '\0';
+	return (size_t)(o - out);
+}
+
+struct plot_canvas {
+	const struct canvas *c;
+	int utf8;
+};
+
+static void
+plot_cell(void *ctx, int y, int x, char **o)
+{
+	const struct plot_canvas *pc = ctx;
+	char m = pc->c->mark[y][x];
+	unsigned char dots = pc->c->dots[y][x];
+	int utf8 = pc->utf8;
+
+	if (m == 'o')
+		td_utf8_put(o, utf8 ? 0x25cf : 'o');
+	else if (m == '|')
+		td_utf8_put(o, utf8 ? 0x2502 : '|');
+	else if (dots)
+		td_utf8_put(o, utf8 ? 0x2800 + dots : '*');
+	else if (m == '-')
+		td_utf8_put(o, utf8 ? 0x2500 : '-');
+	else
+		*(*o)++ = ' ';
+}
+
+size_t
+td_plot_text(const struct td_plot *p, int width, int height, int utf8,
+    char *out, size_t size)
+{
+	static struct canvas c;
+	struct plot_canvas pc = { &c, utf8 };
+	char legend[MAXW * 3];
+	int h = height - 3, w = width - LEFT - 1; /* legend, 2 axis lines */
+
+	if (width < TD_PLOT_TEXT_MIN_W || height < TD_PLOT_TEXT_MIN_H ||
+	    width > MAXW || h > MAXH || !(p->xmax > p->xmin) ||
+	    !(p->ymax > p->ymin))
 		return 0;
 	memset(&c, 0, sizeof(c));
 	c.w = w;
@@ -140,73 +238,6 @@ td_plot_text(const struct td_plot *p, int width, int height, int utf8,
 			snprintf(legend + n, sizeof(legend) - n, "%s%s current",
 			    p->nv || p->nh ? ", " : "", utf8 ? "●" : "o");
 	}
-	{
-		/* cut to the width, counting columns, not bytes */
-		int cols = 0;
-		for (const unsigned char *s = (const unsigned char *)legend; *s; s++) {
-			if ((*s & 0xc0) != 0x80) {
-				if (cols == width)
-					break;
-				cols++;
-			}
-			*o++ = (char)*s;
-		}
-		while (cols++ < width)
-			*o++ = ' ';
-		*o++ = '\n';
-	}
-
-	/* the plot rows with the y ticks at their rows */
-	for (int y = 0; y < h; y++) {
-		char label[LEFT + 1] = "";
-		for (int t = 0; t < p->nyt; t++) {
-			int row = (int)lround((p->ymax - p->yt[t]) / (p->ymax - p->ymin) *
-			    (h - 1));
-			if (row == y)
-				tick_text(label, sizeof(label) - 1, p->yt[t]);
-		}
-		o += sprintf(o, "%*s", LEFT, label);
-		if (utf8)
-			put_utf8(&o, 0x2502);
-		else
-			*o++ = '|';
-		for (int x = 0; x < w; x++) {
-			char m = c.mark[y][x];
-			if (m == 'o')
-				put_utf8(&o, utf8 ? 0x25cf : 'o');
-			else if (m == '|')
-				put_utf8(&o, utf8 ? 0x2502 : '|');
-			else if (c.dots[y][x])
-				put_utf8(&o, utf8 ? 0x2800 + c.dots[y][x] : '*');
-			else if (m == '-')
-				put_utf8(&o, utf8 ? 0x2500 : '-');
-			else
-				*o++ = ' ';
-		}
-		*o++ = '\n';
-	}
-
-	/* x axis: ticks under their columns, then the label */
-	{
-		char row[MAXW + 1];
-		memset(row, ' ', (size_t)width);
-		row[width] = '\0';
-		for (int t = 0; t < p->nxt; t++) {
-			char label[16];
-			int col = td_plot_text_column(p, width, p->xt[t]), len;
-			tick_text(label, sizeof(label), p->xt[t]);
-			len = (int)strlen(label);
-			col -= len / 2;
-			if (col + len > width)
-				col = width - len;
-			if (col < 0 || (t && row[col > 0 ? col - 1 : 0] != ' '))
-				continue; /* no room: leave this tick out */
-			memcpy(row + col, label, (size_t)len);
-		}
-		o += sprintf(o, "%s\n", row);
-		o += sprintf(o, "%*s%-*.*s\n", LEFT + 1, "", width - LEFT - 1,
-		    width - LEFT - 1, p->xlabel);
-	}
-	*o = '\0';
-	return (size_t)(o - out);
+	return td_text_frame(p, width, height, utf8, legend, plot_cell, &pc, out,
+	    size);
 }

@@ -1,0 +1,242 @@
+/* The design map in terminal cells and as text (td_map.h). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "td_map.h"
+#include "td_plot.h"
+
+#define LEFT 10 /* the y tick labels and the axis, as td_text_frame() */
+
+/* Dot (dx, dy), x 0 .. 2w - 1 and y 0 .. 4h - 1 from the top. */
+static void
+dot(struct td_map_cell *cells, int w, int h, int boundary, int dx, int dy)
+{
+	static const unsigned char bits[4][2] = {
+		{ 0x01, 0x08 }, { 0x02, 0x10 }, { 0x04, 0x20 }, { 0x40, 0x80 }
+	};
+	struct td_map_cell *c;
+
+	if (dx < 0 || dy < 0 || dx >= 2 * w || dy >= 4 * h)
+		return;
+	c = &cells[(dy / 4) * w + dx / 2];
+	if (boundary)
+		c->boundary |= bits[dy % 4][dx % 2];
+	else
+		c->contour |= bits[dy % 4][dx % 2];
+}
+
+static double
+dot_x(const struct td_map *m, int w, double x)
+{
+	return (x - m->xlo) / (m->xhi - m->xlo) * (2 * w - 1);
+}
+
+static double
+dot_y(const struct td_map *m, int h, double y)
+{
+	return (m->yhi - y) / (m->yhi - m->ylo) * (4 * h - 1);
+}
+
+/* Writes text over the cells from column col of row, when every cell is
+ * free of other marks; returns 0 when it did. */
+static int
+label(struct td_map_cell *cells, int w, int h, int row, int col,
+    const char *text, enum td_map_mark kind)
+{
+	int n = (int)strlen(text);
+
+	if (row < 0 || row >= h || col < 0 || col + n > w)
+		return -1;
+	for (int k = -1; k <= n; k++)
+		if (col + k >= 0 && col + k < w && cells[row * w + col + k].mark)
+			return -1;
+	for (int k = 0; k < n; k++) {
+		cells[row * w + col + k].mark = (unsigned char)kind;
+		cells[row * w + col + k].ch = text[k];
+	}
+	return 0;
+}
+
+static void
+point(const struct td_map *m, struct td_map_cell *cells, int w, int h,
+    double x, double y, enum td_map_mark kind, char ch)
+{
+	int col, row;
+
+	if (x < m->xlo || x > m->xhi || y < m->ylo || y > m->yhi)
+		return;
+	col = (int)(dot_x(m, w, x) + 0.5) / 2;
+	row = (int)(dot_y(m, h, y) + 0.5) / 4;
+	if (col >= 0 && col < w && row >= 0 && row < h) {
+		cells[row * w + col].mark = (unsigned char)kind;
+		cells[row * w + col].ch = ch;
+	}
+}
+
+void
+td_map_cells(const struct td_map *m, int w, int h, struct td_map_cell *cells)
+{
+	memset(cells, 0, sizeof(*cells) * (size_t)w * (size_t)h);
+	/* the broken region, at each cell's centre */
+	for (int row = 0; row < h; row++)
+		for (int col = 0; col < w; col++) {
+			double x = m->xlo + (col + 0.5) / w * (m->xhi - m->xlo);
+			double y = m->yhi - (row + 0.5) / h * (m->yhi - m->ylo);
+			cells[row * w + col].broken = td_map_broken_at(m, x, y) != 0;
+		}
+	/* the lines, each piece as a run of dots */
+	for (int i = 0; i < m->nlines; i++) {
+		const struct td_map_line *l = &m->line[i];
+		for (int k = 0; k < l->nseg; k++) {
+			const struct td_map_seg *s = &m->seg[l->first + k];
+			double fx = dot_x(m, w, s->x0), fy = dot_y(m, h, s->y0);
+			double gx = dot_x(m, w, s->x1), gy = dot_y(m, h, s->y1);
+			int steps = (int)fmax(fabs(gx - fx), fabs(gy - fy)) + 1;
+			for (int t = 0; t <= steps; t++)
+				dot(cells, w, h, l->is_boundary,
+				    (int)lround(fx + (gx - fx) * t / steps),
+				    (int)lround(fy + (gy - fy) * t / steps));
+		}
+	}
+	point(m, cells, w, h, m->cur_x, m->cur_y, TD_MAP_CURRENT, 'o');
+	if (m->has_optimum)
+		point(m, cells, w, h, m->opt_x, m->opt_y, TD_MAP_OPTIMUM, '*');
+	/* labels where they fit: a contour's value left of its rightmost
+	 * point, a boundary's name at its middle piece */
+	for (int i = 0; i < m->nlines; i++) {
+		const struct td_map_line *l = &m->line[i];
+		const struct td_map_seg *s = m->seg + l->first;
+		char text[64];
+		int at = 0, row, col;
+		if (l->nseg == 0)
+			continue;
+		snprintf(text, sizeof(text), "%s", l->label);
+		if (!l->is_boundary) {
+			char *sp = strchr(text, ' ');
+			if (sp)
+				*sp = '\0'; /* the unit is in the legend */
+			for (int k = 1; k < l->nseg; k++)
+				if (fmax(s[k].x0, s[k].x1) > fmax(s[at].x0, s[at].x1))
+					at = k;
+		} else {
+			at = l->nseg / 2;
+		}
+		row = (int)(dot_y(m, h, s[at].y0) + 0.5) / 4;
+		col = (int)(dot_x(m, w, fmax(s[at].x0, s[at].x1)) + 0.5) / 2;
+		if (l->is_boundary) {
+			col -= (int)strlen(text) / 2;
+			if (col + (int)strlen(text) > w)
+				col = w - (int)strlen(text);
+		} else {
+			col -= (int)strlen(text);
+		}
+		if (col < 0)
+			col = 0;
+		/* on the row of the point, else just above or below it */
+		if (label(cells, w, h, row, col, text, l->is_boundary ?
+		    TD_MAP_BOUNDARY_LABEL : TD_MAP_LABEL) != 0 &&
+		    label(cells, w, h, row - 1, col, text, l->is_boundary ?
+		    TD_MAP_BOUNDARY_LABEL : TD_MAP_LABEL) != 0)
+			label(cells, w, h, row + 1, col, text, l->is_boundary ?
+			    TD_MAP_BOUNDARY_LABEL : TD_MAP_LABEL);
+	}
+}
+
+/* ---- as text ---- */
+
+struct text_ctx {
+	const struct td_map_cell *cells;
+	int w, utf8;
+};
+
+static void
+map_cell(void *data, int row, int col, char **o)
+{
+	const struct text_ctx *t = data;
+	const struct td_map_cell *c = &t->cells[row * t->w + col];
+	unsigned dots = c->contour | c->boundary;
+
+	if (c->mark == TD_MAP_CURRENT && t->utf8)
+		td_utf8_put(o, 0x25cf);
+	else if (c->mark)
+		*(*o)++ = c->ch;
+	else if (dots && t->utf8)
+		td_utf8_put(o, 0x2800 + dots);
+	else if (c->boundary)
+		*(*o)++ = '#';
+	else if (c->contour)
+		*(*o)++ = '.';
+	else if (c->broken)
+		td_utf8_put(o, t->utf8 ? 0x2591 : '/');
+	else
+		*(*o)++ = ' ';
+}
+
+/* The axes of the map in the units shown, as a text plot's. */
+static void
+map_axes(const struct td_map *m, struct td_plot *p, int w, int h)
+{
+	enum td_dim xd = td_params[m->xid].dim, yd = td_params[m->yid].dim;
+	double t[TD_PLOT_TICKS], a, z;
+	int n;
+
+	p->xmin = td_to_units(m->xlo, xd, m->units);
+	p->xmax = td_to_units(m->xhi, xd, m->units);
+	p->ymin = td_to_units(m->ylo, yd, m->units);
+	p->ymax = td_to_units(m->yhi, yd, m->units);
+	a = p->xmin;
+	z = p->xmax;
+	n = td_nice_ticks(&a, &z, w / 12 > 2 ? w / 12 : 2, t);
+	p->nxt = 0;
+	for (int i = 0; i < n; i++)
+		if (t[i] >= p->xmin && t[i] <= p->xmax)
+			p->xt[p->nxt++] = t[i];
+	a = p->ymin;
+	z = p->ymax;
+	n = td_nice_ticks(&a, &z, h / 3 > 2 ? h / 3 : 2, t);
+	p->nyt = 0;
+	for (int i = 0; i < n; i++)
+		if (t[i] >= p->ymin && t[i] <= p->ymax)
+			p->yt[p->nyt++] = t[i];
+	snprintf(p->xlabel, sizeof(p->xlabel), "%s", m->xlabel);
+}
+
+size_t
+td_map_text(const struct td_map *m, int width, int height, int utf8,
+    char *out, size_t size)
+{
+	struct td_plot p;
+	int w = width - LEFT, h = height - 3;
+	struct td_map_cell *cells;
+	struct text_ctx t;
+	char legend[1024];
+	size_t n, len;
+
+	if (width < TD_PLOT_TEXT_MIN_W || height < TD_PLOT_TEXT_MIN_H)
+		return 0;
+	cells = malloc(sizeof(*cells) * (size_t)w * (size_t)h);
+	if (!cells)
+		return 0;
+	td_map_cells(m, w, h, cells);
+	memset(&p, 0, sizeof(p));
+	map_axes(m, &p, w, h);
+	n = (size_t)snprintf(legend, sizeof(legend), "%s %s, contours: %s",
+	    utf8 ? "↑" : "^", m->ylabel, m->zlabel);
+	for (int i = 0; i < m->nlines && n < sizeof(legend); i++)
+		if (m->line[i].is_boundary)
+			n += (size_t)snprintf(legend + n, sizeof(legend) - n, "%s%s",
+			    n ? ", " : "", m->line[i].label);
+	if (n < sizeof(legend))
+		n += (size_t)snprintf(legend + n, sizeof(legend) - n, "; %s breaks, "
+		    "%s current%s", utf8 ? "░" : "/", utf8 ? "●" : "o",
+		    m->has_optimum ? ", * optimum" : "");
+	t.cells = cells;
+	t.w = w;
+	t.utf8 = utf8;
+	len = td_text_frame(&p, width, height, utf8, legend, map_cell, &t, out,
+	    size);
+	free(cells);
+	return len;
+}
