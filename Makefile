@@ -156,9 +156,14 @@ sanitize:
 $(BENCH_BIN): tests/bench/bench.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -o $@ tests/bench/bench.c $(LIB_A) $(LIB_LIBS) -lm
 
-bench: all $(BENCH_BIN) $(BENCH_KEYS)
+BENCH_OPT = $(BUILD)/bench-optimize
+$(BENCH_OPT): tests/bench/optimize.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) -O2 -o $@ tests/bench/optimize.c $(LIB_A) $(LIB_LIBS) -lm
+
+bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_OPT)
 	@sh .ci/deps bench
 	$(BENCH_BIN)
+	$(BENCH_OPT)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/sweep.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/load.sh
 	BENCH_KEYS=$(CURDIR)/$(BENCH_KEYS) sh tests/bench/editor.sh
