@@ -84,6 +84,11 @@ void td_map_default_axes(const struct td_design *d,
     const struct td_opt_problem *p, int *xid, double *xlo, double *xhi,
     int *yid, double *ylo, double *yhi);
 
+/* Where line i's label goes: the index into seg[] of the piece it
+ * names (a contour at its rightmost piece, each boundary at a different
+ * place across the map so that their names do not overlap), or -1. */
+int td_map_label_at(const struct td_map *m, int i);
+
 /* The constraints broken at (x, y), as bits of cons[] (the nearest node),
  * and the result there (NAN, INFINITY as in val). */
 unsigned td_map_broken_at(const struct td_map *m, double x, double y);

@@ -50,6 +50,9 @@ void td_plot_output(const struct td_design *d, int id, int field, int n,
 /* Ticks at 1, 2 or 5 times a power of ten covering [lo, hi], at most max;
  * widens lo and hi to the outer ticks.  Returns the count. */
 int td_nice_ticks(double *lo, double *hi, int max, double *ticks);
+/* The same ticks for an axis that keeps its range: those within [lo,
+ * hi].  Returns the count. */
+int td_ticks_within(double lo, double hi, int max, double *ticks);
 /* Sets the axis ranges and ticks from the data and lines. */
 void td_plot_axes(struct td_plot *p, int max_xticks, int max_yticks);
 
@@ -84,5 +87,10 @@ int td_plot_text_column(const struct td_plot *p, int width, double x);
 void td_plot_svg(FILE *f, const struct td_plot *p);
 /* Text with the XML special characters escaped, for SVG. */
 void td_svg_text(FILE *f, const char *s);
+/* The start of an SVG document of that size: the XML declaration, the
+ * svg element, its title, a white background and the title written at
+ * (title_x, 24). */
+void td_svg_begin(FILE *f, int width, int height, int title_x,
+    const char *title);
 
 #endif

@@ -133,7 +133,7 @@ fill(struct td_map *m, int i0, int j0, int i1, int j1)
 			int idx = j * m->nx + i;
 			double u = (double)(i - i0) / (i1 - i0);
 			double w = (double)(j - j0) / (j1 - j0);
-			double f[4] = { (1 - u) * (1 - w), u * (1 - w), (1 - u) * w, u * w };
+			const double f[4] = { (1 - u) * (1 - w), u * (1 - w), (1 - u) * w, u * w };
 			double v = 0;
 			if (m->exact[idx] == 2)
 				continue;
@@ -229,7 +229,7 @@ choose_levels(struct td_map *m)
 /* ---- marching squares ---- */
 
 static double
-at(const struct td_map *m, int line, int idx)
+line_value(const struct td_map *m, int line, int idx)
 {
 	const struct td_map_line *l = &m->line[line];
 	if (l->is_boundary)
@@ -277,7 +277,7 @@ march(struct td_map *m, int line, const int *cells, int ncells)
 		int c = 0;
 		signed char e[4];
 		for (int k = 0; k < 4; k++) {
-			v[k] = at(m, line, id[k]);
+			v[k] = line_value(m, line, id[k]);
 			if (!isfinite(v[k]))
 				break;
 			c |= (v[k] >= lev) << k;
@@ -339,7 +339,7 @@ static int
 crossed_cells(const struct td_map *m, int **cells)
 {
 	int n = 0, nc = (m->nx - 1) * (m->ny - 1);
-	unsigned *key = malloc(sizeof(*key) * (size_t)m->nx * (size_t)m->ny);
+	unsigned *key = calloc((size_t)m->nx * (size_t)m->ny, sizeof(*key));
 
 	*cells = malloc(sizeof(**cells) * (size_t)nc);
 	if (!key || !*cells) {
@@ -531,6 +531,35 @@ td_map_compute(struct td_map *m, const struct td_design *d,
 	return 0;
 }
 
+int
+td_map_label_at(const struct td_map *m, int i)
+{
+	const struct td_map_line *l = &m->line[i];
+	const struct td_map_seg *s = m->seg + l->first;
+	double want;
+	int at = 0, nb = 0, b = 0;
+
+	if (i < 0 || i >= m->nlines || l->nseg == 0)
+		return -1;
+	if (!l->is_boundary) {
+		for (int k = 1; k < l->nseg; k++)
+			if (fmax(s[k].x0, s[k].x1) > fmax(s[at].x0, s[at].x1))
+				at = k;
+		return l->first + at;
+	}
+	for (int k = 0; k < m->nlines; k++)
+		if (m->line[k].is_boundary) {
+			b += k < i;
+			nb++;
+		}
+	want = m->xlo + (m->xhi - m->xlo) * (b + 1) / (nb + 1);
+	for (int k = 1; k < l->nseg; k++)
+		if (fabs((s[k].x0 + s[k].x1) / 2 - want) <
+		    fabs((s[at].x0 + s[at].x1) / 2 - want))
+			at = k;
+	return l->first + at;
+}
+
 void
 td_map_set_optimum(struct td_map *m, const struct td_design *opt)
 {
@@ -570,7 +599,7 @@ void
 td_map_default_axes(const struct td_design *d, const struct td_opt_problem *p,
     int *xid, double *xlo, double *xhi, int *yid, double *ylo, double *yhi)
 {
-	struct td_opt_var ax[2];
+	struct td_opt_var ax[2] = { { 0 } };
 	int n = 0;
 
 	for (int i = 0; p && i < p->nvar && n < 2; i++)

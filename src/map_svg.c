@@ -8,10 +8,10 @@
 #include "td_plot.h"
 #include "td_round.h"
 
-#define W 760
+#define W 800
 #define H 520
 #define ML 90  /* y ticks and label */
-#define MR 200 /* the legend */
+#define MR 230 /* the legend */
 #define MT 50
 #define MB 60
 #define PW (W - ML - MR)
@@ -30,49 +30,29 @@ sy(const struct td_map *m, double y)
 	return MT + PH - (y - m->ylo) / (m->yhi - m->ylo) * PH;
 }
 
-/* Ticks at round values in the units shown, within the range. */
-static int
-axis_ticks(double lo, double hi, enum td_dim dim, enum td_units u,
-    double *ticks)
-{
-	double a = td_to_units(lo, dim, u), z = td_to_units(hi, dim, u);
-	double t[TD_PLOT_TICKS], dlo = a, dhi = z;
-	int n = td_nice_ticks(&a, &z, 7, t), k = 0;
-
-	for (int i = 0; i < n; i++)
-		if (t[i] >= dlo - 1e-9 * fabs(dhi - dlo) &&
-		    t[i] <= dhi + 1e-9 * fabs(dhi - dlo))
-			ticks[k++] = t[i];
-	return k;
-}
-
 static void
 axes(FILE *f, const struct td_map *m)
 {
-	enum td_dim xd = td_params[m->xid].dim, yd = td_params[m->yid].dim;
 	double t[TD_PLOT_TICKS];
 	char num[TD_NUM_BUF];
-	int n;
 
 	fprintf(f, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" "
 	    "fill=\"none\" stroke=\"black\"/>\n", ML, MT, PW, PH);
-	n = axis_ticks(m->xlo, m->xhi, xd, m->units, t);
-	for (int i = 0; i < n; i++) {
-		double x = sx(m, td_from_units(t[i], xd, m->units));
-		td_round_format(t[i], 6, num);
-		fprintf(f, "<line x1=\"%.1f\" y1=\"%d\" x2=\"%.1f\" y2=\"%d\" "
-		    "stroke=\"black\"/>\n<text x=\"%.1f\" y=\"%d\" "
-		    "text-anchor=\"middle\">%s</text>\n", x, MT + PH, x, MT + PH + 5,
-		    x, MT + PH + 19, num);
-	}
-	n = axis_ticks(m->ylo, m->yhi, yd, m->units, t);
-	for (int i = 0; i < n; i++) {
-		double y = sy(m, td_from_units(t[i], yd, m->units));
-		td_round_format(t[i], 6, num);
-		fprintf(f, "<line x1=\"%d\" y1=\"%.1f\" x2=\"%d\" y2=\"%.1f\" "
-		    "stroke=\"black\"/>\n<text x=\"%d\" y=\"%.1f\" "
-		    "text-anchor=\"end\">%s</text>\n", ML - 5, y, ML, y, ML - 8, y + 4,
-		    num);
+	/* ticks at round values in the units shown: x, then y */
+	for (int a = 0; a < 2; a++) {
+		enum td_dim dim = td_params[a ? m->yid : m->xid].dim;
+		int n = td_ticks_within(td_to_units(a ? m->ylo : m->xlo, dim, m->units),
+		    td_to_units(a ? m->yhi : m->xhi, dim, m->units), 7, t);
+		for (int i = 0; i < n; i++) {
+			double v = td_from_units(t[i], dim, m->units);
+			double x = a ? ML : sx(m, v), y = a ? sy(m, v) : MT + PH;
+			td_round_format(t[i], 6, num);
+			fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" "
+			    "y2=\"%.1f\" stroke=\"black\"/>\n<text x=\"%.1f\" y=\"%.1f\" "
+			    "text-anchor=\"%s\">%s</text>\n", x - 5 * a, y, x,
+			    y + 5 * !a, x - 8 * a, y + (a ? 4 : 19), a ? "end" : "middle",
+			    num);
+		}
 	}
 	fprintf(f, "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">", ML + PW / 2,
 	    H - 16);
@@ -112,30 +92,39 @@ regions(FILE *f, const struct td_map *m)
 		fputs("\"/>\n", f);
 }
 
-/* A line's pieces as one path, and its label at its rightmost piece
- * (a contour) or at its middle piece (a boundary). */
+/* A line's pieces as one path. */
 static void
 line(FILE *f, const struct td_map *m, const struct td_map_line *l)
 {
 	const struct td_map_seg *s = m->seg + l->first;
-	int at = l->nseg / 2;
 
 	if (l->nseg == 0)
 		return;
 	fprintf(f, "<path fill=\"none\" stroke=\"%s\" stroke-width=\"%s\" d=\"",
 	    l->is_boundary ? "#c00" : "#333", l->is_boundary ? "2" : "1.2");
-	for (int k = 0; k < l->nseg; k++) {
+	for (int k = 0; k < l->nseg; k++)
 		fprintf(f, "%sM%.2f %.2fL%.2f %.2f", k ? " " : "", sx(m, s[k].x0),
 		    sy(m, s[k].y0), sx(m, s[k].x1), sy(m, s[k].y1));
-		if (!l->is_boundary && fmax(s[k].x0, s[k].x1) >
-		    fmax(s[at].x0, s[at].x1))
-			at = k;
-	}
 	fputs("\"/>\n", f);
+}
+
+/* Line i's label at its place, kept inside the plot. */
+static void
+label(FILE *f, const struct td_map *m, int i)
+{
+	const struct td_map_line *l = &m->line[i];
+	int at = td_map_label_at(m, i);
+	double x, y;
+
+	if (at < 0)
+		return;
+	x = sx(m, (m->seg[at].x0 + m->seg[at].x1) / 2) - (l->is_boundary ? 0 : 3);
+	y = sy(m, (m->seg[at].y0 + m->seg[at].y1) / 2) - 3;
+	x = fmin(fmax(x, ML + (l->is_boundary ? 70 : 40)), ML + PW - 3);
+	y = fmin(fmax(y, MT + 12), MT + PH - 3);
 	fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" fill=\"%s\" "
-	    "text-anchor=\"%s\">", sx(m, (s[at].x0 + s[at].x1) / 2) -
-	    (l->is_boundary ? 0 : 3), sy(m, (s[at].y0 + s[at].y1) / 2) - 3,
-	    l->is_boundary ? "#c00" : "#333", l->is_boundary ? "middle" : "end");
+	    "text-anchor=\"%s\">", x, y, l->is_boundary ? "#c00" : "#333",
+	    l->is_boundary ? "middle" : "end");
 	td_svg_text(f, l->label);
 	fputs("</text>\n", f);
 }
@@ -162,7 +151,7 @@ legend(FILE *f, const struct td_map *m)
 	y += 20;
 	fprintf(f, "<rect x=\"%d\" y=\"%d\" width=\"20\" height=\"12\" "
 	    "fill=\"url(#hatch)\" stroke=\"#c00\"/>\n<text x=\"%d\" y=\"%d\">"
-	    "breaks a band or a requirement</text>\n", x, y - 6, x + 26, y + 4);
+	    "breaks a band or requirement</text>\n", x, y - 6, x + 26, y + 4);
 	for (int i = 0; i < m->nlines; i++) {
 		if (!m->line[i].is_boundary)
 			continue;
@@ -191,22 +180,14 @@ legend(FILE *f, const struct td_map *m)
 void
 td_map_svg(FILE *f, const struct td_map *m)
 {
-	fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-	    "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" "
-	    "viewBox=\"0 0 %d %d\" font-family=\"sans-serif\" font-size=\"12\">\n",
-	    W, H, W, H);
-	fputs("<title>", f);
-	td_svg_text(f, m->title);
-	fputs("</title>\n<defs>\n<pattern id=\"hatch\" width=\"8\" height=\"8\" "
+	td_svg_begin(f, W, H, ML, m->title);
+	fputs("<defs>\n<pattern id=\"hatch\" width=\"8\" height=\"8\" "
 	    "patternUnits=\"userSpaceOnUse\">\n<path d=\"M0 8L8 0M-2 2L2 -2M6 10L10 6\" "
 	    "stroke=\"#c00\" stroke-opacity=\"0.5\"/>\n</pattern>\n"
 	    "<clipPath id=\"plot\">\n", f);
 	fprintf(f, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\"/>\n"
 	    "</clipPath>\n</defs>\n", ML, MT, PW, PH);
-	fputs("<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n", f);
-	fprintf(f, "<text x=\"%d\" y=\"24\" font-size=\"15\">", ML);
-	td_svg_text(f, m->title);
-	fputs("</text>\n<g clip-path=\"url(#plot)\">\n", f);
+	fputs("<g clip-path=\"url(#plot)\">\n", f);
 	regions(f, m);
 	for (int i = 0; i < m->nlines; i++)
 		line(f, m, &m->line[i]);
@@ -215,6 +196,8 @@ td_map_svg(FILE *f, const struct td_map *m)
 	if (m->has_optimum)
 		point(f, m, m->opt_x, m->opt_y, "#06c");
 	fputs("</g>\n", f);
+	for (int i = 0; i < m->nlines; i++)
+		label(f, m, i);
 	axes(f, m);
 	legend(f, m);
 	fputs("</svg>\n", f);

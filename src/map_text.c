@@ -104,43 +104,35 @@ td_map_cells(const struct td_map *m, int w, int h, struct td_map_cell *cells)
 	if (m->has_optimum)
 		point(m, cells, w, h, m->opt_x, m->opt_y, TD_MAP_OPTIMUM, '*');
 	/* labels where they fit: a contour's value left of its rightmost
-	 * point, a boundary's name at its middle piece */
+	 * point, a boundary's name across it */
 	for (int i = 0; i < m->nlines; i++) {
 		const struct td_map_line *l = &m->line[i];
-		const struct td_map_seg *s = m->seg + l->first;
+		int at = td_map_label_at(m, i), row, col, len;
+		enum td_map_mark kind = l->is_boundary ? TD_MAP_BOUNDARY_LABEL :
+		    TD_MAP_LABEL;
 		char text[64];
-		int at = 0, row, col;
-		if (l->nseg == 0)
+		if (at < 0)
 			continue;
 		snprintf(text, sizeof(text), "%s", l->label);
 		if (!l->is_boundary) {
 			char *sp = strchr(text, ' ');
 			if (sp)
 				*sp = '\0'; /* the unit is in the legend */
-			for (int k = 1; k < l->nseg; k++)
-				if (fmax(s[k].x0, s[k].x1) > fmax(s[at].x0, s[at].x1))
-					at = k;
-		} else {
-			at = l->nseg / 2;
 		}
-		row = (int)(dot_y(m, h, s[at].y0) + 0.5) / 4;
-		col = (int)(dot_x(m, w, fmax(s[at].x0, s[at].x1)) + 0.5) / 2;
-		if (l->is_boundary) {
-			col -= (int)strlen(text) / 2;
-			if (col + (int)strlen(text) > w)
-				col = w - (int)strlen(text);
-		} else {
-			col -= (int)strlen(text);
-		}
+		len = (int)strlen(text);
+		row = (int)(dot_y(m, h, (m->seg[at].y0 + m->seg[at].y1) / 2) + 0.5) / 4;
+		col = (int)(dot_x(m, w, l->is_boundary ?
+		    (m->seg[at].x0 + m->seg[at].x1) / 2 :
+		    fmax(m->seg[at].x0, m->seg[at].x1)) + 0.5) / 2;
+		col -= l->is_boundary ? len / 2 : len;
+		if (col + len > w)
+			col = w - len;
 		if (col < 0)
 			col = 0;
 		/* on the row of the point, else just above or below it */
-		if (label(cells, w, h, row, col, text, l->is_boundary ?
-		    TD_MAP_BOUNDARY_LABEL : TD_MAP_LABEL) != 0 &&
-		    label(cells, w, h, row - 1, col, text, l->is_boundary ?
-		    TD_MAP_BOUNDARY_LABEL : TD_MAP_LABEL) != 0)
-			label(cells, w, h, row + 1, col, text, l->is_boundary ?
-			    TD_MAP_BOUNDARY_LABEL : TD_MAP_LABEL);
+		if (label(cells, w, h, row, col, text, kind) != 0 &&
+		    label(cells, w, h, row - 1, col, text, kind) != 0)
+			label(cells, w, h, row + 1, col, text, kind);
 	}
 }
 
@@ -179,27 +171,13 @@ static void
 map_axes(const struct td_map *m, struct td_plot *p, int w, int h)
 {
 	enum td_dim xd = td_params[m->xid].dim, yd = td_params[m->yid].dim;
-	double t[TD_PLOT_TICKS], a, z;
-	int n;
 
 	p->xmin = td_to_units(m->xlo, xd, m->units);
 	p->xmax = td_to_units(m->xhi, xd, m->units);
 	p->ymin = td_to_units(m->ylo, yd, m->units);
 	p->ymax = td_to_units(m->yhi, yd, m->units);
-	a = p->xmin;
-	z = p->xmax;
-	n = td_nice_ticks(&a, &z, w / 12 > 2 ? w / 12 : 2, t);
-	p->nxt = 0;
-	for (int i = 0; i < n; i++)
-		if (t[i] >= p->xmin && t[i] <= p->xmax)
-			p->xt[p->nxt++] = t[i];
-	a = p->ymin;
-	z = p->ymax;
-	n = td_nice_ticks(&a, &z, h / 3 > 2 ? h / 3 : 2, t);
-	p->nyt = 0;
-	for (int i = 0; i < n; i++)
-		if (t[i] >= p->ymin && t[i] <= p->ymax)
-			p->yt[p->nyt++] = t[i];
+	p->nxt = td_ticks_within(p->xmin, p->xmax, w / 12 > 2 ? w / 12 : 2, p->xt);
+	p->nyt = td_ticks_within(p->ymin, p->ymax, h / 3 > 2 ? h / 3 : 2, p->yt);
 	snprintf(p->xlabel, sizeof(p->xlabel), "%s", m->xlabel);
 }
 
@@ -229,7 +207,7 @@ td_map_text(const struct td_map *m, int width, int height, int utf8,
 			n += (size_t)snprintf(legend + n, sizeof(legend) - n, "%s%s",
 			    n ? ", " : "", m->line[i].label);
 	if (n < sizeof(legend))
-		n += (size_t)snprintf(legend + n, sizeof(legend) - n, "; %s breaks, "
+		snprintf(legend + n, sizeof(legend) - n, "; %s breaks, "
 		    "%s current%s", utf8 ? "░" : "/", utf8 ? "●" : "o",
 		    m->has_optimum ? ", * optimum" : "");
 	t.cells = cells;

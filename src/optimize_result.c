@@ -189,7 +189,7 @@ describe_unmet(struct opt_ctx *c, const struct td_design *d, enum td_units u,
 	    "no design within the bounds meets every constraint");
 	for (int i = 0; i < c->ncons; i++) {
 		struct td_opt_unmet *m;
-		char what[96], reach[96];
+		char what[96];
 		if (!(g[i] > 0))
 			continue;
 		m = &res->unmet[res->nunmet++];
@@ -201,6 +201,7 @@ describe_unmet(struct opt_ctx *c, const struct td_design *d, enum td_units u,
 		} else {
 			struct td_opt_objective f = { TD_OPT_RESULT, c->cons[i].field,
 			    TD_OPT_MAX };
+			char reach[96];
 			m->reached = td_opt_objective_value(&f, d, &res->results);
 			td_opt_value_text(&f, m->reached, u, reach, sizeof(reach));
 			snprintf(m->text, sizeof(m->text), "%s cannot be met: the "

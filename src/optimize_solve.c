@@ -200,7 +200,7 @@ opt_eval(struct opt_ctx *c, const double *t)
 static void
 eval_cached(struct opt_ctx *c, const double *t)
 {
-	if (!c->have_last || memcmp(t, c->last, sizeof(double) * (size_t)c->nx))
+	if (!c->have_last || memcmp(t, c->last, sizeof(double) * (size_t)c->nx) != 0)
 		opt_eval(c, t);
 }
 
@@ -268,7 +268,7 @@ static void
 polish(struct opt_ctx *c, const double *start, double step)
 {
 	nlopt_opt o = nlopt_create(NLOPT_LN_COBYLA, (unsigned)c->nx);
-	double t[TD_NPARAM], tol[TD_OPT_MAX_CONS] = { 0 }, f;
+	double t[TD_NPARAM], f;
 
 	if (!o)
 		return;
@@ -276,9 +276,11 @@ polish(struct opt_ctx *c, const double *start, double step)
 	nlopt_set_lower_bounds1(o, 0);
 	nlopt_set_upper_bounds1(o, 1);
 	nlopt_set_min_objective(o, objective_fn, c);
-	if (!c->least_phase && c->ncons > 0)
+	if (!c->least_phase && c->ncons > 0) {
+		double tol[TD_OPT_MAX_CONS] = { 0 };
 		nlopt_add_inequality_mconstraint(o, (unsigned)c->ncons,
 		    constraints_fn, c, tol);
+	}
 	nlopt_set_initial_step1(o, step);
 	nlopt_set_xtol_abs1(o, 1e-10);
 	nlopt_set_maxeval(o, 300 + 60 * c->nx);
@@ -327,7 +329,7 @@ opt_solve_box(struct opt_ctx *c, const double *t_cur, const double *t_hint)
 	 * optimum and a feasible sliver along a bound shows */
 	if (c->nx <= CORNER_DIMS)
 		for (int mask = 0; mask < 1 << c->nx; mask++) {
-			double t[TD_NPARAM];
+			double t[TD_NPARAM] = { 0 };
 			for (int k = 0; k < c->nx; k++)
 				t[k] = mask >> k & 1;
 			merit_fn((unsigned)c->nx, t, NULL, c);

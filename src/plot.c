@@ -169,6 +169,18 @@ td_nice_ticks(double *lo, double *hi, int max, double *ticks)
 	return n;
 }
 
+int
+td_ticks_within(double lo, double hi, int max, double *ticks)
+{
+	double a = lo, z = hi, t[TD_PLOT_TICKS], eps = 1e-9 * fabs(hi - lo);
+	int n = td_nice_ticks(&a, &z, max, t), k = 0;
+
+	for (int i = 0; i < n; i++)
+		if (t[i] >= lo - eps && t[i] <= hi + eps)
+			ticks[k++] = t[i];
+	return k;
+}
+
 void
 td_plot_axes(struct td_plot *p, int max_xticks, int max_yticks)
 {
@@ -256,20 +268,26 @@ tick_label(char *buf, double v)
 }
 
 void
+td_svg_begin(FILE *f, int width, int height, int title_x, const char *title)
+{
+	fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+	    "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" "
+	    "viewBox=\"0 0 %d %d\" font-family=\"sans-serif\" font-size=\"12\">\n",
+	    width, height, width, height);
+	fputs("<title>", f);
+	td_svg_text(f, title);
+	fputs("</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n", f);
+	fprintf(f, "<text x=\"%d\" y=\"24\" font-size=\"15\">", title_x);
+	td_svg_text(f, title);
+	fputs("</text>\n", f);
+}
+
+void
 td_plot_svg(FILE *f, const struct td_plot *p)
 {
 	int pen = 0;
 
-	fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-	    "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" "
-	    "viewBox=\"0 0 %d %d\" font-family=\"sans-serif\" font-size=\"12\">\n",
-	    W, H, W, H);
-	fputs("<title>", f);
-	td_svg_text(f, p->title);
-	fputs("</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n", f);
-	fprintf(f, "<text x=\"%d\" y=\"24\" font-size=\"15\">", ML);
-	td_svg_text(f, p->title);
-	fputs("</text>\n", f);
+	td_svg_begin(f, W, H, ML, p->title);
 	/* axes, ticks and grid */
 	fprintf(f, "<g stroke=\"#ccc\" stroke-width=\"1\">\n");
 	for (int i = 0; i < p->nxt; i++)

@@ -121,6 +121,17 @@ regions_case(struct td_design *d, struct td_opt_problem *p, int nx, int ny)
 	    sizeof(msg)), 0);
 }
 
+/* An optimum for the drawings: 11000 lb, 3500 lb/in. */
+static void
+set_optimum(const struct td_design *d)
+{
+	struct td_design opt = *d;
+
+	opt.v[TD_P_TRUCK_WEIGHT] = 11000;
+	opt.v[TD_P_LATERAL_SPRING_RATE] = 3500;
+	td_map_set_optimum(&map, &opt);
+}
+
 static void
 test_map_regions(void **state)
 {
@@ -185,7 +196,7 @@ test_map_regions(void **state)
 static void
 test_map_svg(void **state)
 {
-	struct td_design d, opt;
+	struct td_design d;
 	struct td_opt_problem p;
 	char path[] = "/tmp/truckdyn-map-XXXXXX", cmd[300], *text;
 	FILE *f;
@@ -195,10 +206,7 @@ test_map_svg(void **state)
 	(void)state;
 	td_map_init(&map);
 	regions_case(&d, &p, 121, 81);
-	opt = d;
-	opt.v[TD_P_TRUCK_WEIGHT] = 11000;
-	opt.v[TD_P_LATERAL_SPRING_RATE] = 3500;
-	td_map_set_optimum(&map, &opt);
+	set_optimum(&d);
 	fd = mkstemp(path);
 	assert_true(fd >= 0);
 	f = fdopen(fd, "w+");
@@ -240,7 +248,7 @@ static void
 test_map_text(void **state)
 {
 	static char out[120 * 40 * 3 + 64];
-	struct td_design d, opt;
+	struct td_design d;
 	struct td_opt_problem p;
 	struct td_map_cell cells[110 * 37];
 	int cur = 0, optimum = 0, hatched = 0;
@@ -248,10 +256,7 @@ test_map_text(void **state)
 	(void)state;
 	td_map_init(&map);
 	regions_case(&d, &p, 221, 149);
-	opt = d;
-	opt.v[TD_P_TRUCK_WEIGHT] = 11000;
-	opt.v[TD_P_LATERAL_SPRING_RATE] = 3500;
-	td_map_set_optimum(&map, &opt);
+	set_optimum(&d);
 	for (int utf8 = 0; utf8 < 2; utf8++) {
 		size_t len = td_map_text(&map, 120, 40, utf8, out, sizeof(out));
 		int lines = 0;
