@@ -39,7 +39,8 @@ LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  $(EDITOR_SRC)
 # The optimiser and the design map.
 OPT_SRC = src/round.c src/optimize.c src/optimize_args.c src/optimize_solve.c \
-	  src/optimize_result.c src/map.c src/map_svg.c src/map_text.c
+	  src/optimize_result.c src/map.c src/map_lines.c src/map_svg.c \
+	  src/map_text.c
 # The editor's state, keys, line editor and undo: no curses either.
 EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
 	  src/editor_plot.c src/editor_recover.c src/lineedit.c src/undo.c
