@@ -25,6 +25,8 @@ CURSES_CFLAGS = $(filter-out -D_XOPEN_SOURCE=% -D_DEFAULT_SOURCE,$(shell $(PKG_C
 CURSES_LIBS  := $(shell $(PKG_CONFIG) --libs ncursesw 2>/dev/null || echo -lncursesw)
 GSL_CFLAGS   := $(shell $(PKG_CONFIG) --cflags gsl 2>/dev/null)
 GSL_LIBS     := $(shell $(PKG_CONFIG) --libs gsl 2>/dev/null || echo -lgsl -lgslcblas)
+NLOPT_CFLAGS := $(shell $(PKG_CONFIG) --cflags nlopt 2>/dev/null)
+NLOPT_LIBS   := $(shell $(PKG_CONFIG) --libs nlopt 2>/dev/null || echo -lnlopt)
 CMOCKA_LIBS   = $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
 JANSSON_LIBS  = $(shell $(PKG_CONFIG) --libs jansson 2>/dev/null || echo -ljansson)
 # UDUNITS-2 parses typed units; Debian's package names it "udunits" to
@@ -33,15 +35,19 @@ UDUNITS_CFLAGS := $(shell $(PKG_CONFIG) --cflags udunits2 2>/dev/null || $(PKG_C
 UDUNITS_LIBS  := $(shell $(PKG_CONFIG) --libs udunits2 2>/dev/null || $(PKG_CONFIG) --libs udunits 2>/dev/null || echo -ludunits2)
 GMP_LIBS      = $(shell $(PKG_CONFIG) --libs gmp 2>/dev/null || echo -lgmp)
 # What every program linked with the library needs.
-LIB_LIBS = $(UDUNITS_LIBS) $(GSL_LIBS) -lm
+LIB_LIBS = $(UDUNITS_LIBS) $(NLOPT_LIBS) $(GSL_LIBS) -lm
 
 # The library: physics, parameters, presets, reports.  No curses here.
 LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
 	  src/units.c src/unitparse.c src/human.c src/typical.c src/table.c \
-	  src/save.c src/builtin.c \
+	  src/save.c src/builtin.c $(OPT_SRC) \
 	  $(EDITOR_SRC)
+# The optimiser and the design map.
+OPT_SRC = src/round.c src/optimize.c src/optimize_args.c src/optimize_solve.c \
+	  src/optimize_result.c src/map.c src/map_lines.c src/map_svg.c \
+	  src/map_text.c
 # The editor's state, keys, line editor and undo: no curses either.
 EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
 	  src/editor_plot.c src/editor_recover.c src/lineedit.c src/undo.c
@@ -70,7 +76,7 @@ test-deps:
 	@sh .ci/deps check
 
 $(BUILD)/%.o: src/%.c | $(BUILD)/config.h
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) $(NLOPT_CFLAGS) -MMD -MP -c $< -o $@
 
 .PHONY: FORCE
 $(BUILD)/config.h: FORCE | $(BUILD)
@@ -131,6 +137,16 @@ $(FINITE_TESTS): tests/unit/test_finite.c tests/unit/finite_check.h $(LIB_A) | $
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_finite.c $(LIB_A) \
 		$(CMOCKA_LIBS) $(LIB_LIBS)
 
+OPT_TESTS = $(BUILD)/optimize-tests
+$(OPT_TESTS): tests/unit/test_optimize.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_optimize.c $(LIB_A) \
+		$(CMOCKA_LIBS) $(LIB_LIBS)
+
+MAP_TESTS = $(BUILD)/map-tests
+$(MAP_TESTS): tests/unit/test_map.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_map.c $(LIB_A) \
+		$(CMOCKA_LIBS) $(LIB_LIBS)
+
 SCREEN_TESTS = $(BUILD)/screen-tests
 $(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
@@ -166,6 +182,8 @@ check: test-deps all $(UNIT_BIN) $(UNITS_TESTS) $(JSONCHECK) $(MANKEYS) $(MANTYP
 		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
 	$(EDITOR_TESTS)
 	$(FINITE_TESTS)
+	$(OPT_TESTS)
+	$(MAP_TESTS)
 	$(SCREEN_TESTS)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/tmux.sh
 	$(MAKE) --no-print-directory fuzz-regress
@@ -173,7 +191,7 @@ check: test-deps all $(UNIT_BIN) $(UNITS_TESTS) $(JSONCHECK) $(MANKEYS) $(MANTYP
 	MAKE="$(MAKE) --no-print-directory" BUILD=$(BUILD) BIN=$(BIN) \
 		CC="$(CC)" CFLAGS="$(CFLAGS)" LDFLAGS="$(LDFLAGS)" sh tests/install.sh
 # The editor's tests, built before the recipe above runs.
-check: $(EDITOR_TESTS) $(FINITE_TESTS) $(SCREEN_TESTS)
+check: $(EDITOR_TESTS) $(FINITE_TESTS) $(SCREEN_TESTS) $(OPT_TESTS) $(MAP_TESTS)
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
 SAN_FLAGS = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
@@ -188,10 +206,15 @@ BENCH_UNITS = $(BUILD)/bench-units
 $(BENCH_UNITS): tests/bench/units.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) -O2 -o $@ tests/bench/units.c $(LIB_A) $(LIB_LIBS)
 
-bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_UNITS)
+BENCH_OPT = $(BUILD)/bench-optimize
+$(BENCH_OPT): tests/bench/optimize.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) -O2 -o $@ tests/bench/optimize.c $(LIB_A) $(LIB_LIBS)
+
+bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_UNITS) $(BENCH_OPT)
 	@sh .ci/deps bench
 	$(BENCH_BIN)
 	$(BENCH_UNITS)
+	$(BENCH_OPT)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/sweep.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/load.sh
 	BENCH_KEYS=$(CURDIR)/$(BENCH_KEYS) sh tests/bench/editor.sh
