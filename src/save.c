@@ -279,10 +279,11 @@ cleanup_target(const char *tgt)
 		if (fd < 0)
 			continue;
 		/* A save in progress holds its lock; a file of another user, or
-		 * one made since this process started, is not ours to judge. */
+		 * one made since this process started, is not ours to judge.
+		 * Both times are known to the second: a second's margin. */
 		if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
 		    (st.st_uid == geteuid() || geteuid() == 0) &&
-		    st.st_mtime < start && flock(fd, LOCK_EX | LOCK_NB) == 0 &&
+		    st.st_mtime + 1 < start && flock(fd, LOCK_EX | LOCK_NB) == 0 &&
 		    unlink(full) == 0)
 			removed++;
 		close(fd);
