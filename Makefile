@@ -26,12 +26,14 @@ GSL_CFLAGS   := $(shell $(PKG_CONFIG) --cflags gsl 2>/dev/null)
 GSL_LIBS     := $(shell $(PKG_CONFIG) --libs gsl 2>/dev/null || echo -lgsl -lgslcblas)
 CMOCKA_LIBS   = $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
 JANSSON_LIBS  = $(shell $(PKG_CONFIG) --libs jansson 2>/dev/null || echo -ljansson)
+# The tolerance study evaluates its samples on every core.
+THREAD_LIBS   = -pthread
 
 # The library: physics, parameters, presets, reports.  No curses here.
 LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
-	  src/units.c src/table.c src/save.c \
+	  src/units.c src/table.c src/save.c src/optional.c src/cases.c src/cases_run.c \
 	  $(EDITOR_SRC)
 # The editor's state, keys, line editor and undo: no curses either.
 EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
@@ -95,6 +97,14 @@ $(FINITE_TESTS): tests/unit/test_finite.c tests/unit/finite_check.h $(LIB_A) | $
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_finite.c $(LIB_A) \
 		$(CMOCKA_LIBS) $(GSL_LIBS) -lm
 
+# The robustness suites: unstable bands and optional inputs, load cases,
+# tolerances (one binary each).
+ROBUST_NAMES = bands cases
+ROBUST_TESTS = $(ROBUST_NAMES:%=$(BUILD)/test-%)
+$(ROBUST_TESTS): $(BUILD)/test-%: tests/unit/test_%.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -DSRCDIR='"$(CURDIR)"' $(LDFLAGS) -o $@ $< \
+		$(LIB_A) $(CMOCKA_LIBS) $(JANSSON_LIBS) $(GSL_LIBS) $(THREAD_LIBS) -lm
+
 SCREEN_TESTS = $(BUILD)/screen-tests
 $(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
@@ -127,13 +137,14 @@ check: test-deps all $(UNIT_BIN) $(JSONCHECK) $(MANKEYS)
 	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
 		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
 	$(EDITOR_TESTS)
+	for t in $(ROBUST_TESTS); do $$t || exit 1; done
 	$(FINITE_TESTS)
 	$(SCREEN_TESTS)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/tmux.sh
 	$(MAKE) --no-print-directory fuzz-regress
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/faults.sh
 # The editor's tests, built before the recipe above runs.
-check: $(EDITOR_TESTS) $(FINITE_TESTS) $(SCREEN_TESTS)
+check: $(EDITOR_TESTS) $(FINITE_TESTS) $(SCREEN_TESTS) $(ROBUST_TESTS)
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
 SAN_FLAGS = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all

@@ -41,12 +41,38 @@
 	X(LATERAL_DAMPING, 17, "lateral_damping", "Lateral damper constant", "Dy", "lb-sec/in/truck", 413, TD_GE0, 1e-4, 1e12, TD_DIM_LIN_DAMP, "N·s/mm/truck") \
 	X(YAW_DAMPING, 18, "yaw_damping", "Yaw damper constant", "Dtheta", "in-lb-sec/rad/truck", 761000, TD_GE0, 1e-1, 1e18, TD_DIM_ROT_DAMP, "N·m·s/rad/truck")
 
+/* The optional inputs: equations of the thesis that its program does
+ * not use.  Declared as TD_PARAMS (item 0: not in the thesis's table;
+ * the default is a starting value for a design that gains the input, not
+ * a value assumed when it is absent).  A design says which it has
+ * (td_design.has); a preset, --set, JSON and CSV carry them only when
+ * present.
+ * - vertical_damping (Eq. 1-2): the damped vertical frequency and the
+ *   damping ratio; without it 30 % of critical is assumed (Eq. 3).
+ * - sidebearer_stiffness, sidebearer_damping, sidebearer_spacing
+ *   (Eq. 21-22): with the spacing, K_theta = 2 K_L L^2 and
+ *   D_theta = 2 D_L L^2 (L half the spacing) replace yaw_spring_rate and
+ *   yaw_damping, which are then derived.
+ * The defaults reproduce Table 1: 30 % of critical for the vertical
+ * damper, and side bearers 50 in apart giving its yaw values. */
+#define TD_OPTIONALS(X) \
+	X(VERTICAL_DAMPING, 0, "vertical_damping", "Vertical damper constant", "Dv", "lb-sec/in/spring", 206.6, TD_GE0, 1e-4, 1e12, TD_DIM_LIN_DAMP, "N·s/mm/spring") \
+	X(SIDEBEARER_STIFFNESS, 0, "sidebearer_stiffness", "Side bearer stiffness", "KL", "lb/in/bearer", 423.2, TD_GE0, 1e-3, 1e12, TD_DIM_LIN_STIFF, "N/mm/bearer") \
+	X(SIDEBEARER_DAMPING, 0, "sidebearer_damping", "Side bearer damping", "DL", "lb-sec/in/bearer", 608.8, TD_GE0, 1e-4, 1e12, TD_DIM_LIN_DAMP, "N·s/mm/bearer") \
+	X(SIDEBEARER_SPACING, 0, "sidebearer_spacing", "Side bearer spacing", "2L", "in", 50, TD_GT0, 1e-5, 1e9, TD_DIM_LENGTH, "mm")
+
+/* Input ids: the 18 of the thesis, 0 to TD_NPARAM - 1, then the optional
+ * ones up to TD_NINPUT - 1. */
 enum td_param_id {
 #define TD_X_ENUM(id, item, key, label, sym, unit, def, kind, lo, hi, dim, si) TD_P_##id,
 	TD_PARAMS(TD_X_ENUM)
+	TD_NPARAM,
+	TD_P_OPTIONAL_BEFORE_ = TD_NPARAM - 1,
+	TD_OPTIONALS(TD_X_ENUM)
 #undef TD_X_ENUM
-	TD_NPARAM
+	TD_NINPUT
 };
+#define TD_NOPT (TD_NINPUT - TD_NPARAM)
 
 struct td_param {
 	const char *key;
@@ -62,7 +88,8 @@ struct td_param {
 	const char *si_unit;
 };
 
-extern const struct td_param td_params[TD_NPARAM];
+/* Every input, the optional ones after the 18. */
+extern const struct td_param td_params[TD_NINPUT];
 
 /* The design limits: the bands the results are checked against and the
  * operating speed the hunting speed must clear.  They live in the
@@ -99,16 +126,59 @@ extern const struct td_limit td_limits[TD_NLIMIT];
 #define TD_NAME_MAX 256
 #define TD_DESC_MAX 1024
 
-/* A truck design: the 18 inputs and its optional name and description
- * (UTF-8, one line each, no control characters). */
+#include "td_casespec.h"
+
+/* A truck design: the 18 inputs, the optional ones it has, its limits,
+ * its load cases and its optional name and description (UTF-8, one line
+ * each, no control characters). */
 struct td_design {
 	/* always in the thesis's units; units says how to show and save */
-	double v[TD_NPARAM];
+	double v[TD_NINPUT];
+	/* has[i]: optional input TD_NPARAM + i is present (else v is 0) */
+	unsigned char has[TD_NOPT];
 	double lim[TD_NLIMIT];
 	enum td_units units;
 	char name[TD_NAME_MAX];
 	char description[TD_DESC_MAX];
+	struct td_cases cases; /* the preset's [cases] section */
 };
+
+/* Whether input id is present: always for the 18, else has[]. */
+int td_input_present(const struct td_design *d, int id);
+/* Whether input id is derived from optional inputs (yaw_spring_rate and
+ * yaw_damping from the side bearers): its value is then not an input of
+ * its own, and a preset does not write it.  Returns 0, or the optional
+ * input that it comes from (sidebearer_stiffness or sidebearer_damping,
+ * with sidebearer_spacing). */
+int td_input_derived(const struct td_design *d, int id);
+/* How a derived input is found, for a screen or a report:
+ * "2 K_L L^2 (Eq. 21)". */
+const char *td_input_derived_how(int id);
+/* Sets input id (any, required or optional) to value (thesis units; the
+ * value must pass td_param_check), marks an optional one present and
+ * derives what depends on it.  Setting a derived input directly drops the
+ * side-bearer form of it: the value given wins (and the spacing goes too
+ * when nothing uses it any more). */
+void td_design_set(struct td_design *d, int id, double value);
+/* Removes an optional input; the derived value it gave stays as the
+ * direct value. */
+void td_design_unset(struct td_design *d, int id);
+/* Recomputes the derived inputs from the optional ones (after changing
+ * has[] or v[] directly). */
+void td_design_derive(struct td_design *d);
+/* The message for a derived input given a value of its own that
+ * differs: "yaw_spring_rate = X differs from 2 K_L L^2 (Eq. 21) = Y ...". */
+void td_derived_conflict(const struct td_design *d, int id, double given,
+    char *msg, size_t size);
+/* The id of any input key (the 18 and the optional ones), or -1. */
+int td_input_findn(const char *key, size_t len);
+/* The rules of the optional inputs, for td_design_check: the side
+ * bearers' stiffness and damping need their spacing and the spacing needs
+ * one of them, and the yaw values derived from them must lie in the range
+ * of yaw_spring_rate and yaw_damping.  Same contract as td_param_check;
+ * *key, when not NULL, is set to the input the message is about. */
+int td_optional_check(const struct td_design *d, char *msg, size_t size,
+    int *key);
 
 /* The built-in design: the thesis's Table 1 truck, default limits. */
 void td_design_default(struct td_design *d);

@@ -25,9 +25,21 @@ enum td_roll_status { TD_ROLL_OK, TD_ROLL_UNSTABLE };
 enum td_hunt_status { TD_HUNT_CRITICAL, TD_HUNT_STABLE };
 enum td_band { TD_BAND_OK, TD_BAND_LOW, TD_BAND_HIGH, TD_BAND_UNSTABLE };
 
+/* The damping ratio the thesis assumes for the vertical dampers (Eq. 3):
+ * 30 % of critical, "for optimum passenger comfort". */
+#define TD_ASSUMED_VERTICAL_ZETA 0.3
+
 struct td_results {
 	double vertical_hz;
 	enum td_band vertical_band;
+	/* Eq. 1-3: the damping ratio zeta = D_V / sqrt(K_V M_c), given by
+	 * vertical_damping or else assumed (TD_ASSUMED_VERTICAL_ZETA), and
+	 * the damped frequency f_d = f_v sqrt(1 - zeta^2), which exists only
+	 * below critical damping (vertical_oscillates). */
+	int vertical_zeta_assumed;
+	double vertical_zeta;
+	int vertical_oscillates;
+	double damped_vertical_hz;
 
 	enum td_roll_status roll_status;
 	double roll_hz;          /* valid only when roll_status is OK */
@@ -38,7 +50,11 @@ struct td_results {
 	double hunting_ins;      /* critical speed, in/s; valid when CRITICAL */
 	double hunting_mph;
 	int has_restabilize;     /* P(V) has a second positive root */
-	double restabilize_mph;  /* upper edge of the unstable band */
+	double restabilize_mph;  /* upper edge of the first unstable band */
+	/* Every positive root of P(V), increasing: the edges of the unstable
+	 * speed bands (td_unstable_band). */
+	int nroots;
+	double root_mph[4];
 
 	/* At the critical speed (valid when CRITICAL): the frequency of the
 	 * hunting pair as it crosses, w^2 = a1/a3 of Eq. 23, and the
@@ -61,6 +77,9 @@ struct td_results {
 void td_compute(const struct td_design *d, struct td_results *r);
 
 double td_vertical_hz(const struct td_design *d);
+/* Sets the vertical damping results of r (Eq. 1-3) from d and
+ * r->vertical_hz. */
+void td_vertical_damping(const struct td_design *d, struct td_results *r);
 /* Returns TD_ROLL_OK or TD_ROLL_UNSTABLE; *hz is set only when OK. */
 enum td_roll_status td_roll(const struct td_design *d, double *hz,
     double *center_in);
@@ -79,8 +98,26 @@ void td_truck_terms(const struct td_design *d, struct td_truck *t);
  * *vscale (in/s), so that c[0..4] are of moderate size: the truck is
  * stable at V exactly when P(V) < 0. */
 void td_hunting_poly(const struct td_design *d, double c[5], double *vscale);
-/* Positive roots of P in in/s, increasing; returns how many (0 to 4). */
+/* Positive roots of P in in/s, increasing; returns how many.  P has at
+ * most three: with y = 1/V, V^-4 P(V) is a quartic Q in y along the line
+ * (a, b) = (A/V, B/V) = (D_Y + alpha y, D_theta + beta y), and
+ * Q(a, b) = g (a + b)^2 - a b T3^2 - a b (a + b)(a K_theta + b K_Y) per
+ * unit mass.  Where that line crosses a = 0 or b = 0 (at y <= 0) Q is
+ * g b^2 or g a^2, not negative, while Q falls to -infinity as y goes to
+ * -infinity: one of the four roots of Q lies at y <= 0, which is no
+ * speed. */
 int td_hunting_roots(const struct td_design *d, double roots_ins[4]);
+
+/* The unstable speed bands: P(0) < 0, so the truck is unstable (P > 0)
+ * from the first root to the second, and from the third on; with three
+ * roots the second band has no upper edge.  At most TD_MAX_BANDS. */
+#define TD_MAX_BANDS 2
+/* The number of bands (0 when stable at every speed). */
+int td_unstable_bands(const struct td_results *r);
+/* Band k (0-based) in mph: *from, and *to with 1 when it has an upper
+ * edge, 0 when the truck is unstable at every higher speed. */
+int td_unstable_band(const struct td_results *r, int k, double *from,
+    double *to);
 
 /* The thesis's Newton iteration (Eq. 27-30 and its listing), written
  * faithfully, the carry of the new V into the next step restored: from

@@ -11,7 +11,7 @@
 #include "td_physics.h"
 
 #define TD_PLOT_MAX 401
-#define TD_PLOT_LINES 4
+#define TD_PLOT_LINES 6
 #define TD_PLOT_TICKS 16
 
 struct td_plot_line {
@@ -29,6 +29,11 @@ struct td_plot {
 	struct td_plot_line vline[TD_PLOT_LINES]; /* critical, maximum speed */
 	int has_mark;                              /* the current design */
 	double mark_x, mark_y;
+	/* speed bands marked along y = band_y (the unstable bands of the
+	 * damping plot): x from band[k][0] to band[k][1] */
+	int nband;
+	double band[TD_MAX_BANDS][2];
+	double band_y;
 	/* axes, from td_plot_axes() */
 	double xmin, xmax, ymin, ymax;
 	int nxt, nyt;
@@ -37,8 +42,11 @@ struct td_plot {
 
 /* Both plots are in the design's units (d->units).
  * Damping ratio of the least damped mode from 0 to 1.5 times the
- * critical speed (0 to 200 mph when there is none), in n points (at most
- * TD_PLOT_MAX), marking the critical and the maximum operating speed. */
+ * critical speed (0 to 200 mph when there is none; 1.5 times the last
+ * edge when there are more unstable bands), in n points (at most
+ * TD_PLOT_MAX), marking the critical and the maximum operating speed, the
+ * edge of each unstable band and the bands themselves along zero
+ * damping. */
 void td_plot_damping(const struct td_design *d, const struct td_results *r,
     int n, struct td_plot *p);
 /* Result field (td_rfield, numeric) against input id from half to twice

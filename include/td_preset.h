@@ -22,6 +22,11 @@ int td_preset_parse(const char *buf, size_t len, const char *fname,
 int td_preset_load(const char *path, struct td_design *d,
     struct td_error *err);
 
+/* One value as a preset writes it: in units u when that reads back
+ * exactly (with the unit in SI), else in the thesis's units with their
+ * suffix. */
+void td_preset_value(double us, enum td_dim dim, enum td_units u, char *buf,
+    size_t size);
 /* Writes the preset text, keys in thesis order with their labels and
  * units, numbers that read back bit-identical.  Returns the length, or
  * -1 when size is too small. */

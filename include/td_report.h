@@ -10,7 +10,9 @@
 /* The results as named fields: the CSV columns after the 18 inputs and
  * the members of "results" in JSON, in this order.
  * X(id, name, SI name, kind, unit, dimension) with kind N (number, may be
- * null) or S (text). */
+ * null), S (text) or B (the unstable speed bands: a list of [from, to]
+ * pairs in JSON, to null when the band has no upper edge; one text cell
+ * in CSV, td_bands_cell). */
 #define TD_RESULT_FIELDS(X) \
 	X(VERTICAL_HZ, "vertical_hz", "vertical_hz", N, "Hz", FREQ) \
 	X(ROLL_HZ, "roll_hz", "roll_hz", N, "Hz", FREQ) \
@@ -25,7 +27,11 @@
 	X(ONSET_HZ, "onset_hz", "onset_hz", N, "Hz", FREQ) \
 	X(WAVELENGTH_FT, "wavelength_ft", "wavelength_m", N, "ft", FEET) \
 	X(RESTABILIZE_MPH, "restabilize_mph", "restabilize_kmh", N, "mph", SPEED) \
-	X(KINEMATIC_WAVELENGTH_FT, "kinematic_wavelength_ft", "kinematic_wavelength_m", N, "ft", FEET)
+	X(KINEMATIC_WAVELENGTH_FT, "kinematic_wavelength_ft", "kinematic_wavelength_m", N, "ft", FEET) \
+	X(DAMPED_VERTICAL_HZ, "damped_vertical_hz", "damped_vertical_hz", N, "Hz", FREQ) \
+	X(VERTICAL_DAMPING_RATIO, "vertical_damping_ratio", "vertical_damping_ratio", N, "", NONE) \
+	X(VERTICAL_DAMPING_BASIS, "vertical_damping_basis", "vertical_damping_basis", S, "", NONE) \
+	X(UNSTABLE_BANDS, "unstable_bands", "unstable_bands", B, "mph", SPEED)
 
 enum td_rfield {
 #define TD_X_ENUM(id, name, si, kind, unit, dim) TD_RF_##id,
@@ -38,13 +44,16 @@ struct td_rfield_info {
 	const char *name;
 	const char *si_name;
 	const char *unit;
-	int is_text;
+	int is_text;   /* not a number: kinds S and B */
+	int is_bands;  /* kind B */
 	enum td_dim dim;
 };
 extern const struct td_rfield_info td_rfields[TD_NRFIELD];
 
 /* The value of a field: 1 and *v for a number, 2 and *s for text, 0 when
- * the number does not exist (null in JSON, an empty CSV cell). */
+ * the number does not exist (null in JSON, an empty CSV cell); 3 for the
+ * bands (td_unstable_band). */
+#define TD_FIELD_BANDS 3
 int td_result_field(const struct td_results *r, int f, double *v,
     const char **s);
 /* The same in units u (hunting_kmh in km/h, ...). */
@@ -77,6 +86,20 @@ void td_json_string(FILE *f, const char *s);
 void td_json_num(FILE *f, const char *key, double v, int exists,
     const char *sep);
 
+/* The unstable bands as one CSV cell, in units u: each band FROM..TO,
+ * or FROM.. when it has no upper edge, separated by a space
+ * ("2.234..140.431", "31.24..353.7 2063.19.."); empty when the truck is
+ * stable at every speed.  Numbers read back exactly; no comma, quote or
+ * leading sign, so a spreadsheet keeps it as text and --table passes it.
+ * buf holds TD_BANDS_CELL_MAX bytes; returns the length. */
+#define TD_BANDS_CELL_MAX (4 * TD_MAX_BANDS * 32)
+size_t td_bands_cell(char *buf, const struct td_results *r, enum td_units u);
+/* The "results" object of the JSON report (without a line end). */
+void td_json_results(FILE *f, const struct td_results *r, enum td_units u);
+
+/* The CSV header: the 18 inputs, the result fields, then the optional
+ * inputs (last, so that the columns of earlier versions keep their
+ * places; empty cells where a design lacks one). */
 void td_csv_header(FILE *f, enum td_units u);
 /* One CSV line (with '\n') into buf; r == NULL writes an error row: the
  * inputs that are known (have_input[i] != 0), empty results and the status

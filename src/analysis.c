@@ -315,14 +315,21 @@ td_report_markdown(FILE *f, const struct td_design *d, const struct td_results *
 	md_text(f, source);
 	fputs(".\n\n## Design data\n\n", f);
 	fputs("| # | Input | Key | Value | Unit |\n|---:|---|---|---:|---|\n", f);
-	for (int i = 0; i < TD_NPARAM; i++) {
+	for (int i = 0; i < TD_NINPUT; i++) {
 		const struct td_param *p = &td_params[i];
+		char item[8] = "";
+		if (!td_input_present(d, i))
+			continue;
 		if (d->units == TD_UNITS_US || td_dim_factor(p->dim) == 1)
 			td_num_format(d->v[i], num);
 		else
 			snprintf(num, sizeof(num), "%.7g",
 			    td_to_units(d->v[i], p->dim, d->units));
-		fprintf(f, "| %d | %s | `%s` | %s | %s |\n", p->item, p->label, p->key,
+		if (p->item)
+			snprintf(item, sizeof(item), "%d", p->item);
+		fprintf(f, "| %s | %s%s%s | `%s` | %s | %s |\n", item, p->label,
+		    td_input_derived(d, i) ? ", derived: " : "",
+		    td_input_derived(d, i) ? td_input_derived_how(i) : "", p->key,
 		    num, td_param_unit(i, d->units));
 	}
 
@@ -330,6 +337,15 @@ td_report_markdown(FILE *f, const struct td_design *d, const struct td_results *
 	fprintf(f, "| Vertical natural frequency (Hz) | %.3f | %g–%g Hz | %s |\n",
 	    r->vertical_hz, d->lim[TD_L_VERTICAL_HZ_MIN],
 	    d->lim[TD_L_VERTICAL_HZ_MAX], td_band_name(r->vertical_band));
+	if (r->vertical_oscillates)
+		fprintf(f, "| Damped vertical frequency (Hz) | %.3f | | %s, "
+		    "damping ratio %.3f |\n", r->damped_vertical_hz,
+		    r->vertical_zeta_assumed ? "assumed (Eq. 3)" : "Eq. 2",
+		    r->vertical_zeta);
+	else
+		fprintf(f, "| Damped vertical frequency (Hz) | none | | no "
+		    "oscillation: damping ratio %.3f, at or above critical |\n",
+		    r->vertical_zeta);
 	if (r->roll_status == TD_ROLL_OK)
 		fprintf(f, "| Roll natural frequency (Hz) | %.3f | %g–%g Hz | %s |\n",
 		    r->roll_hz, d->lim[TD_L_ROLL_HZ_MIN], d->lim[TD_L_ROLL_HZ_MAX],
@@ -355,9 +371,16 @@ td_report_markdown(FILE *f, const struct td_design *d, const struct td_results *
 		    r->onset_hz);
 		fprintf(f, "| Hunting wavelength at onset (ft) | %.3f | | |\n",
 		    r->wavelength_ft);
-		if (r->has_restabilize)
-			fprintf(f, "| Stable again above (mph) | %.3f | | unstable "
-			    "band |\n", r->restabilize_mph);
+		for (int k = 0; k < td_unstable_bands(r); k++) {
+			double from, to;
+			int closed = td_unstable_band(r, k, &from, &to);
+			if (k > 0)
+				fprintf(f, "| Unstable again above (mph) | %.3f | | "
+				    "unstable band |\n", from);
+			if (closed)
+				fprintf(f, "| Stable again above (mph) | %.3f | | unstable "
+				    "band |\n", to);
+		}
 	} else {
 		fprintf(f, "| Hunting speed (mph) | none | above %g mph | stable at "
 		    "all speeds |\n", d->lim[TD_L_MAX_SPEED_MPH]);

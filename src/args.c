@@ -43,7 +43,7 @@ td_arg_set_in(const char *arg, enum td_units bare, int *id, double *value,
 		snprintf(msg, size, "--set expects KEY=VALUE, got '%.80s'", arg);
 		return TD_EX_USAGE;
 	}
-	*id = td_param_findn(arg, (size_t)(eq - arg));
+	*id = td_input_findn(arg, (size_t)(eq - arg));
 	if (*id < 0) {
 		td_unknown_key_msg("--set: ", arg, (size_t)(eq - arg), msg, size);
 		return TD_EX_USAGE;

@@ -294,7 +294,7 @@ cli_load_design(const struct options *o, struct td_design *d, char *source,
 			fprintf(stderr, "%s: %s\n", cli_progname, msg);
 			exit(rc);
 		}
-		d->v[id] = v;
+		td_design_set(d, id, v);
 	}
 	if (td_design_check(d, msg, sizeof(msg)) != 0) {
 		fprintf(stderr, "%s: %s: %s\n", cli_progname, source, msg);

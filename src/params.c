@@ -7,12 +7,13 @@
 #include "td_num.h"
 #include "td_params.h"
 
-const struct td_param td_params[TD_NPARAM] = {
+const struct td_param td_params[TD_NINPUT] = {
 #define TD_X_ROW(id, item_, key_, label_, sym, unit_, def_, kind_, lo, hi, dim_, si) \
 	[TD_P_##id] = { .key = key_, .label = label_, .symbol = sym, .unit = unit_, \
 	    .item = item_, .kind = kind_, .def = def_, .min = lo, .max = hi, \
 	    .dim = dim_, .si_unit = si },
 	TD_PARAMS(TD_X_ROW)
+	TD_OPTIONALS(TD_X_ROW)
 #undef TD_X_ROW
 };
 
@@ -124,7 +125,7 @@ td_param_suggest(const char *key)
 	size_t best_d = (size_t)-1;
 	size_t len = strlen(key);
 
-	for (int i = 0; i < TD_NPARAM; i++) {
+	for (int i = 0; i < TD_NINPUT; i++) {
 		const char *k = td_params[i].key;
 		size_t d = edit_distance(key, k);
 		/* A prefix of a key ("lateral_spring") is a good guess too. */
@@ -223,6 +224,8 @@ td_design_check(const struct td_design *d, char *msg, size_t size)
 		{ TD_L_ROLL_HZ_MIN, TD_L_ROLL_HZ_MAX },
 	};
 
+	if (td_optional_check(d, msg, size, NULL) != 0)
+		return -1;
 	for (int i = 0; i < TD_NPARAM; i++)
 		if (td_param_check(i, d->v[i], msg, size) != 0)
 			return -1;
@@ -453,11 +456,12 @@ td_design_set_units(struct td_design *d, enum td_units u)
 	if (d->units == u)
 		return;
 	d->units = u;
-	for (int i = 0; i < TD_NPARAM; i++) {
+	for (int i = 0; i < TD_NINPUT; i++) {
 		double y = round_in(d->v[i], td_params[i].dim, u);
-		if (td_param_check(i, y, msg, sizeof(msg)) == 0)
+		if (td_input_present(d, i) && td_param_check(i, y, msg, sizeof(msg)) == 0)
 			d->v[i] = y;
 	}
+	td_design_derive(d);
 	for (int i = 0; i < TD_NLIMIT; i++) {
 		double y = round_in(d->lim[i], td_limits[i].dim, u);
 		if (td_limit_check(i, y, msg, sizeof(msg)) == 0)

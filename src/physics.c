@@ -15,6 +15,25 @@ td_vertical_hz(const struct td_design *d)
 	return sqrt(V(d, VERTICAL_SPRING_RATE) / mc) / TD_PI;
 }
 
+void
+td_vertical_damping(const struct td_design *d, struct td_results *r)
+{
+	double z;
+
+	r->vertical_zeta_assumed = !td_input_present(d, TD_P_VERTICAL_DAMPING);
+	if (r->vertical_zeta_assumed)
+		z = TD_ASSUMED_VERTICAL_ZETA;
+	else
+		z = V(d, VERTICAL_DAMPING) / sqrt(V(d, VERTICAL_SPRING_RATE) *
+		    (V(d, CAR_WEIGHT) / TD_G));
+	r->vertical_zeta = z;
+	/* Eq. 2 as f_v sqrt(1 - zeta^2), the same expression: (1/pi)
+	 * sqrt(K_V/M_c - (D_V/M_c)^2) */
+	r->vertical_oscillates = z < 1;
+	r->damped_vertical_hz = z < 1 ?
+	    r->vertical_hz * sqrt((1 - z) * (1 + z)) : 0;
+}
+
 enum td_roll_status
 td_roll(const struct td_design *d, double *hz, double *center_in)
 {
@@ -225,6 +244,7 @@ td_compute(const struct td_design *d, struct td_results *r)
 	r->vertical_hz = td_vertical_hz(d);
 	r->vertical_band = td_band_of(r->vertical_hz,
 	    d->lim[TD_L_VERTICAL_HZ_MIN], d->lim[TD_L_VERTICAL_HZ_MAX]);
+	td_vertical_damping(d, r);
 
 	r->roll_hz = 0;
 	r->roll_status = td_roll(d, &r->roll_hz, &r->roll_center_in);
@@ -234,8 +254,11 @@ td_compute(const struct td_design *d, struct td_results *r)
 	    TD_BAND_UNSTABLE;
 
 	n = td_hunting_roots(d, roots);
+	r->nroots = n;
+	for (int i = 0; i < 4; i++)
+		r->root_mph[i] = i < n ? roots[i] * TD_MPH_PER_INS : 0;
 	r->has_restabilize = n >= 2;
-	r->restabilize_mph = n >= 2 ? roots[1] * TD_MPH_PER_INS : 0;
+	r->restabilize_mph = n >= 2 ? r->root_mph[1] : 0;
 	if (n >= 1) {
 		struct hunt_model m;
 		double a, b, w2;
@@ -267,6 +290,23 @@ td_compute(const struct td_design *d, struct td_results *r)
 	r->hunting_margin = n >= 1 ? r->hunting_mph / d->lim[TD_L_MAX_SPEED_MPH] : 0;
 	r->margin_band = (n >= 1 && r->hunting_margin < d->lim[TD_L_REQUIRED_MARGIN]) ?
 	    TD_BAND_LOW : TD_BAND_OK;
+}
+
+int
+td_unstable_bands(const struct td_results *r)
+{
+	return (r->nroots + 1) / 2;
+}
+
+int
+td_unstable_band(const struct td_results *r, int k, double *from, double *to)
+{
+	*from = r->root_mph[2 * k];
+	*to = 0;
+	if (2 * k + 1 >= r->nroots)
+		return 0;
+	*to = r->root_mph[2 * k + 1];
+	return 1;
 }
 
 const char *

@@ -31,7 +31,7 @@ td_plot_damping(const struct td_design *d, const struct td_results *r, int n,
     struct td_plot *p)
 {
 	double top = r->hunting_status == TD_HUNT_CRITICAL ?
-	    1.5 * r->hunting_mph : 200;
+	    1.5 * r->root_mph[r->nroots - 1] : 200;
 
 	memset(p, 0, sizeof(*p));
 	if (n > TD_PLOT_MAX)
@@ -56,9 +56,25 @@ td_plot_damping(const struct td_design *d, const struct td_results *r, int n,
 	if (r->hunting_status == TD_HUNT_CRITICAL)
 		add_line(p->vline, &p->nv, r->hunting_mph * k, "critical %.1f %s",
 		    r->hunting_mph * k, su);
+	/* the further edges of the unstable bands, and the bands */
+	for (int i = 1; i < r->nroots; i++)
+		add_line(p->vline, &p->nv, r->root_mph[i] * k, "%s %.1f %s",
+		    i % 2 ? "stable above" : "unstable above", r->root_mph[i] * k, su);
+	for (int b = 0; b < td_unstable_bands(r); b++) {
+		double from, to;
+		if (!td_unstable_band(r, b, &from, &to))
+			to = top;
+		p->band[b][0] = from * k;
+		p->band[b][1] = to * k;
+		p->nband++;
+	}
+	p->band_y = 0;
 	add_line(p->vline, &p->nv, d->lim[TD_L_MAX_SPEED_MPH] * k,
 	    "maximum %.4g %s", d->lim[TD_L_MAX_SPEED_MPH] * k, su);
 	td_plot_axes(p, 8, 6);
+	/* a band with no upper edge runs to the end of the axis */
+	if (r->nroots % 2)
+		p->band[p->nband - 1][1] = p->xmax;
 }
 
 void
@@ -319,6 +335,15 @@ td_plot_svg(FILE *f, const struct td_plot *p)
 		    "y=\"%d\" fill=\"#06c\">", x, MT, x, H - MB, x + 4, MT + 14 + 14 * i);
 		xml_text(f, p->vline[i].label);
 		fputs("</text>\n", f);
+	}
+	/* the unstable bands: shaded, and a heavy line along band_y */
+	for (int i = 0; i < p->nband; i++) {
+		double x0 = sx(p, p->band[i][0]), x1 = sx(p, p->band[i][1]);
+		fprintf(f, "<rect x=\"%.1f\" y=\"%d\" width=\"%.1f\" height=\"%d\" "
+		    "fill=\"#c00\" fill-opacity=\"0.08\"/>\n<line x1=\"%.1f\" "
+		    "y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#c00\" "
+		    "stroke-width=\"4\"><title>unstable band</title></line>\n", x0, MT,
+		    x1 - x0, H - MT - MB, x0, sy(p, p->band_y), x1, sy(p, p->band_y));
 	}
 	/* the curve; gaps where there is no value */
 	fputs("<path fill=\"none\" stroke=\"black\" stroke-width=\"2\" d=\"", f);

@@ -114,6 +114,14 @@ td_plot_text(const struct td_plot *p, int width, int height, int utf8,
 				if (!c.mark[row][x])
 					c.mark[row][x] = '-';
 	}
+	for (int i = 0; i < p->nband; i++) {
+		int row = (int)lround((p->ymax - p->band_y) / (p->ymax - p->ymin) *
+		    (h - 1));
+		for (int x = col_of(p, w, p->band[i][0]);
+		    x <= col_of(p, w, p->band[i][1]); x++)
+			if (row >= 0 && row < h && x >= 0 && x < w)
+				c.mark[row][x] = '=';
+	}
 	for (int i = 0; i < p->nv; i++) {
 		int col = col_of(p, w, p->vline[i].at);
 		if (col >= 0 && col < w)
@@ -133,9 +141,13 @@ td_plot_text(const struct td_plot *p, int width, int height, int utf8,
 		for (int i = 0; i < p->nv && n < sizeof(legend); i++)
 			n += (size_t)snprintf(legend + n, sizeof(legend) - n, "%s%s%s",
 			    i ? ", " : "", utf8 ? "│ " : "| ", p->vline[i].label);
+		if (p->nband && n < sizeof(legend))
+			n += (size_t)snprintf(legend + n, sizeof(legend) - n, "%s%s",
+			    p->nv ? ", " : "", utf8 ? "━ unstable" : "= unstable");
 		for (int i = 0; i < p->nh && n < sizeof(legend); i++)
 			n += (size_t)snprintf(legend + n, sizeof(legend) - n, "%s%s%s",
-			    i || p->nv ? ", " : "", utf8 ? "─ " : "- ", p->hline[i].label);
+			    i || p->nv || p->nband ? ", " : "", utf8 ? "─ " : "- ",
+			    p->hline[i].label);
 		if (p->has_mark && n < sizeof(legend))
 			snprintf(legend + n, sizeof(legend) - n, "%s%s current",
 			    p->nv || p->nh ? ", " : "", utf8 ? "●" : "o");
@@ -180,6 +192,8 @@ td_plot_text(const struct td_plot *p, int width, int height, int utf8,
 				put_utf8(&o, utf8 ? 0x2800 + c.dots[y][x] : '*');
 			else if (m == '-')
 				put_utf8(&o, utf8 ? 0x2500 : '-');
+			else if (m == '=')
+				put_utf8(&o, utf8 ? 0x2501 : '=');
 			else
 				*o++ = ' ';
 		}

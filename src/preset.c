@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "td_num.h"
+#include "td_cases.h"
 #include "td_preset.h"
 #include "td_save.h"
 #include "td_units.h"
@@ -93,12 +94,42 @@ echo(char *out, size_t size, const char *b, const char *e)
 	out[n] = '\0';
 }
 
+/* The side-bearer input that gives a yaw value (Eq. 21-22), or 0. */
+static int
+derived_from(int id)
+{
+	return id == TD_P_YAW_SPRING_RATE ? TD_P_SIDEBEARER_STIFFNESS :
+	    id == TD_P_YAW_DAMPING ? TD_P_SIDEBEARER_DAMPING : 0;
+}
+
+/* Both forms of a yaw value in one file: an error on the later line. */
+static int
+both_forms(const int *seen, int id, const char *fname, int line,
+    struct td_error *err)
+{
+	for (int y = TD_P_YAW_SPRING_RATE; y <= TD_P_YAW_DAMPING; y++) {
+		int sb = derived_from(y), other;
+		if (!sb || (id != y && id != sb))
+			continue;
+		other = id == y ? sb : y;
+		if (!seen[other])
+			continue;
+		td_error_add(err, TD_EX_DATAERR, "%s:%d: %s and %s (line %d) give "
+		    "the same value, %s = %s of the side bearers: give one of them",
+		    fname, line, td_params[id].key, td_params[other].key,
+		    seen[other], td_params[y].key, td_input_derived_how(y));
+		return 1;
+	}
+	return 0;
+}
+
 int
 td_preset_parse(const char *buf, size_t len, const char *fname,
     struct td_design *d, struct td_error *err)
 {
-	int seen[TD_NPARAM] = { 0 }, lseen[TD_NLIMIT] = { 0 };
+	int seen[TD_NINPUT] = { 0 }, lseen[TD_NLIMIT] = { 0 };
 	int in_limits = 0, limits_line = 0, units_line = 0;
+	int in_cases = 0, cases_line = 0, cseen[TD_NINPUT] = { 0 };
 	int name_line = 0, desc_line = 0, nkeys = 0, unsprung_line = 0;
 	const char *p = buf, *end = buf + len;
 	int line = 0;
@@ -144,20 +175,23 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 		if (b == e || *b == '#')
 			continue;
 		if (*b == '[') {
-			if (e - b == 8 && memcmp(b, "[limits]", 8) == 0) {
-				if (limits_line)
+			int lim = e - b == 8 && memcmp(b, "[limits]", 8) == 0;
+			if (lim || (e - b == 7 && memcmp(b, "[cases]", 7) == 0)) {
+				int *first = lim ? &limits_line : &cases_line;
+				if (*first)
 					td_error_add(err, TD_EX_DATAERR,
-					    "%s:%d: second [limits] section (the "
+					    "%s:%d: second %s section (the "
 					    "first is on line %d)", fname, line,
-					    limits_line);
-				in_limits = 1;
-				limits_line = line;
+					    lim ? "[limits]" : "[cases]", *first);
+				in_limits = lim;
+				in_cases = !lim;
+				*first = line;
 				continue;
 			}
 			echo(shown, sizeof(shown), b, e);
 			td_error_add(err, TD_EX_DATAERR,
-			    "%s:%d: unknown section '%s' (the only section is "
-			    "[limits])", fname, line, shown);
+			    "%s:%d: unknown section '%s' (the sections are "
+			    "[limits] and [cases])", fname, line, shown);
 			continue;
 		}
 		eq = memchr(b, '=', (size_t)(e - b));
@@ -177,14 +211,30 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 			continue;
 		}
 
-		if (in_limits && ((ke - kb == 5 && memcmp(kb, "units", 5) == 0) ||
+		if ((in_limits || in_cases) &&
+		    ((ke - kb == 5 && memcmp(kb, "units", 5) == 0) ||
 		    (ke - kb == 4 && memcmp(kb, "name", 4) == 0) ||
 		    (ke - kb == 11 && memcmp(kb, "description", 11) == 0))) {
 			char key[16];
 			echo(key, sizeof(key), kb, ke);
 			td_error_add(err, TD_EX_DATAERR,
 			    "%s:%d: '%s' describes the whole file: it goes before "
-			    "[limits]", fname, line, key);
+			    "%s", fname, line, key, in_limits ? "[limits]" : "[cases]");
+			continue;
+		}
+		if (in_cases) {
+			/* "key = v1, v2, ...  # label1, label2, ..." */
+			int cid;
+			if (td_cases_parse_line(&d->cases, b, (size_t)(e - b), &cid,
+			    msg, sizeof(msg)) != 0)
+				td_error_add(err, TD_EX_DATAERR, "%s:%d: %s", fname,
+				    line, msg);
+			else if (cseen[cid])
+				td_error_add(err, TD_EX_DATAERR, "%s:%d: second line "
+				    "for '%s' in [cases] (the first is on line %d)",
+				    fname, line, td_params[cid].key, cseen[cid]);
+			else
+				cseen[cid] = line;
 			continue;
 		}
 		if (ke - kb == 5 && memcmp(kb, "units", 5) == 0) {
@@ -276,7 +326,7 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 			continue;
 		}
 
-		id = td_param_findn(kb, (size_t)(ke - kb));
+		id = td_input_findn(kb, (size_t)(ke - kb));
 		if (id < 0) {
 			char key[64];
 			const char *hint;
@@ -298,7 +348,9 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 			continue;
 		}
 		seen[id] = line;
-		nkeys++;
+		nkeys += id < TD_NPARAM;
+		if (both_forms(seen, id, fname, line, err))
+			continue;
 		{
 			double v = 0;
 			if (td_param_parse(id, vb, (size_t)(ve - vb), &v, msg,
@@ -307,19 +359,23 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 				    fname, line, msg);
 				continue;
 			}
-			d->v[id] = v;
+			td_design_set(d, id, v);
 			if (id == TD_P_UNSPRUNG_WEIGHT)
 				unsprung_line = line;
 		}
 	}
 
+	/* the yaw values that the side bearers give need no line */
+	for (int i = TD_P_YAW_SPRING_RATE; i <= TD_P_YAW_DAMPING; i++)
+		if (!seen[i] && derived_from(i) && seen[derived_from(i)])
+			nkeys++;
 	if (nkeys < TD_NPARAM) {
 		char list[1024];
 		size_t n = 0;
 		int missing = 0;
 		list[0] = '\0';
 		for (int i = 0; i < TD_NPARAM; i++) {
-			if (seen[i])
+			if (seen[i] || (derived_from(i) && seen[derived_from(i)]))
 				continue;
 			missing++;
 			n += (size_t)snprintf(list + n, sizeof(list) - n, "%s%s",
@@ -336,6 +392,14 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 	}
 	if (err->count)
 		return -1;
+	{
+		int key = 0;
+		if (td_optional_check(d, msg, sizeof(msg), &key) != 0) {
+			td_error_add(err, TD_EX_DATAERR, "%s:%d: %s", fname,
+			    seen[key], msg);
+			return -1;
+		}
+	}
 	if (td_design_check(d, msg, sizeof(msg)) != 0) {
 		td_error_add(err, TD_EX_DATAERR, "%s:%d: %s", fname,
 		    strncmp(msg, "unsprung", 8) == 0 ? unsprung_line :
@@ -393,10 +457,9 @@ td_preset_load(const char *path, struct td_design *d, struct td_error *err)
 	return rc;
 }
 
-/* One value as the writer puts it: in the design's units when that
- * reads back exactly, else in the thesis's units with their suffix. */
-static void
-format_value(double us, enum td_dim dim, enum td_units u, char *buf, size_t size)
+void
+td_preset_value(double us, enum td_dim dim, enum td_units u, char *buf,
+    size_t size)
 {
 	char num[TD_NUM_BUF];
 
@@ -436,12 +499,22 @@ td_preset_format(const struct td_design *d, char *buf, size_t size)
 		PUT("name = %s\n", d->name);
 	if (d->description[0])
 		PUT("description = %s\n", d->description);
-	for (int i = 0; i < TD_NPARAM; i++) {
+	for (int i = 0; i < TD_NINPUT; i++) {
 		const struct td_param *p = &td_params[i];
 		char val[64];
-		format_value(d->v[i], p->dim, u, val, sizeof(val));
-		PUT("\n# %d. %s, %s (%s)\n%s = %s\n", p->item, p->label,
-		    p->symbol, td_param_unit(i, u), p->key, val);
+		if (!td_input_present(d, i))
+			continue;
+		td_preset_value(d->v[i], p->dim, u, val, sizeof(val));
+		if (td_input_derived(d, i))
+			PUT("\n# %d. %s, %s (%s): %s, derived from the side "
+			    "bearers as %s\n", p->item, p->label, p->symbol,
+			    td_param_unit(i, u), val, td_input_derived_how(i));
+		else if (p->item)
+			PUT("\n# %d. %s, %s (%s)\n%s = %s\n", p->item, p->label,
+			    p->symbol, td_param_unit(i, u), p->key, val);
+		else
+			PUT("\n# %s, %s (%s), optional\n%s = %s\n", p->label,
+			    p->symbol, td_param_unit(i, u), p->key, val);
 	}
 	/* The section only when a limit differs from its default, so that
 	 * files without one stay as they were. */
@@ -449,12 +522,16 @@ td_preset_format(const struct td_design *d, char *buf, size_t size)
 		PUT("\n[limits]\n");
 		for (int i = 0; i < TD_NLIMIT; i++) {
 			char val[64];
-			format_value(d->lim[i], td_limits[i].dim, u, val, sizeof(val));
+			td_preset_value(d->lim[i], td_limits[i].dim, u, val, sizeof(val));
 			PUT("# %s (%s)\n%s = %s\n", td_limits[i].label,
 			    u == TD_UNITS_SI ? td_limits[i].si_unit : td_limits[i].unit,
 			    td_limits[i].key, val);
 		}
 	}
+	w = td_cases_format(d, buf + n, size - n);
+	if (w < 0)
+		return -1;
+	n += (size_t)w;
 #undef PUT
 	return (int)n;
 }

@@ -8,7 +8,8 @@
 const struct td_rfield_info td_rfields[TD_NRFIELD] = {
 #define TD_X_ROW(id, name_, si, kind, unit_, dim_) \
 	[TD_RF_##id] = { .name = name_, .si_name = si, .unit = unit_, \
-	    .is_text = #kind[0] == 'S', .dim = TD_DIM_##dim_ },
+	    .is_text = #kind[0] != 'N', .is_bands = #kind[0] == 'B', \
+	    .dim = TD_DIM_##dim_ },
 	TD_RESULT_FIELDS(TD_X_ROW)
 #undef TD_X_ROW
 };
@@ -63,6 +64,17 @@ td_result_field(const struct td_results *r, int f, double *v, const char **s)
 	case TD_RF_KINEMATIC_WAVELENGTH_FT:
 		*v = r->kinematic_wavelength_ft;
 		return r->has_kinematic;
+	case TD_RF_DAMPED_VERTICAL_HZ:
+		*v = r->damped_vertical_hz;
+		return r->vertical_oscillates;
+	case TD_RF_VERTICAL_DAMPING_RATIO:
+		*v = r->vertical_zeta;
+		return 1;
+	case TD_RF_VERTICAL_DAMPING_BASIS:
+		*s = r->vertical_zeta_assumed ? "assumed" : "given";
+		return 2;
+	case TD_RF_UNSTABLE_BANDS:
+		return TD_FIELD_BANDS;
 	}
 	return 0;
 }
@@ -103,6 +115,12 @@ td_result_findn(const char *name, size_t len)
 int
 td_is_result_column(const char *name, size_t len)
 {
+	/* the leading columns of the case and sample tables */
+	static const char *const extra[] = { "case", "case_name", "sample" };
+
+	for (size_t i = 0; i < sizeof(extra) / sizeof(extra[0]); i++)
+		if (strlen(extra[i]) == len && memcmp(extra[i], name, len) == 0)
+			return 1;
 	for (int i = 0; i < TD_NRFIELD; i++)
 		if ((strlen(td_rfields[i].name) == len &&
 		    memcmp(td_rfields[i].name, name, len) == 0) ||
@@ -138,6 +156,35 @@ show_value(double us, enum td_dim dim, enum td_units u, char *buf)
 		snprintf(buf, TD_NUM_BUF, "%.7g", td_to_units(us, dim, u));
 }
 
+/* The edges of the unstable bands after the critical speed: each band's
+ * upper edge ("stable again above") and each later band's lower one. */
+static void
+text_bands(FILE *f, const struct td_results *r, enum td_units u)
+{
+	const char *spd_u = td_dim_unit(TD_DIM_SPEED, u);
+	double spd = td_to_units(1, TD_DIM_SPEED, u);
+	char label[96];
+
+	for (int k = 0; k < td_unstable_bands(r); k++) {
+		double from, to;
+		int closed = td_unstable_band(r, k, &from, &to);
+		if (k > 0) {
+			snprintf(label, sizeof(label), "Unstable again above (%s)", spd_u);
+			if (closed)
+				fprintf(f, "    %-44s %14.3f  unstable from %.3f to %.3f %s\n",
+				    label, from * spd, from * spd, to * spd, spd_u);
+			else
+				fprintf(f, "    %-44s %14.3f  unstable at every higher "
+				    "speed\n", label, from * spd);
+		}
+		if (closed) {
+			snprintf(label, sizeof(label), "Stable again above (%s)", spd_u);
+			fprintf(f, "    %-44s %14.3f  unstable from %.3f to %.3f %s\n",
+			    label, to * spd, from * spd, to * spd, spd_u);
+		}
+	}
+}
+
 void
 td_report_text(FILE *f, const struct td_design *d, const struct td_results *r,
     const char *source)
@@ -159,11 +206,20 @@ td_report_text(FILE *f, const struct td_design *d, const struct td_results *r,
 	fputc('\n', f);
 
 	fprintf(f, "DESIGN DATA%51s\n", "VALUE");
-	for (int i = 0; i < TD_NPARAM; i++) {
+	for (int i = 0; i < TD_NINPUT; i++) {
 		const struct td_param *p = &td_params[i];
+		char item[8] = "   ";
+		if (!td_input_present(d, i))
+			continue;
+		if (p->item)
+			snprintf(item, sizeof(item), "%2d.", p->item);
 		snprintf(label, sizeof(label), "%s (%s)", p->label, td_param_unit(i, u));
 		show_value(d->v[i], p->dim, u, num);
-		fprintf(f, "%2d. %-44s %14s  %s\n", p->item, label, num, p->key);
+		if (td_input_derived(d, i))
+			fprintf(f, "%s %-44s %14s  %s, derived: %s\n", item, label, num,
+			    p->key, td_input_derived_how(i));
+		else
+			fprintf(f, "%s %-44s %14s  %s\n", item, label, num, p->key);
 	}
 
 	fprintf(f, "\nPROGRAM CALCULATIONS%42s  BAND\n", "VALUE");
@@ -171,6 +227,18 @@ td_report_text(FILE *f, const struct td_design *d, const struct td_results *r,
 	    "Vertical natural frequency (Hz)", r->vertical_hz,
 	    td_band_words(r->vertical_band), d->lim[TD_L_VERTICAL_HZ_MIN],
 	    d->lim[TD_L_VERTICAL_HZ_MAX]);
+	if (r->vertical_zeta_assumed)
+		fprintf(f, "    %-44s %14.3f  at 30 %% of critical damping "
+		    "(assumed, Eq. 3)\n", "Damped vertical frequency (Hz)",
+		    r->damped_vertical_hz);
+	else if (r->vertical_oscillates)
+		fprintf(f, "    %-44s %14.3f  damping ratio %.3f (Eq. 2)\n",
+		    "Damped vertical frequency (Hz)", r->damped_vertical_hz,
+		    r->vertical_zeta);
+	else
+		fprintf(f, "    %-44s %14s  no oscillation: damping ratio %.3f, "
+		    "at or above critical\n", "Damped vertical frequency (Hz)",
+		    "none", r->vertical_zeta);
 	if (r->roll_status == TD_ROLL_OK)
 		fprintf(f, " 2. %-44s %14.3f  %s (%.2f-%.2f Hz)\n",
 		    "Roll natural frequency (Hz)", r->roll_hz,
@@ -187,12 +255,7 @@ td_report_text(FILE *f, const struct td_design *d, const struct td_results *r,
 	if (r->hunting_status == TD_HUNT_CRITICAL) {
 		fprintf(f, " 4. %-44s %14.3f  linear critical speed\n", label,
 		    r->hunting_mph * spd);
-		if (r->has_restabilize) {
-			snprintf(label, sizeof(label), "Stable again above (%s)", spd_u);
-			fprintf(f, "    %-44s %14.3f  unstable from %.3f to %.3f %s\n",
-			    label, r->restabilize_mph * spd, r->hunting_mph * spd,
-			    r->restabilize_mph * spd, spd_u);
-		}
+		text_bands(f, r, u);
 		snprintf(label, sizeof(label), "Hunting margin (speed / %g %s)",
 		    d->lim[TD_L_MAX_SPEED_MPH] * spd, spd_u);
 		fprintf(f, " 5. %-44s %14.3f  %s (required %.2f)\n", label,
@@ -261,6 +324,37 @@ td_json_num(FILE *f, const char *key, double v, int exists, const char *sep)
 }
 
 void
+td_json_results(FILE *f, const struct td_results *r, enum td_units u)
+{
+	fputc('{', f);
+	for (int i = 0; i < TD_NRFIELD; i++) {
+		const char *sep = i + 1 < TD_NRFIELD ? ", " : "";
+		const char *name = td_rfield_name(i, u);
+		const char *text;
+		double v;
+		int k = td_result_field_in(r, i, u, &v, &text);
+		if (k == 2) {
+			fprintf(f, "\"%s\": \"%s\"%s", name, text, sep);
+		} else if (k == TD_FIELD_BANDS) {
+			fprintf(f, "\"%s\": [", name);
+			for (int b = 0; b < td_unstable_bands(r); b++) {
+				double from, to;
+				int closed = td_unstable_band(r, b, &from, &to);
+				char n1[TD_NUM_BUF], n2[TD_NUM_BUF] = "null";
+				td_num_format(td_to_units(from, TD_DIM_SPEED, u), n1);
+				if (closed)
+					td_num_format(td_to_units(to, TD_DIM_SPEED, u), n2);
+				fprintf(f, "%s[%s, %s]", b ? ", " : "", n1, n2);
+			}
+			fprintf(f, "]%s", sep);
+		} else {
+			td_json_num(f, name, v, k == 1, sep);
+		}
+	}
+	fputc('}', f);
+}
+
+void
 td_report_json(FILE *f, const struct td_design *d, const struct td_results *r,
     const char *extra)
 {
@@ -270,30 +364,31 @@ td_report_json(FILE *f, const struct td_design *d, const struct td_results *r,
 	td_json_string(f, d->description);
 	fprintf(f, ", \"units\": \"%s\"", td_units_name(d->units));
 	fputs(",\n \"inputs\": {", f);
-	for (int i = 0; i < TD_NPARAM; i++) {
+	for (int i = 0; i < TD_NINPUT; i++) {
 		char num[TD_NUM_BUF];
+		if (!td_input_present(d, i))
+			continue;
 		td_format_in(d->v[i], td_params[i].dim, d->units, num);
-		fprintf(f, "\"%s\": %s%s", td_params[i].key, num,
-		    i + 1 < TD_NPARAM ? ", " : "");
+		fprintf(f, "%s\"%s\": %s", i ? ", " : "", td_params[i].key, num);
 	}
-	fputs("},\n \"limits\": {", f);
+	fputs("}", f);
+	/* the inputs found from others, when any */
+	for (int i = 0, n = 0; i < TD_NPARAM; i++)
+		if (td_input_derived(d, i))
+			fprintf(f, "%s\"%s\"", n++ ? ", " : ",\n \"derived\": [",
+			    td_params[i].key);
+	for (int i = 0; i < TD_NPARAM; i++)
+		if (td_input_derived(d, i)) {
+			fputs("]", f);
+			break;
+		}
+	fputs(",\n \"limits\": {", f);
 	for (int i = 0; i < TD_NLIMIT; i++)
 		td_json_num(f, td_limit_name(i, d->units),
 		    td_to_units(d->lim[i], td_limits[i].dim, d->units), 1,
 		    i + 1 < TD_NLIMIT ? ", " : "");
-	fputs("},\n \"results\": {", f);
-	for (int i = 0; i < TD_NRFIELD; i++) {
-		const char *sep = i + 1 < TD_NRFIELD ? ", " : "";
-		const char *name = td_rfield_name(i, d->units);
-		const char *text;
-		double v;
-		int k = td_result_field_in(r, i, d->units, &v, &text);
-		if (k == 2)
-			fprintf(f, "\"%s\": \"%s\"%s", name, text, sep);
-		else
-			td_json_num(f, name, v, k == 1, sep);
-	}
-	fputs("}", f);
+	fputs("},\n \"results\": ", f);
+	td_json_results(f, r, d->units);
 	if (extra)
 		fprintf(f, ",\n %s", extra);
 	fputs("}\n", f);
@@ -314,8 +409,13 @@ td_csv_header(FILE *f, enum td_units u)
 			n += (size_t)snprintf(line + n, sizeof(line) - n, "%s,",
 			    td_params[i].key);
 	for (int i = 0; i < TD_NRFIELD; i++)
-		n += (size_t)snprintf(line + n, sizeof(line) - n, "%s%c",
-		    td_rfield_name(i, u), i + 1 < TD_NRFIELD ? ',' : '\n');
+		n += (size_t)snprintf(line + n, sizeof(line) - n, "%s,",
+		    td_rfield_name(i, u));
+	for (int i = TD_NPARAM; i < TD_NINPUT; i++)
+		n += (size_t)snprintf(line + n, sizeof(line) - n,
+		    u == TD_UNITS_SI && td_dim_factor(td_params[i].dim) != 1 ?
+		    "%s (%s)%s" : "%s%.0s%s", td_params[i].key,
+		    td_dim_unit(td_params[i].dim, u), i + 1 < TD_NINPUT ? "," : "\n");
 	fwrite(line, 1, n, f);
 }
 
@@ -331,6 +431,26 @@ static size_t
 put_num(char *buf, size_t n, double v)
 {
 	return n + td_num_format(v, buf + n);
+}
+
+size_t
+td_bands_cell(char *buf, const struct td_results *r, enum td_units u)
+{
+	size_t n = 0;
+
+	buf[0] = '\0';
+	for (int b = 0; b < td_unstable_bands(r); b++) {
+		double from, to;
+		int closed = td_unstable_band(r, b, &from, &to);
+		if (b)
+			buf[n++] = ' ';
+		n = put_num(buf, n, td_to_units(from, TD_DIM_SPEED, u));
+		n = put_str(buf, n, "..");
+		if (closed)
+			n = put_num(buf, n, td_to_units(to, TD_DIM_SPEED, u));
+	}
+	buf[n] = '\0';
+	return n;
 }
 
 size_t
@@ -370,13 +490,20 @@ td_csv_row_fixed(char *buf, const struct td_design *d,
 		const char *text;
 		double v;
 		int k = r ? td_result_field_in(r, i, d->units, &v, &text) : 0;
-		if (!r && td_rfields[i].is_text)
+		if (!r && td_rfields[i].is_text && !td_rfields[i].is_bands)
 			n = put_str(buf, n, "error");
 		else if (k == 2)
 			n = put_str(buf, n, text);
 		else if (k == 1)
 			n = put_num(buf, n, v);
-		buf[n++] = i + 1 < TD_NRFIELD ? ',' : '\n';
+		else if (k == TD_FIELD_BANDS)
+			n += td_bands_cell(buf + n, r, d->units);
+		buf[n++] = ',';
+	}
+	for (int i = TD_NPARAM; i < TD_NINPUT; i++) {
+		if (td_input_present(d, i))
+			n += td_csv_input(buf + n, d, i);
+		buf[n++] = i + 1 < TD_NINPUT ? ',' : '\n';
 	}
 	buf[n] = '\0';
 	return n;

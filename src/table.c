@@ -18,7 +18,7 @@ td_table_header(struct td_table *t, char *line, size_t len,
     enum td_units bare, char *msg, size_t size)
 {
 	struct td_cell cells[TD_CSV_MAX_CELLS];
-	int seen[TD_NPARAM] = { 0 };
+	int seen[TD_NINPUT] = { 0 };
 
 	if (len >= 3 && memcmp(line, "\xef\xbb\xbf", 3) == 0)
 		line += 3, len -= 3;
@@ -42,7 +42,7 @@ td_table_header(struct td_table *t, char *line, size_t len,
 			enum td_dim dim;
 			while (kl && (p[kl - 1] == ' ' || p[kl - 1] == '\t'))
 				kl--;
-			id = td_param_findn(p, kl);
+			id = td_input_findn(p, kl);
 			if (id >= 0) {
 				if (td_unit_lookup(par + 1, (size_t)(p + l - 2 - par), &dim,
 				    &t->col_units[c]) != 0 || dim != td_params[id].dim) {
@@ -55,7 +55,7 @@ td_table_header(struct td_table *t, char *line, size_t len,
 				l = kl;
 			}
 		}
-		id = td_param_findn(p, l);
+		id = td_input_findn(p, l);
 		t->col_id[c] = id;
 		if (id >= 0 && !seen[id]) {
 			seen[id] = c + 1;
@@ -87,6 +87,8 @@ td_table_row(const struct td_table *t, const struct td_design *base,
 	int n = td_csv_split(line, len, cells, TD_CSV_MAX_CELLS);
 	size_t used = 0;
 	char why[512];
+	double given[TD_NPARAM];
+	unsigned char gave[TD_NPARAM] = { 0 };
 
 	*d = *base;
 	memset(have, 1, TD_NPARAM);
@@ -99,7 +101,7 @@ td_table_row(const struct td_table *t, const struct td_design *base,
 			    n > TD_CSV_MAX_CELLS ? "more than " : "",
 			    n > TD_CSV_MAX_CELLS ? TD_CSV_MAX_CELLS : n);
 		for (int c = 0; c < t->ncol; c++)
-			if (t->col_id[c] >= 0)
+			if (t->col_id[c] >= 0 && t->col_id[c] < TD_NPARAM)
 				have[t->col_id[c]] = 0;
 		return -1;
 	}
@@ -108,16 +110,33 @@ td_table_row(const struct td_table *t, const struct td_design *base,
 		double v;
 		if (id < 0)
 			continue;
+		/* an empty cell: the optional input is absent */
+		if (id >= TD_NPARAM) {
+			const char *p = cells[c].p;
+			size_t l = cells[c].len;
+			trim(&p, &l);
+			if (!l)
+				continue;
+		}
 		if (td_param_parse_in(id, cells[c].p, cells[c].len, t->col_units[c],
 		    &v, why, sizeof(why)) != 0) {
 			if (used < size)
 				used += (size_t)snprintf(msg + used, size - used, "%s%s",
 				    used ? "\n" : "", why);
-			have[id] = 0;
+			if (id < TD_NPARAM)
+				have[id] = 0;
 			continue;
 		}
-		d->v[id] = v;
+		td_design_set(d, id, v);
+		if (id < TD_NPARAM) {
+			given[id] = v;
+			gave[id] = 1;
+		}
 	}
+	/* a yaw value given beside the side bearers must be theirs */
+	for (int id = 0; id < TD_NPARAM && !msg[0]; id++)
+		if (gave[id] && td_input_derived(d, id) && given[id] != d->v[id])
+			td_derived_conflict(d, id, given[id], msg, size);
 	if (msg[0])
 		return -1;
 	if (td_design_check(d, msg, size) != 0)

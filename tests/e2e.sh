@@ -61,7 +61,7 @@ while IFS="$tab" read -r name want frag kind data; do
 	check "catalogue $name" "$want" "$frag"
 	# A bad row still gives an output row, marked as an error.
 	if [ "$kind" = csv ] && [ "$want" = 65 ] && [ "$(lines "$T/out")" -gt 1 ]; then
-		if grep -q ',error,error,error,error,,error,,,,$' "$T/out"; then ok; else bad "$name: no error row"; fi
+		if grep -q ',error,error,error,error,,error,,,,,,,error,,,,,$' "$T/out"; then ok; else bad "$name: no error row"; fi
 	fi
 done <"$SRC/tests/catalogue.tsv"
 
@@ -175,7 +175,7 @@ run --batch --format json "$T/n.truck"
 run --batch --format csv
 check "csv report" 0 "car_weight,truck_weight,"
 [ "$(lines "$T/out")" = 2 ] && ok || bad "csv report has header and one row"
-grep -q ',ok,critical,ok,ok,0.84296832702326[0-9]*,low,1.16896909349721[0-9]*,84.6115[0-9]*,,81.478[0-9]*$' "$T/out" && ok || bad "csv statuses"
+grep -q ',ok,critical,ok,ok,0.84296832702326[0-9]*,low,1.16896909349721[0-9]*,84.6115[0-9]*,,81.478[0-9]*,1.12411[0-9]*,0.3,assumed,67.4374661618[0-9]*\.\.,,,,$' "$T/out" && ok || bad "csv statuses"
 
 # The locale never changes numbers.
 if locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$'; then
@@ -236,7 +236,7 @@ run --table "$T/e.csv"
 check "--table goes on after a bad row" 65 "$T/e.csv:3: car_weight = 'bad'"
 [ "$(lines "$T/out")" = 4 ] && ok || bad "--table keeps every row"
 sed -n 4p "$T/out" | grep -q '^75000,.*,ok,critical,ok,ok,[0-9.]*,low,' && ok || bad "row after the bad one"
-sed -n 3p "$T/out" | grep -q '^,12000,.*,,,,,error,error,error,error,,error,,,,$' && ok || bad "error row: $(sed -n 3p "$T/out")"
+sed -n 3p "$T/out" | grep -q '^,12000,.*,,,,,error,error,error,error,,error,,,,,,,error,,,,,$' && ok || bad "error row: $(sed -n 3p "$T/out")"
 # The output of --sweep read back as a table gives the same results.
 run --sweep wheel_base=70:100:7
 cp "$T/out" "$T/s.csv"
@@ -264,7 +264,7 @@ run --sweep coning_ratio=0.05:0.05:1
 check "--sweep of one point" 0 "67.4374661618"
 run --sweep coning_ratio=-0.05:0.05:3
 check "--sweep through invalid values" 65 "--sweep row 1: coning_ratio = -0.05 is out of range"
-sed -n 2p "$T/out" | grep -q 'error,error,error,error,,error,,,,$' && ok || bad "--sweep error row"
+sed -n 2p "$T/out" | grep -q 'error,error,error,error,,error,,,,,,,error,,,,,$' && ok || bad "--sweep error row"
 sed -n 3p "$T/out" | grep -q ',stable,' && ok || bad "--sweep zero coning stable"
 run --sweep yaw_damping=0:1e7:3 design-example
 check "--sweep on a preset" 0 ",11500,"

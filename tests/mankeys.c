@@ -21,7 +21,7 @@ int
 main(int argc, char **argv)
 {
 	if (argc > 1 && strcmp(argv[1], "ranges") == 0) {
-		for (int i = 0; i < TD_NPARAM; i++) {
+		for (int i = 0; i < TD_NINPUT; i++) {
 			char range[128];
 			td_param_range(i, range, sizeof(range));
 			printf("%s\tAllowed: ", td_params[i].key);

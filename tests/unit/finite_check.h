@@ -1,13 +1,14 @@
 /* The check that every result of a valid design is finite, or reported
  * in words: shared by the whole-range test (test_finite.c) and the
- * fuzz target fuzz_design.c.
+ * fuzz target fuzz_design.c.  The optional inputs are drawn the same way,
+ * each present or not.
  *
  * A design is built from numbers u in [0, 1], one per input: 0 and 1 are
  * the ends of the input's range, and between them the value is spread on
  * a logarithmic scale, so that the corners and every decade are reached.
  * Every numeric result, every mode at and around the critical speed, the
  * sensitivity table and each report (text, JSON, CSV, Markdown, the
- * comparison with Table 1) must carry no inf or NaN. */
+ * comparison with Table 1, the load cases) must carry no inf or NaN. */
 #ifndef TD_FINITE_CHECK_H
 #define TD_FINITE_CHECK_H
 
@@ -18,6 +19,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "td_cases.h"
 #include "td_params.h"
 #include "td_physics.h"
 #include "td_report.h"
@@ -74,6 +76,56 @@ finite_text_bad(const char *s)
 	free(buf_); \
 } while (0)
 
+/* Draws the optional inputs of d from u[0..TD_NOPT) (u < 0: absent) and
+ * zero[]: a side bearer's stiffness or damping brings the spacing with
+ * it, so that most such designs are valid. */
+static void
+finite_optionals(struct td_design *d, const double *u, const int *zero)
+{
+	for (int k = 0; k < TD_NOPT; k++)
+		if (u[k] >= 0)
+			td_design_set(d, TD_NPARAM + k,
+			    finite_value(TD_NPARAM + k, u[k], zero[k]));
+	if ((td_input_present(d, TD_P_SIDEBEARER_STIFFNESS) ||
+	    td_input_present(d, TD_P_SIDEBEARER_DAMPING)) &&
+	    !td_input_present(d, TD_P_SIDEBEARER_SPACING))
+		td_design_set(d, TD_P_SIDEBEARER_SPACING,
+		    finite_value(TD_P_SIDEBEARER_SPACING, u[0] < 0 ? 0.5 : u[0], 0));
+}
+
+/* The load-case reports of d over two cases: as it is, and with the car
+ * weight at the top of its range. */
+static int
+finite_cases(const struct td_design *d, char *why, size_t size)
+{
+	static struct td_design c;
+	struct td_case_run run;
+	char line[128];
+	int id;
+
+	c = *d;
+	td_cases_clear(&c.cases);
+	snprintf(line, sizeof(line), "car_weight = %.17g, %.17g",
+	    d->v[TD_P_CAR_WEIGHT], td_params[TD_P_CAR_WEIGHT].max);
+	if (d->v[TD_P_CAR_WEIGHT] == td_params[TD_P_CAR_WEIGHT].max)
+		snprintf(line, sizeof(line), "car_weight = %.17g",
+		    d->v[TD_P_CAR_WEIGHT]);
+	if (td_cases_line(&c.cases, line, strlen(line), TD_UNITS_US, &id, why,
+	    size) != 0)
+		return -1;
+	td_case_run_init(&run);
+	if (td_cases_run(&c, &run) != 0)
+		abort();
+	for (int u = 0; u < 2; u++) {
+		c.units = (enum td_units)u;
+		FINITE_REPORT(why, size, "cases text", td_cases_text(f_, &c, &run));
+		FINITE_REPORT(why, size, "cases JSON", td_cases_json(f_, &c, &run));
+		FINITE_REPORT(why, size, "cases CSV", td_cases_csv(f_, &c, &run));
+	}
+	td_case_run_free(&run);
+	return 0;
+}
+
 /* 0 when d (valid or not) is refused or gives finite results; else -1
  * with what went wrong. */
 static int
@@ -98,6 +150,11 @@ finite_check(const struct td_design *d, int reports, char *why, size_t size)
 				return -1;
 			}
 	}
+	for (int i = 0; i < r.nroots; i++)
+		if (!isfinite(r.root_mph[i]) || !(r.root_mph[i] > 0)) {
+			snprintf(why, size, "unstable band edge %d is not finite", i + 1);
+			return -1;
+		}
 	if (r.hunting_status == TD_HUNT_CRITICAL) {
 		static const double at[] = { 0.5, 0.999, 1.001, 2 };
 		for (size_t k = 0; k < sizeof(at) / sizeof(at[0]); k++) {
@@ -139,7 +196,7 @@ finite_check(const struct td_design *d, int reports, char *why, size_t size)
 		FINITE_REPORT(why, size, "comparison", td_compare_report(f_,
 		    TD_FMT_JSON, &t1, "built-in", &s, "x"));
 	}
-	return 0;
+	return finite_cases(d, why, size);
 }
 
 #endif

@@ -61,15 +61,64 @@ test_random(void **state)
 	for (int k = 0; k < 100000; k++) {
 		struct td_design d;
 		td_design_default(&d);
-		for (int i = 0; i < TD_NPARAM; i++) {
+		double ou[TD_NOPT];
+		int oz[TD_NOPT];
+		for (int i = 0; i < TD_NINPUT; i++) {
 			double u;
 			x ^= x << 13, x ^= x >> 7, x ^= x << 17;
 			u = (double)(x >> 11) / 9007199254740992.0;
-			d.v[i] = finite_value(i, u, (x & 0x3f) == 0);
+			if (i < TD_NPARAM) {
+				d.v[i] = finite_value(i, u, (x & 0x3f) == 0);
+				continue;
+			}
+			/* each optional input present in half the designs */
+			ou[i - TD_NPARAM] = (x & 0x100) ? u : -1;
+			oz[i - TD_NPARAM] = (x & 0x3f) == 0;
 		}
+		finite_optionals(&d, ou, oz);
 		if (finite_check(&d, k % 50 == 0, why, sizeof(why)) != 0)
 			fail_msg("random design %d: %s", k, why);
 	}
+}
+
+/* The optional inputs at the ends of their ranges (0 where allowed,
+ * absent), over a spread of corners of the others: the vertical damper
+ * against the extreme spring rates and car weights, the side bearers'
+ * products against the yaw ranges. */
+static void
+test_optional_corners(void **state)
+{
+	static const double ends[] = { -1, 0, 1 };
+	long checked = 0, valid = 0;
+	char why[256], msg[256];
+	(void)state;
+	setup_inputs();
+	for (long m = 0; m < (1L << ncont); m += 37) {
+		for (int v = 0; v < 81; v++) {
+			struct td_design d;
+			double ou[TD_NOPT];
+			int oz[TD_NOPT], code = v;
+			td_design_default(&d);
+			for (int k = 0; k < ncont; k++)
+				d.v[cont[k]] = finite_value(cont[k], (double)((m >> k) & 1), 0);
+			/* each optional input absent, 0 (or its lower end), or its
+			 * upper end */
+			for (int k = 0; k < TD_NOPT; k++) {
+				int e = code % 3;
+				code /= 3;
+				ou[k] = e == 0 ? -1 : ends[e];
+				oz[k] = e == 1;
+			}
+			finite_optionals(&d, ou, oz);
+			valid += td_design_check(&d, msg, sizeof(msg)) == 0;
+			if (finite_check(&d, (m + v) % 211 == 0, why, sizeof(why)) != 0)
+				fail_msg("corner %lx, optional %d: %s", m, v, why);
+			checked++;
+		}
+	}
+	assert_true(checked > 250000);
+	printf("optional corners: %ld designs, %ld valid\n", checked, valid);
+	assert_true(valid > checked / 8);
 }
 
 /* The values just outside each range are refused, so that no design
@@ -79,7 +128,7 @@ test_outside_refused(void **state)
 {
 	char msg[256];
 	(void)state;
-	for (int i = 0; i < TD_NPARAM; i++) {
+	for (int i = 0; i < TD_NINPUT; i++) {
 		const struct td_param *p = &td_params[i];
 		assert_int_equal(td_param_check(i, p->min, msg, sizeof(msg)), 0);
 		assert_int_equal(td_param_check(i, p->max, msg, sizeof(msg)), 0);
@@ -122,6 +171,7 @@ main(void)
 		cmocka_unit_test(test_known_cases),
 		cmocka_unit_test(test_corners),
 		cmocka_unit_test(test_random),
+		cmocka_unit_test(test_optional_corners),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

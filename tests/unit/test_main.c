@@ -1101,7 +1101,7 @@ test_preset_errors(void **state)
 	    "expected 'key = value', found 'car_weight 71820'");
 	expect_error(edit_line("car_weight", "= 71820"), "missing key before '='");
 	expect_error(edit_line("car_weight", "[brakes]"),
-	    "t.truck:7: unknown section '[brakes]' (the only section is [limits])");
+	    "t.truck:7: unknown section '[brakes]' (the sections are [limits] and [cases])");
 	expect_error("", "no keys found");
 	expect_error("# only a comment\n", "no keys found");
 	expect_error("name = x\n", "missing 18 keys: car_weight, truck_weight");
@@ -1431,7 +1431,7 @@ test_csv_row(void **state)
 	have[0] = 0;
 	td_csv_row(row, &d, NULL, have);
 	assert_true(strncmp(row, ",12000,", 7) == 0);
-	assert_non_null(strstr(row, "761000,,,,,error,error,error,error,,error,,,,\n"));
+	assert_non_null(strstr(row, "761000,,,,,error,error,error,error,,error,,,,,,,error,,,,,\n"));
 }
 
 int
