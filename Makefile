@@ -24,16 +24,19 @@ CURSES_CFLAGS = $(filter-out -D_XOPEN_SOURCE=% -D_DEFAULT_SOURCE,$(shell $(PKG_C
 CURSES_LIBS  := $(shell $(PKG_CONFIG) --libs ncursesw 2>/dev/null || echo -lncursesw)
 GSL_CFLAGS   := $(shell $(PKG_CONFIG) --cflags gsl 2>/dev/null)
 GSL_LIBS     := $(shell $(PKG_CONFIG) --libs gsl 2>/dev/null || echo -lgsl -lgslcblas)
+# The tolerance study evaluates its samples on every core: every link of
+# the library takes GSL_LIBS, so the threads go there too.
+THREAD_LIBS   = -pthread
+GSL_LIBS     += $(THREAD_LIBS)
 CMOCKA_LIBS   = $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
 JANSSON_LIBS  = $(shell $(PKG_CONFIG) --libs jansson 2>/dev/null || echo -ljansson)
-# The tolerance study evaluates its samples on every core.
-THREAD_LIBS   = -pthread
 
 # The library: physics, parameters, presets, reports.  No curses here.
 LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
 	  src/units.c src/table.c src/save.c src/optional.c src/cases.c src/cases_run.c \
+	  src/spread.c src/tolerance.c src/tolerance_report.c \
 	  $(EDITOR_SRC)
 # The editor's state, keys, line editor and undo: no curses either.
 EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
@@ -99,11 +102,11 @@ $(FINITE_TESTS): tests/unit/test_finite.c tests/unit/finite_check.h $(LIB_A) | $
 
 # The robustness suites: unstable bands and optional inputs, load cases,
 # tolerances (one binary each).
-ROBUST_NAMES = bands cases
+ROBUST_NAMES = bands cases tolerance
 ROBUST_TESTS = $(ROBUST_NAMES:%=$(BUILD)/test-%)
 $(ROBUST_TESTS): $(BUILD)/test-%: tests/unit/test_%.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -DSRCDIR='"$(CURDIR)"' $(LDFLAGS) -o $@ $< \
-		$(LIB_A) $(CMOCKA_LIBS) $(JANSSON_LIBS) $(GSL_LIBS) $(THREAD_LIBS) -lm
+		$(LIB_A) $(CMOCKA_LIBS) $(JANSSON_LIBS) $(GSL_LIBS) -lm
 
 SCREEN_TESTS = $(BUILD)/screen-tests
 $(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
@@ -155,9 +158,14 @@ sanitize:
 $(BENCH_BIN): tests/bench/bench.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -o $@ tests/bench/bench.c $(LIB_A) $(GSL_LIBS) -lm
 
-bench: all $(BENCH_BIN) $(BENCH_KEYS)
+BENCH_ROBUST = $(BUILD)/bench-robust
+$(BENCH_ROBUST): tests/bench/robust.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -g -o $@ tests/bench/robust.c $(LIB_A) $(GSL_LIBS) -lm
+
+bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_ROBUST)
 	@sh .ci/deps bench
 	$(BENCH_BIN)
+	BENCH_ROBUST=$(CURDIR)/$(BENCH_ROBUST) sh tests/bench/robust.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/sweep.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/load.sh
 	BENCH_KEYS=$(CURDIR)/$(BENCH_KEYS) sh tests/bench/editor.sh

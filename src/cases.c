@@ -155,12 +155,13 @@ join(struct td_cases *c, const struct new_line *nl, char *msg, size_t size)
 		l->first = nv;
 		l->labelled = fresh ? nl->labelled : ol->labelled;
 		for (int k = 0; k < n; k++) {
-			const char *t = fresh ? nl->lab[k] :
-			    c->text + c->label[ol->first + k];
-			size_t tl = fresh ? nl->lablen[k] : strlen(t);
+			const char *t;
+			size_t tl;
 			out.value[nv + k] = fresh ? nl->v[k] : c->value[ol->first + k];
 			if (!l->labelled)
 				continue;
+			t = fresh ? nl->lab[k] : c->text + c->label[ol->first + k];
+			tl = fresh ? nl->lablen[k] : strlen(t);
 			if (nt + tl + 1 > TD_CASE_TEXT) {
 				snprintf(msg, size, "more than %d bytes of labels over "
 				    "all lines of cases", TD_CASE_TEXT);
@@ -199,6 +200,7 @@ cases_line(struct td_cases *c, const char *line, size_t len, enum td_units bare,
 	int rc;
 
 	*id = -1;
+	nl.id = -1;
 	if (hash)
 		e = hash;
 	rc = parse_values(&nl, b, e, bare, msg, size);

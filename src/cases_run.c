@@ -248,6 +248,7 @@ td_cases_csv(FILE *f, const struct td_design *base,
 	for (long k = 0; k < run->n; k++) {
 		struct td_design d;
 		const struct td_case_result *cr = &run->res[k];
+		size_t len;
 		if (base->cases.nlines) {
 			td_case_design(base, k, &d);
 			td_case_name(base, k, name, sizeof(name));
@@ -264,8 +265,8 @@ td_cases_csv(FILE *f, const struct td_design *base,
 			fputc(*s, f);
 		}
 		fputs("\",", f);
-		fwrite(row, 1, td_csv_row(row, &d, cr->valid ? &cr->r : NULL, NULL),
-		    f);
+		len = td_csv_row(row, &d, cr->valid ? &cr->r : NULL, NULL);
+		fwrite(row, 1, len, f);
 	}
 }
 

@@ -301,11 +301,13 @@ td_unstable_bands(const struct td_results *r)
 int
 td_unstable_band(const struct td_results *r, int k, double *from, double *to)
 {
-	*from = r->root_mph[2 * k];
+	size_t lo = 2 * (size_t)k;
+
+	*from = r->root_mph[lo];
 	*to = 0;
-	if (2 * k + 1 >= r->nroots)
+	if ((int)lo + 1 >= r->nroots)
 		return 0;
-	*to = r->root_mph[2 * k + 1];
+	*to = r->root_mph[lo + 1];
 	return 1;
 }
 
