@@ -104,7 +104,7 @@ $(FINITE_TESTS): tests/unit/test_finite.c tests/unit/finite_check.h $(LIB_A) | $
 # tolerances (one binary each).
 ROBUST_NAMES = bands cases tolerance
 ROBUST_TESTS = $(ROBUST_NAMES:%=$(BUILD)/test-%)
-$(ROBUST_TESTS): $(BUILD)/test-%: tests/unit/test_%.c $(LIB_A) | $(BUILD)
+$(ROBUST_TESTS): $(BUILD)/test-%: tests/unit/test_%.c tests/unit/robust_test.h $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -DSRCDIR='"$(CURDIR)"' $(LDFLAGS) -o $@ $< \
 		$(LIB_A) $(CMOCKA_LIBS) $(JANSSON_LIBS) $(GSL_LIBS) -lm
 

@@ -149,8 +149,17 @@ int td_input_present(const struct td_design *d, int id);
  * yaw_damping from the side bearers): its value is then not an input of
  * its own, and a preset does not write it.  Returns 0, or the optional
  * input that it comes from (sidebearer_stiffness or sidebearer_damping,
- * with sidebearer_spacing). */
+ * with sidebearer_spacing).  A derived value that was changed directly
+ * in v[] (by code that does not use td_design_set) is no longer derived:
+ * it is the design's own, and the side-bearer value it came from is not
+ * in effect. */
 int td_input_derived(const struct td_design *d, int id);
+/* Whether input id is present and in effect: every input but a side
+ * bearer's stiffness or damping whose yaw value was changed directly (and
+ * the spacing when nothing in effect uses it).  The reports and the
+ * preset writer show and write the inputs in effect, so that such a
+ * change is saved and the file stays valid. */
+int td_input_in_effect(const struct td_design *d, int id);
 /* How a derived input is found, for a screen or a report:
  * "2 K_L L^2 (Eq. 21)". */
 const char *td_input_derived_how(int id);

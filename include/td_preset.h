@@ -45,6 +45,12 @@ int td_preset_save(const char *path, const struct td_design *d,
 int td_atomic_write(const char *path, const char *data, size_t len,
     struct td_error *err);
 
+/* snprintf at buf + *n, moving *n on: 0, or -1 when it does not fit. */
+int td_appendf(char *buf, size_t size, size_t *n, const char *fmt, ...)
+	__attribute__((format(printf, 4, 5)));
+/* Moves *b past leading and *e before trailing blanks and tabs. */
+void td_trim(const char **b, const char **e);
+
 /* Checks a name or description value: UTF-8, no control characters,
  * within the length limit.  Returns NULL when fine, else the reason. */
 const char *td_text_check(const char *s, size_t len, size_t max);

@@ -318,7 +318,7 @@ td_report_markdown(FILE *f, const struct td_design *d, const struct td_results *
 	for (int i = 0; i < TD_NINPUT; i++) {
 		const struct td_param *p = &td_params[i];
 		char item[8] = "";
-		if (!td_input_present(d, i))
+		if (!td_input_in_effect(d, i))
 			continue;
 		if (d->units == TD_UNITS_US || td_dim_factor(p->dim) == 1)
 			td_num_format(d->v[i], num);

@@ -9,21 +9,6 @@
 #include "td_num.h"
 #include "td_preset.h"
 
-static int
-is_blank(char c)
-{
-	return c == ' ' || c == '\t';
-}
-
-static void
-trim(const char **b, const char **e)
-{
-	while (*b < *e && is_blank(**b))
-		(*b)++;
-	while (*e > *b && is_blank((*e)[-1]))
-		(*e)--;
-}
-
 /* One parsed line, before it joins the others. */
 struct new_line {
 	int id, n, labelled;
@@ -47,7 +32,7 @@ labels(struct new_line *nl, const char *b, const char *e, char *msg,
 	for (int i = 0; i < n; i++) {
 		const char *q = memchr(b, ',', (size_t)(e - b)), *lb = b;
 		const char *le = q ? q : e, *why;
-		trim(&lb, &le);
+		td_trim(&lb, &le);
 		b = q ? q + 1 : e;
 		if (lb == le)
 			return 0;
@@ -78,7 +63,7 @@ parse_values(struct new_line *nl, const char *b, const char *e,
 		return TD_EX_USAGE;
 	}
 	ke = eq;
-	trim(&kb, &ke);
+	td_trim(&kb, &ke);
 	nl->id = td_input_findn(kb, (size_t)(ke - kb));
 	if (nl->id < 0) {
 		if (td_limit_findn(kb, (size_t)(ke - kb)) >= 0)
@@ -93,7 +78,7 @@ parse_values(struct new_line *nl, const char *b, const char *e,
 		const char *q = memchr(p, ',', (size_t)(e - p)), *vb = p;
 		const char *ve = q ? q : e;
 		double v;
-		trim(&vb, &ve);
+		td_trim(&vb, &ve);
 		if (nl->n == TD_CASE_VALUES) {
 			snprintf(msg, size, "%s: more than %d values",
 			    td_params[nl->id].key, TD_CASE_VALUES);
@@ -328,13 +313,10 @@ td_cases_format(const struct td_design *d, char *buf, size_t size)
 {
 	const struct td_cases *c = &d->cases;
 	size_t n = 0;
-	int w;
 
 #define PUT(...) do { \
-	w = snprintf(buf + n, size - n, __VA_ARGS__); \
-	if (w < 0 || (size_t)w >= size - n) \
+	if (td_appendf(buf, size, &n, __VA_ARGS__) != 0) \
 		return -1; \
-	n += (size_t)w; \
 } while (0)
 
 	buf[0] = '\0';

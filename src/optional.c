@@ -14,8 +14,10 @@ td_input_present(const struct td_design *d, int id)
 	return id < TD_NPARAM || (id < TD_NINPUT && d->has[id - TD_NPARAM]);
 }
 
-int
-td_input_derived(const struct td_design *d, int id)
+/* The side-bearer input that input id can be derived from in d (both it
+ * and the spacing present), or 0. */
+static int
+derivable(const struct td_design *d, int id)
 {
 	if (!HAS(d, SIDEBEARER_SPACING))
 		return 0;
@@ -24,6 +26,48 @@ td_input_derived(const struct td_design *d, int id)
 	if (id == TD_P_YAW_DAMPING && HAS(d, SIDEBEARER_DAMPING))
 		return TD_P_SIDEBEARER_DAMPING;
 	return 0;
+}
+
+/* 2 X L^2 with L half the spacing: Eq. 21 and 22 alike. */
+static double
+two_x_l2(double x, double spacing)
+{
+	double l = spacing * 0.5;
+	return 2 * x * (l * l);
+}
+
+int
+td_input_derived(const struct td_design *d, int id)
+{
+	int from = derivable(d, id);
+
+	/* a value changed directly (not through td_design_set) is its own */
+	if (from && d->v[id] != two_x_l2(d->v[from], d->v[TD_P_SIDEBEARER_SPACING]))
+		return 0;
+	return from;
+}
+
+int
+td_input_in_effect(const struct td_design *d, int id)
+{
+	int stiff = HAS(d, SIDEBEARER_STIFFNESS), damp = HAS(d, SIDEBEARER_DAMPING);
+
+	if (!td_input_present(d, id))
+		return 0;
+	switch (id) {
+	case TD_P_SIDEBEARER_STIFFNESS:
+		return !HAS(d, SIDEBEARER_SPACING) ||
+		    td_input_derived(d, TD_P_YAW_SPRING_RATE);
+	case TD_P_SIDEBEARER_DAMPING:
+		return !HAS(d, SIDEBEARER_SPACING) ||
+		    td_input_derived(d, TD_P_YAW_DAMPING);
+	case TD_P_SIDEBEARER_SPACING:
+		return (!stiff && !damp) ||
+		    (stiff && td_input_in_effect(d, TD_P_SIDEBEARER_STIFFNESS)) ||
+		    (damp && td_input_in_effect(d, TD_P_SIDEBEARER_DAMPING));
+	default:
+		return 1;
+	}
 }
 
 const char *
@@ -36,23 +80,15 @@ td_input_derived_how(int id)
 	return "";
 }
 
-/* 2 X L^2 with L half the spacing: Eq. 21 and 22 alike. */
-static double
-two_x_l2(double x, double spacing)
-{
-	double l = spacing * 0.5;
-	return 2 * x * (l * l);
-}
-
 void
 td_design_derive(struct td_design *d)
 {
 	double s = d->v[TD_P_SIDEBEARER_SPACING];
 
-	if (td_input_derived(d, TD_P_YAW_SPRING_RATE))
+	if (derivable(d, TD_P_YAW_SPRING_RATE))
 		d->v[TD_P_YAW_SPRING_RATE] =
 		    two_x_l2(d->v[TD_P_SIDEBEARER_STIFFNESS], s);
-	if (td_input_derived(d, TD_P_YAW_DAMPING))
+	if (derivable(d, TD_P_YAW_DAMPING))
 		d->v[TD_P_YAW_DAMPING] = two_x_l2(d->v[TD_P_SIDEBEARER_DAMPING], s);
 }
 
@@ -63,7 +99,7 @@ td_design_set(struct td_design *d, int id, double value)
 
 	if (id < 0 || id >= TD_NINPUT)
 		return;
-	from = td_input_derived(d, id);
+	from = derivable(d, id);
 	if (from) {
 		/* the value given replaces the side-bearer form */
 		td_design_unset(d, from);

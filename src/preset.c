@@ -1,4 +1,5 @@
 #include <errno.h>
+#include <stdarg.h>
 #include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,8 +19,8 @@ is_space(char c)
 	return c == ' ' || c == '\t';
 }
 
-static void
-trim(const char **b, const char **e)
+void
+td_trim(const char **b, const char **e)
 {
 	while (*b < *e && is_space(**b))
 		(*b)++;
@@ -171,7 +172,7 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 			    fname, line, TD_PRESET_MAX_LINE);
 			continue;
 		}
-		trim(&b, &e);
+		td_trim(&b, &e);
 		if (b == e || *b == '#')
 			continue;
 		if (*b == '[') {
@@ -203,8 +204,8 @@ td_preset_parse(const char *buf, size_t len, const char *fname,
 			continue;
 		}
 		kb = b, ke = eq, vb = eq + 1, ve = e;
-		trim(&kb, &ke);
-		trim(&vb, &ve);
+		td_trim(&kb, &ke);
+		td_trim(&vb, &ve);
 		if (kb == ke) {
 			td_error_add(err, TD_EX_DATAERR,
 			    "%s:%d: missing key before '='", fname, line);
@@ -476,6 +477,21 @@ td_preset_value(double us, enum td_dim dim, enum td_units u, char *buf,
 }
 
 int
+td_appendf(char *buf, size_t size, size_t *n, const char *fmt, ...)
+{
+	va_list ap;
+	int w;
+
+	va_start(ap, fmt);
+	w = vsnprintf(buf + *n, size - *n, fmt, ap);
+	va_end(ap);
+	if (w < 0 || (size_t)w >= size - *n)
+		return -1;
+	*n += (size_t)w;
+	return 0;
+}
+
+int
 td_preset_format(const struct td_design *d, char *buf, size_t size)
 {
 	enum td_units u = d->units;
@@ -483,10 +499,8 @@ td_preset_format(const struct td_design *d, char *buf, size_t size)
 	int w;
 
 #define PUT(...) do { \
-	w = snprintf(buf + n, size - n, __VA_ARGS__); \
-	if (w < 0 || (size_t)w >= size - n) \
+	if (td_appendf(buf, size, &n, __VA_ARGS__) != 0) \
 		return -1; \
-	n += (size_t)w; \
 } while (0)
 
 	PUT("# truckdyn preset; the format is described in truckdyn-preset(5).\n");
@@ -502,7 +516,7 @@ td_preset_format(const struct td_design *d, char *buf, size_t size)
 	for (int i = 0; i < TD_NINPUT; i++) {
 		const struct td_param *p = &td_params[i];
 		char val[64];
-		if (!td_input_present(d, i))
+		if (!td_input_in_effect(d, i))
 			continue;
 		td_preset_value(d->v[i], p->dim, u, val, sizeof(val));
 		if (td_input_derived(d, i))

@@ -209,7 +209,7 @@ td_report_text(FILE *f, const struct td_design *d, const struct td_results *r,
 	for (int i = 0; i < TD_NINPUT; i++) {
 		const struct td_param *p = &td_params[i];
 		char item[8] = "   ";
-		if (!td_input_present(d, i))
+		if (!td_input_in_effect(d, i))
 			continue;
 		if (p->item)
 			snprintf(item, sizeof(item), "%2d.", p->item);
@@ -366,7 +366,7 @@ td_report_json(FILE *f, const struct td_design *d, const struct td_results *r,
 	fputs(",\n \"inputs\": {", f);
 	for (int i = 0; i < TD_NINPUT; i++) {
 		char num[TD_NUM_BUF];
-		if (!td_input_present(d, i))
+		if (!td_input_in_effect(d, i))
 			continue;
 		td_format_in(d->v[i], td_params[i].dim, d->units, num);
 		fprintf(f, "%s\"%s\": %s", i ? ", " : "", td_params[i].key, num);
@@ -501,7 +501,7 @@ td_csv_row_fixed(char *buf, const struct td_design *d,
 		buf[n++] = ',';
 	}
 	for (int i = TD_NPARAM; i < TD_NINPUT; i++) {
-		if (td_input_present(d, i))
+		if (td_input_in_effect(d, i))
 			n += td_csv_input(buf + n, d, i);
 		buf[n++] = i + 1 < TD_NINPUT ? ',' : '\n';
 	}

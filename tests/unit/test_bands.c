@@ -19,14 +19,7 @@
 #include "td_preset.h"
 #include "td_report.h"
 
-/* A report written into memory. */
-#define REPORT(buf, call) do { \
-	size_t len_; \
-	FILE *f_ = open_memstream(&(buf), &len_); \
-	assert_non_null(f_); \
-	call; \
-	fclose(f_); \
-} while (0)
+#include "robust_test.h"
 
 static void
 load(const char *name, struct td_design *d)
@@ -353,11 +346,7 @@ parse_sb(const char *extra, struct td_design *d, struct td_error *err)
 static void
 expect_error(const char *extra, const char *msg)
 {
-	struct td_design d;
-	struct td_error err;
-	assert_int_equal(parse_sb(extra, &d, &err), -1);
-	if (!strstr(err.msg, msg))
-		fail_msg("expected '%s' in: %s", msg, err.msg);
+	expect_parse_error(parse_sb, extra, msg);
 }
 
 static void
@@ -472,6 +461,27 @@ test_set_optional(void **state)
 	assert_int_equal(td_arg_set("vertical_dampng=1", &id, &v, msg,
 	    sizeof(msg)), TD_EX_USAGE);
 	assert_non_null(strstr(msg, "did you mean 'vertical_damping'?"));
+	/* a derived value changed directly in v[] (as a client might) is saved
+	 * as a value of its own, and the file stays valid */
+	{
+		struct td_design e, back;
+		struct td_error err2;
+		char text[16384];
+		int len;
+		assert_int_equal(parse_sb("sidebearer_stiffness = 423.2\n"
+		    "sidebearer_spacing = 50\nyaw_damping = 761000\n", &e, &err2), 0);
+		e.v[TD_P_YAW_SPRING_RATE] = 600000;
+		assert_int_equal(td_input_derived(&e, TD_P_YAW_SPRING_RATE), 0);
+		assert_false(td_input_in_effect(&e, TD_P_SIDEBEARER_STIFFNESS));
+		assert_false(td_input_in_effect(&e, TD_P_SIDEBEARER_SPACING));
+		assert_int_equal(td_design_check(&e, msg, sizeof(msg)), 0);
+		len = td_preset_format(&e, text, sizeof(text));
+		assert_non_null(strstr(text, "\nyaw_spring_rate = 600000\n"));
+		assert_null(strstr(text, "sidebearer"));
+		assert_int_equal(td_preset_parse(text, (size_t)len, "w.truck", &back,
+		    &err2), 0);
+		assert_true(back.v[TD_P_YAW_SPRING_RATE] == 600000);
+	}
 	/* removing an optional input */
 	td_design_unset(&d, TD_P_SIDEBEARER_DAMPING);
 	assert_false(td_input_present(&d, TD_P_SIDEBEARER_DAMPING));

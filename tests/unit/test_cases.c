@@ -17,13 +17,7 @@
 #include "td_preset.h"
 #include "td_table.h"
 
-#define REPORT(buf, call) do { \
-	size_t len_; \
-	FILE *f_ = open_memstream(&(buf), &len_); \
-	assert_non_null(f_); \
-	call; \
-	fclose(f_); \
-} while (0)
+#include "robust_test.h"
 
 /* presets/lightweight.truck with text appended. */
 static int
@@ -43,11 +37,7 @@ parse_with(const char *extra, struct td_design *d, struct td_error *err)
 static void
 expect_error(const char *extra, const char *msg)
 {
-	struct td_design d;
-	struct td_error err;
-	assert_int_equal(parse_with(extra, &d, &err), -1);
-	if (!strstr(err.msg, msg))
-		fail_msg("expected '%s' in: %s", msg, err.msg);
+	expect_parse_error(parse_with, extra, msg);
 }
 
 static const char grid[] =

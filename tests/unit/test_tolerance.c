@@ -19,13 +19,7 @@
 #include "td_spread.h"
 #include "td_tolerance.h"
 
-#define REPORT(buf, call) do { \
-	size_t len_; \
-	FILE *f_ = open_memstream(&(buf), &len_); \
-	assert_non_null(f_); \
-	call; \
-	fclose(f_); \
-} while (0)
+#include "robust_test.h"
 
 static void
 spec_of(struct td_tol_spec *s, long samples, const char *a, const char *b)
@@ -270,42 +264,52 @@ test_quantiles(void **state)
 	}
 }
 
-/* A uniform spread of K_V gives f_v = f0 sqrt(K_V / K0) with K_V / K0
- * uniform on [1 - p, 1 + p]: the q quantile is f0 sqrt(1 + p (2q - 1)).
- * Each sample quantile is within 5 standard errors of it. */
-static void
-test_uniform_closed_form(void **state)
+/* The spread of the Table 1 vertical frequency under one tolerance on
+ * K_V, n samples; returns the nominal frequency. */
+static double
+kv_spread(const char *arg, long n, struct td_tol_result *res)
 {
 	struct td_design d;
 	struct td_tol_spec s;
+
+	td_design_default(&d);
+	spec_of(&s, n, arg, NULL);
+	td_tol_result_init(res);
+	run(&d, &s, 2, res);
+	assert_int_equal(res->ncases, 1);
+	assert_int_equal(res->stats[0].stat[TD_S_VERTICAL_HZ].n, n);
+	return td_vertical_hz(&d);
+}
+
+/* A sample quantile q of n within 5 standard errors of its closed form;
+ * slope is the derivative of the quantile function there. */
+static void
+near_quantile(double q, double got, double want, double slope, long n)
+{
+	double se = sqrt(q * (1 - q) / (double)n) * slope;
+	if (fabs(got - want) > 5 * se)
+		fail_msg("quantile %g: %.6f, want %.6f (se %.2g)", q, got, want, se);
+}
+
+/* A uniform spread of K_V gives f_v = f0 sqrt(K_V / K0) with K_V / K0
+ * uniform on [1 - p, 1 + p]: the q quantile is f0 sqrt(1 + p (2q - 1)). */
+static void
+test_uniform_closed_form(void **state)
+{
 	struct td_tol_result res;
 	const double p = 0.1;
 	const long n = 200000;
-	double f0;
+	double f0 = kv_spread("vertical_spring_rate=+-10", n, &res);
+	const struct td_spread_stat *v = &res.stats[0].stat[TD_S_VERTICAL_HZ];
 	(void)state;
-	td_design_default(&d);
-	f0 = td_vertical_hz(&d);
-	spec_of(&s, n, "vertical_spring_rate=+-10", NULL);
-	td_tol_result_init(&res);
-	run(&d, &s, 2, &res);
-	assert_int_equal(res.ncases, 1);
-	{
-		const struct td_spread_stat *v = &res.stats[0].stat[TD_S_VERTICAL_HZ];
-		assert_int_equal(v->n, n);
-		for (int k = TD_Q_P1; k <= TD_Q_P99; k++) {
-			double q = td_q_prob[k];
-			double want = f0 * sqrt(1 + p * (2 * q - 1));
-			double slope = f0 * p / sqrt(1 + p * (2 * q - 1));
-			double se = sqrt(q * (1 - q) / (double)n) * slope;
-			if (fabs(v->q[k] - want) > 5 * se)
-				fail_msg("quantile %g: %.6f, want %.6f (se %.2g)", q, v->q[k],
-				    want, se);
-		}
-		assert_true(v->q[TD_Q_MIN] >= f0 * sqrt(1 - p));
-		assert_true(v->q[TD_Q_MIN] < f0 * sqrt(1 - p) * (1 + 1e-4));
-		assert_true(v->q[TD_Q_MAX] <= f0 * sqrt(1 + p));
-		assert_true(v->q[TD_Q_MAX] > f0 * sqrt(1 + p) * (1 - 1e-4));
+	for (int k = TD_Q_P1; k <= TD_Q_P99; k++) {
+		double q = td_q_prob[k], x = 1 + p * (2 * q - 1);
+		near_quantile(q, v->q[k], f0 * sqrt(x), f0 * p / sqrt(x), n);
 	}
+	assert_true(v->q[TD_Q_MIN] >= f0 * sqrt(1 - p));
+	assert_true(v->q[TD_Q_MIN] < f0 * sqrt(1 - p) * (1 + 1e-4));
+	assert_true(v->q[TD_Q_MAX] <= f0 * sqrt(1 + p));
+	assert_true(v->q[TD_Q_MAX] > f0 * sqrt(1 + p) * (1 - 1e-4));
 	/* the share above the band: f_v > 1.2 Hz where K_V / K0 > (1.2/f0)^2 */
 	{
 		double r2 = (1.2 / f0) * (1.2 / f0);
@@ -323,26 +327,16 @@ test_normal_closed_form(void **state)
 {
 	static const double z[TD_NQ] = { 0, -2.3263478740408408, -1.6448536269514722,
 		0, 1.6448536269514722, 2.3263478740408408, 0 };
-	struct td_design d;
-	struct td_tol_spec s;
 	struct td_tol_result res;
 	const double sg = 0.05;
 	const long n = 200000;
-	double f0;
+	double f0 = kv_spread("vertical_spring_rate=~5", n, &res);
 	(void)state;
-	td_design_default(&d);
-	f0 = td_vertical_hz(&d);
-	spec_of(&s, n, "vertical_spring_rate=~5", NULL);
-	td_tol_result_init(&res);
-	run(&d, &s, 2, &res);
 	for (int k = TD_Q_P1; k <= TD_Q_P99; k++) {
-		double q = td_q_prob[k], want = f0 * sqrt(1 + sg * z[k]);
+		double x = 1 + sg * z[k];
 		double dens = exp(-z[k] * z[k] / 2) / sqrt(2 * TD_PI);
-		double slope = f0 * sg / (2 * sqrt(1 + sg * z[k])) / dens;
-		double se = sqrt(q * (1 - q) / (double)n) * slope;
-		double got = res.stats[0].stat[TD_S_VERTICAL_HZ].q[k];
-		if (fabs(got - want) > 5 * se)
-			fail_msg("quantile %g: %.6f, want %.6f (se %.2g)", q, got, want, se);
+		near_quantile(td_q_prob[k], res.stats[0].stat[TD_S_VERTICAL_HZ].q[k],
+		    f0 * sqrt(x), f0 * sg / (2 * sqrt(x)) / dens, n);
 	}
 	td_tol_result_free(&res);
 }
