@@ -56,6 +56,7 @@ static void
 text_case(FILE *f, const struct td_design *d, const struct td_tol_stats *st)
 {
 	enum td_units u = d->units;
+	char label[64];
 
 	fprintf(f, "%-28s", "result");
 	for (int q = 0; q < TD_NQ; q++)
@@ -67,7 +68,6 @@ text_case(FILE *f, const struct td_design *d, const struct td_tol_stats *st)
 		const struct td_spread_stat *x = &st->stat[s];
 		int fld = td_spread_field[s];
 		const char *unit = td_rfield_unit(fld, u);
-		char label[64];
 		snprintf(label, sizeof(label), "%s%s%s%s", td_rfield_name(fld, u),
 		    unit[0] ? " (" : "", unit, unit[0] ? ")" : "");
 		fprintf(f, "%-28s", label);
@@ -83,20 +83,22 @@ text_case(FILE *f, const struct td_design *d, const struct td_tol_stats *st)
 	}
 	fprintf(f, "Outside, of %ld valid sample%s:\n", st->valid,
 	    st->valid == 1 ? "" : "s");
-	fprintf(f, "  vertical band %.2f-%.2f Hz       %7.2f %%  (low %.2f %%, "
-	    "high %.2f %%)\n", d->lim[TD_L_VERTICAL_HZ_MIN],
-	    d->lim[TD_L_VERTICAL_HZ_MAX],
+	snprintf(label, sizeof(label), "vertical band %.2f-%.2f Hz",
+	    d->lim[TD_L_VERTICAL_HZ_MIN], d->lim[TD_L_VERTICAL_HZ_MAX]);
+	fprintf(f, "  %-30s %7.2f %%  (low %.2f %%, high %.2f %%)\n", label,
 	    pct(st->vertical_low + st->vertical_high, st->valid),
 	    pct(st->vertical_low, st->valid), pct(st->vertical_high, st->valid));
-	fprintf(f, "  roll band %.2f-%.2f Hz           %7.2f %%  (low %.2f %%, "
-	    "high %.2f %%, unstable %.2f %%)\n", d->lim[TD_L_ROLL_HZ_MIN],
-	    d->lim[TD_L_ROLL_HZ_MAX],
+	snprintf(label, sizeof(label), "roll band %.2f-%.2f Hz",
+	    d->lim[TD_L_ROLL_HZ_MIN], d->lim[TD_L_ROLL_HZ_MAX]);
+	fprintf(f, "  %-30s %7.2f %%  (low %.2f %%, high %.2f %%, unstable "
+	    "%.2f %%)\n", label,
 	    pct(st->roll_low + st->roll_high + st->roll_unstable, st->valid),
 	    pct(st->roll_low, st->valid), pct(st->roll_high, st->valid),
 	    pct(st->roll_unstable, st->valid));
-	fprintf(f, "  hunting margin below %-13.2f %7.2f %%\n",
-	    d->lim[TD_L_REQUIRED_MARGIN], pct(st->margin_low, st->valid));
-	fprintf(f, "  unstable in roll                 %7.2f %%\n",
+	snprintf(label, sizeof(label), "hunting margin below %.2f",
+	    d->lim[TD_L_REQUIRED_MARGIN]);
+	fprintf(f, "  %-30s %7.2f %%\n", label, pct(st->margin_low, st->valid));
+	fprintf(f, "  %-30s %7.2f %%\n", "unstable in roll",
 	    pct(st->roll_unstable, st->valid));
 	if (st->invalid)
 		fprintf(f, "Invalid samples: %ld of %ld (%.2f %%), not in the "
