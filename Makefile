@@ -27,6 +27,10 @@ GSL_CFLAGS   := $(shell $(PKG_CONFIG) --cflags gsl 2>/dev/null)
 GSL_LIBS     := $(shell $(PKG_CONFIG) --libs gsl 2>/dev/null || echo -lgsl -lgslcblas)
 NLOPT_CFLAGS := $(shell $(PKG_CONFIG) --cflags nlopt 2>/dev/null)
 NLOPT_LIBS   := $(shell $(PKG_CONFIG) --libs nlopt 2>/dev/null || echo -lnlopt)
+# The tolerance study evaluates its samples on every core: every link of
+# the library takes GSL_LIBS, so the threads go there too.
+THREAD_LIBS   = -pthread
+GSL_LIBS     += $(THREAD_LIBS)
 CMOCKA_LIBS   = $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
 JANSSON_LIBS  = $(shell $(PKG_CONFIG) --libs jansson 2>/dev/null || echo -ljansson)
 # UDUNITS-2 parses typed units; Debian's package names it "udunits" to
@@ -43,6 +47,8 @@ LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
 	  src/units.c src/unitparse.c src/human.c src/typical.c src/table.c \
 	  src/save.c src/builtin.c $(OPT_SRC) \
+	  src/optional.c src/cases.c src/cases_run.c \
+	  src/spread.c src/tolerance.c src/tolerance_report.c \
 	  $(EDITOR_SRC)
 # The optimiser and the design map.
 OPT_SRC = src/round.c src/optimize.c src/optimize_args.c src/optimize_solve.c \
@@ -147,6 +153,14 @@ $(MAP_TESTS): tests/unit/test_map.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_map.c $(LIB_A) \
 		$(CMOCKA_LIBS) $(LIB_LIBS)
 
+# The robustness suites: unstable bands and optional inputs, load cases,
+# tolerances (one binary each).
+ROBUST_NAMES = bands cases tolerance
+ROBUST_TESTS = $(ROBUST_NAMES:%=$(BUILD)/test-%)
+$(ROBUST_TESTS): $(BUILD)/test-%: tests/unit/test_%.c tests/unit/robust_test.h $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -DSRCDIR='"$(CURDIR)"' $(LDFLAGS) -o $@ $< \
+		$(LIB_A) $(CMOCKA_LIBS) $(JANSSON_LIBS) $(LIB_LIBS)
+
 SCREEN_TESTS = $(BUILD)/screen-tests
 $(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
@@ -181,6 +195,7 @@ check: test-deps all $(UNIT_BIN) $(UNITS_TESTS) $(JSONCHECK) $(MANKEYS) $(MANTYP
 	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
 		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
 	$(EDITOR_TESTS)
+	for t in $(ROBUST_TESTS); do $$t || exit 1; done
 	$(FINITE_TESTS)
 	$(OPT_TESTS)
 	$(MAP_TESTS)
@@ -191,7 +206,7 @@ check: test-deps all $(UNIT_BIN) $(UNITS_TESTS) $(JSONCHECK) $(MANKEYS) $(MANTYP
 	MAKE="$(MAKE) --no-print-directory" BUILD=$(BUILD) BIN=$(BIN) \
 		CC="$(CC)" CFLAGS="$(CFLAGS)" LDFLAGS="$(LDFLAGS)" sh tests/install.sh
 # The editor's tests, built before the recipe above runs.
-check: $(EDITOR_TESTS) $(FINITE_TESTS) $(SCREEN_TESTS) $(OPT_TESTS) $(MAP_TESTS)
+check: $(EDITOR_TESTS) $(FINITE_TESTS) $(SCREEN_TESTS) $(OPT_TESTS) $(MAP_TESTS) $(ROBUST_TESTS)
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
 SAN_FLAGS = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
@@ -210,11 +225,16 @@ BENCH_OPT = $(BUILD)/bench-optimize
 $(BENCH_OPT): tests/bench/optimize.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) -O2 -o $@ tests/bench/optimize.c $(LIB_A) $(LIB_LIBS)
 
-bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_UNITS) $(BENCH_OPT)
+BENCH_ROBUST = $(BUILD)/bench-robust
+$(BENCH_ROBUST): tests/bench/robust.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -g -o $@ tests/bench/robust.c $(LIB_A) $(LIB_LIBS)
+
+bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_UNITS) $(BENCH_OPT) $(BENCH_ROBUST)
 	@sh .ci/deps bench
 	$(BENCH_BIN)
 	$(BENCH_UNITS)
 	$(BENCH_OPT)
+	BENCH_ROBUST=$(CURDIR)/$(BENCH_ROBUST) sh tests/bench/robust.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/sweep.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/load.sh
 	BENCH_KEYS=$(CURDIR)/$(BENCH_KEYS) sh tests/bench/editor.sh

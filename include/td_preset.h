@@ -22,6 +22,11 @@ int td_preset_parse(const char *buf, size_t len, const char *fname,
 int td_preset_load(const char *path, struct td_design *d,
     struct td_error *err);
 
+/* One value as a preset writes it: in units u when that reads back
+ * exactly (with the unit in SI), else in the thesis's units with their
+ * suffix. */
+void td_preset_value(double us, enum td_dim dim, enum td_units u, char *buf,
+    size_t size);
 /* Writes the preset text, keys in thesis order with their labels and
  * units, numbers that read back bit-identical.  Returns the length, or
  * -1 when size is too small. */
@@ -39,6 +44,12 @@ int td_preset_save(const char *path, const struct td_design *d,
 /* td_save_file() with no flags. */
 int td_atomic_write(const char *path, const char *data, size_t len,
     struct td_error *err);
+
+/* snprintf at buf + *n, moving *n on: 0, or -1 when it does not fit. */
+int td_appendf(char *buf, size_t size, size_t *n, const char *fmt, ...)
+	__attribute__((format(printf, 4, 5)));
+/* Moves *b past leading and *e before trailing blanks and tabs. */
+void td_trim(const char **b, const char **e);
 
 /* Checks a name or description value: UTF-8, no control characters,
  * within the length limit.  Returns NULL when fine, else the reason. */
