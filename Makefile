@@ -45,8 +45,11 @@ TUI_OBJ = $(TUI_SRC:src/%.c=$(BUILD)/%.o)
 CLI_OBJ = $(CLI_SRC:src/%.c=$(BUILD)/%.o)
 LIB_A   = $(BUILD)/libtruckdyn.a
 
-UNIT_SRC = tests/unit/test_main.c
+# The unit tests: one program for the library, one for the editor, each
+# the topic files of its folder (any *.c there) and the runner.
+UNIT_SRC = tests/unit/run.c $(sort $(wildcard tests/unit/lib/*.c))
 UNIT_BIN = $(BUILD)/unit-tests
+EDITOR_TEST_SRC = tests/unit/run.c $(sort $(wildcard tests/unit/editor/*.c))
 BENCH_BIN = $(BUILD)/bench
 
 .PHONY: all deps test-deps run check unit e2e sanitize bench install uninstall clean lint
@@ -80,14 +83,15 @@ $(BIN): $(CLI_OBJ) $(TUI_OBJ) $(LIB_A)
 run: all
 	./$(BIN)
 
-$(UNIT_BIN): $(UNIT_SRC) $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -DSRCDIR='"$(CURDIR)"' -o $@ $(UNIT_SRC) $(LIB_A) \
+$(UNIT_BIN): $(UNIT_SRC) tests/unit/unit.h $(wildcard tests/unit/lib/*.h) $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -Itests/unit -DUNIT_NAME='"truckdyn library"' \
+		-DSRCDIR='"$(CURDIR)"' -o $@ $(UNIT_SRC) $(LIB_A) \
 		$(CMOCKA_LIBS) $(JANSSON_LIBS) $(GSL_LIBS) -lm
 
 EDITOR_TESTS = $(BUILD)/editor-tests
-$(EDITOR_TESTS): tests/unit/test_editor.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_editor.c $(LIB_A) \
-		$(CMOCKA_LIBS) $(GSL_LIBS) -lm
+$(EDITOR_TESTS): $(EDITOR_TEST_SRC) tests/unit/unit.h $(wildcard tests/unit/editor/*.h) $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -Itests/unit -DUNIT_NAME='"truckdyn editor"' -o $@ \
+		$(EDITOR_TEST_SRC) $(LIB_A) $(CMOCKA_LIBS) $(GSL_LIBS) -lm
 
 SCREEN_TESTS = $(BUILD)/screen-tests
 $(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)

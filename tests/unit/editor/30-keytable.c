@@ -1,0 +1,75 @@
+/* Unit tests of the editor without a terminal: the key table. */
+#include <locale.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "td_editor.h"
+#include "td_lineedit.h"
+#include "td_num.h"
+#include "td_preset.h"
+#include "td_report.h"
+#include "td_undo.h"
+
+#include "helpers.h"
+#include "unit.h"
+
+/* ---- the key table ---- */
+
+static void
+test_keytable(void **state)
+{
+	static const int ctxs[] = { TD_CTX_TABLE, TD_CTX_EDIT, TD_CTX_PICKER,
+		TD_CTX_ASK, TD_CTX_PROMPT, TD_CTX_HELP, TD_CTX_GOAL };
+
+	(void)state;
+	assert_true(td_nkeytable > 20);
+	for (size_t i = 0; i < td_nkeytable; i++) {
+		const struct td_keybind *b = &td_keytable[i];
+		assert_non_null(b->names);
+		assert_non_null(b->help);
+		assert_true(b->keys[0] != 0);
+		assert_true((b->bar == NULL) == (b->barkey == NULL));
+		/* No binding is hidden by an earlier one for the same key. */
+		for (size_t c = 0; c < sizeof(ctxs) / sizeof(ctxs[0]); c++) {
+			if (!(b->ctx & ctxs[c]))
+				continue;
+			for (int k = 0; k < 4 && b->keys[k]; k++)
+				assert_int_equal(td_keytable_lookup(ctxs[c], b->keys[k]),
+				    b->action);
+		}
+	}
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, TD_CTRL('s')), TD_A_SAVE);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, TD_K_F2), TD_A_SAVE);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, 'q'), TD_A_QUIT);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, TD_CTRL('c')), TD_A_QUIT);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, TD_CTRL('r')), TD_A_REDO);
+	assert_int_equal(td_keytable_lookup(TD_CTX_EDIT, 'q'), TD_A_NONE);
+	assert_int_equal(td_keytable_lookup(TD_CTX_EDIT, TD_CTRL('g')), TD_A_CANCEL);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, TD_CTRL('z')), TD_A_SUSPEND);
+	/* g is goal seek; the first input is Home alone. */
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, 'g'), TD_A_GOAL);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, TD_K_HOME), TD_A_FIRST);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, 't'), TD_A_SENS);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, 'T'), TD_A_SENS_SORT);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, 'r'), TD_A_REF);
+	assert_int_equal(td_keytable_lookup(TD_CTX_TABLE, 'w'), TD_A_REPORT);
+	assert_int_equal(td_keytable_lookup(TD_CTX_GOAL, TD_K_ESC), TD_A_CANCEL);
+	assert_int_equal(td_keytable_lookup(TD_CTX_GOAL, TD_K_TAB), TD_A_NEXT_FIELD);
+	assert_int_equal(td_keytable_lookup(TD_CTX_GOAL, TD_K_BTAB), TD_A_PREV_FIELD);
+	assert_int_equal(td_keytable_lookup(TD_CTX_GOAL, 'q'), TD_A_NONE);
+}
+
+static const struct CMUnitTest tests[] = {
+	cmocka_unit_test(test_keytable),
+};
+UNIT_TESTS(tests)
