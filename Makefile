@@ -33,11 +33,11 @@ LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
 	  src/units.c src/table.c \
 	  $(EDITOR_SRC)
-# The editor's state, keys, line editor and undo: no curses either.
-EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
-	  src/editor_plot.c src/editor_recover.c src/lineedit.c src/undo.c
-# The editor's screen: every curses call lives in these files.
-TUI_SRC = src/tui.c src/tui_draw.c src/tui_screens.c src/tui_term.c
+# The editor's state, keys, line editor and undo: no curses either.  A new
+# mode or panel of the editor is a new src/editor_*.c.
+EDITOR_SRC = $(sort $(wildcard src/editor*.c)) src/lineedit.c src/undo.c
+# The editor's screen: every curses call lives in these files (src/tui*.c).
+TUI_SRC = $(sort $(wildcard src/tui*.c))
 CLI_SRC = src/main.c src/cli_run.c src/cli_tools.c src/selftest.c
 
 LIB_OBJ = $(LIB_SRC:src/%.c=$(BUILD)/%.o)

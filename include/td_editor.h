@@ -246,6 +246,39 @@ struct td_editor {
 	int quit;
 };
 
+/* An editor panel, its half without a terminal: its name, the action that
+ * shows it, its keys and its help.  A side panel (mode TD_ED_TABLE: Table
+ * 2, the plot) is shown beside the table and takes its actions from the
+ * table's context; at most one side panel is shown.  A panel with a mode
+ * of its own (the goal dialog) takes the table's place and every key
+ * until it closes.  The screen's half (where it goes, its smallest size,
+ * how it is drawn) is its row in tui_panels.c; its keys are rows of the
+ * key table (editor_keys.c), and td_panels lists it there. */
+struct td_panel {
+	const char *name;
+	enum td_action toggle;       /* shows it; a side panel: hides it too */
+	enum td_ed_mode mode;        /* TD_ED_TABLE, or the mode it puts the
+	                              * editor in while it is shown */
+	int ctx;                     /* with a mode: the context of its keys */
+	const char *help;            /* with a mode: their heading in the help */
+	/* Its defaults, at td_editor_init(); NULL when it has none. */
+	void (*init)(struct td_editor *ed);
+	/* A side panel: the flag that says it is shown. */
+	int *(*open)(struct td_editor *ed);
+	/* A side panel: its actions.  With a mode: its toggle, then every
+	 * key while it is shown.  Returns TD_F_* flags, 0 when the action is
+	 * not one of its own. */
+	int (*key)(struct td_editor *ed, enum td_action a, int key);
+};
+
+extern const struct td_panel *const td_panels[]; /* editor_keys.c */
+extern const size_t td_npanels;
+extern const struct td_panel td_panel_sens;      /* editor_sens.c */
+extern const struct td_panel td_panel_plot;      /* editor_plot.c */
+extern const struct td_panel td_panel_goal;      /* editor_goal.c */
+
+/* ---- the dispatcher (editor.c) ---- */
+
 /* Starts the editor on a valid design; path NULL means built-in.
  * modified: start marked modified (the design is not the file's). */
 void td_editor_init(struct td_editor *ed, const struct td_design *d,
@@ -255,51 +288,111 @@ void td_editor_free(struct td_editor *ed);
 int td_editor_key(struct td_editor *ed, int key);
 /* Selects an input row (a mouse click); ignored outside the table. */
 int td_editor_select(struct td_editor *ed, int row);
-/* Selects a picker entry (a mouse click). */
-int td_editor_pick_select(struct td_editor *ed, int i);
 
+/* ---- the key table (editor_keys.c) ---- */
+
+/* The key table's context for the current mode. */
+int td_editor_ctx(const struct td_editor *ed);
+/* The action bound to a key in a context, or TD_A_NONE. */
+enum td_action td_keytable_lookup(int ctx, int key);
+/* The panel whose mode the editor is in, or NULL. */
+const struct td_panel *td_editor_mode_panel(const struct td_editor *ed);
+
+/* ---- services for all of the editor (editor_services.c) ---- */
+
+/* Sets the message line (printf-style). */
+void td_editor_msg(struct td_editor *ed, int error, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+/* Applies an editing action or a typed character to a field; returns 1
+ * when the text changed, 0 when not, -1 when the key is not for it. */
+int td_editor_field_key(struct td_lineedit *le, enum td_action a, int key);
 int td_editor_modified(const struct td_editor *ed);
+/* The name to use for the current file in messages. */
+const char *td_editor_filename(const struct td_editor *ed);
 /* The results to show: the preview while a valid value is typed. */
 const struct td_results *td_editor_results(const struct td_editor *ed,
     int *preview);
 /* The design those results belong to. */
 const struct td_design *td_editor_shown(const struct td_editor *ed);
-/* The key table's context for the current mode. */
-int td_editor_ctx(const struct td_editor *ed);
-/* The action bound to a key in a context, or TD_A_NONE. */
-enum td_action td_keytable_lookup(int ctx, int key);
-/* The name to use for the current file in messages. */
-const char *td_editor_filename(const struct td_editor *ed);
+/* Non-zero when the input or limit of row differs from the reference. */
+int td_editor_ref_differs(const struct td_editor *ed, int row);
+/* Applies one committed value to a row, as one undoable edit. */
+void td_editor_set_row(struct td_editor *ed, int row, double v);
+/* The value of a row (an input or a limit) in a design, and where it is
+ * kept. */
+double td_row_value(const struct td_design *d, int row);
+double *td_row_slot(struct td_design *d, int row);
+/* The value of a row in the design's own units (d->units). */
+double td_row_value_in(const struct td_design *d, int row);
+/* A row's key (as in a preset), dimension and unit in units u. */
+const char *td_row_key(int row);
+enum td_dim td_row_dim(int row);
+const char *td_row_unit(int row, enum td_units u);
+/* The text of a row's value in the design's units: the shortest decimal
+ * that reads back as the value; buf holds TD_NUM_BUF bytes. */
+void td_row_format(const struct td_design *d, int row, char *buf);
+/* An undo step that switched the units, not a row's value. */
+#define TD_UNDO_UNITS (-1)
 
-/* Sets the message line (printf-style). */
-void td_editor_msg(struct td_editor *ed, int error, const char *fmt, ...)
-	__attribute__((format(printf, 3, 4)));
+/* ---- typing a value (editor_edit.c) ---- */
 
-/* The file actions, in editor_files.c. */
+/* Starts editing the selected row: with its value, or with the
+ * character first typed. */
+void td_editor_edit_start(struct td_editor *ed, int first);
+int td_editor_key_edit(struct td_editor *ed, enum td_action a, int key);
+
+/* ---- the file actions (editor_files.c) ---- */
+
 void td_editor_save(struct td_editor *ed);
 void td_editor_save_as(struct td_editor *ed);
 void td_editor_open(struct td_editor *ed);
 void td_editor_quit(struct td_editor *ed);
 void td_editor_close_picker(struct td_editor *ed);
-/* Applies an editing action or a typed character to a field; returns 1
- * when the text changed, 0 when not, -1 when the key is not for it. */
-int td_editor_field_key(struct td_lineedit *le, enum td_action a, int key);
 int td_editor_key_prompt(struct td_editor *ed, enum td_action a, int key);
-/* The prompt for the sensitivity step. */
-int td_editor_key_step(struct td_editor *ed, enum td_action a, int key);
 int td_editor_key_ask(struct td_editor *ed, enum td_action a);
 int td_editor_key_picker(struct td_editor *ed, enum td_action a, int key);
+/* Selects a picker entry (a mouse click). */
+int td_editor_pick_select(struct td_editor *ed, int i);
+/* The Markdown report (w): written atomically to td_editor_report_path. */
+void td_editor_report(struct td_editor *ed);
+/* NAME.md beside NAME.truck; for the built-in design truckdyn-report.md
+ * in the current folder.  Returns 0, or -1 when the path is too long. */
+int td_editor_report_path(const struct td_editor *ed, char *buf,
+    size_t size);
+/* Records what a file looks like on disk now. */
+void td_file_id_read(const char *path, struct td_file_id *id);
+/* Non-zero when the file on disk is no longer the one recorded. */
+int td_file_id_changed(const char *path, const struct td_file_id *id);
+
+/* ---- recovery files (editor_recover.c) ---- */
+
+/* The file for a preset path (NULL: the built-in design) in
+ * td_user_state_dir()/recovery.  Returns 0 or -1 when no state folder is
+ * known or the path is too long. */
+int td_recovery_path(const char *preset, char *buf, size_t size);
+/* Writes the committed design to its recovery file when it has unsaved
+ * changes.  Returns 1 when written (where holds the path), 0 when there
+ * was nothing to save, -1 on failure (err says why). */
+int td_editor_write_recovery(const struct td_editor *ed, char *where,
+    size_t size, struct td_error *err);
+/* At start: when a recovery file exists for the editor's file, asks
+ * "Restore unsaved changes from DATE? (y)es (n)o".  Returns 1 when it
+ * asks. */
+int td_editor_offer_recovery(struct td_editor *ed);
+/* The answer to that question. */
+int td_editor_key_restore(struct td_editor *ed, enum td_action a);
+
+/* ---- the sensitivity panel (editor_sens.c) ---- */
+
+/* The prompt for its step. */
+int td_editor_key_step(struct td_editor *ed, enum td_action a, int key);
 /* The sensitivity table of the design shown (the preview while one is
  * typed), sorted as chosen; recomputed only when that design, the step
  * or the sort changed.  Returns the number of rows. */
 int td_editor_sens(struct td_editor *ed);
-/* Non-zero when the input or limit of row differs from the reference. */
-int td_editor_ref_differs(const struct td_editor *ed, int row);
-/* The value of a row (an input or a limit) in a design. */
-double td_row_value(const struct td_design *d, int row);
 
-/* The plot panel (editor_plot.c). */
-int td_editor_plot_key(struct td_editor *ed, enum td_action a);
+/* ---- the plot panel (editor_plot.c) ---- */
+
 /* The plot of the damping or output view for the design shown, of n
  * points (about two per braille column); computed again only when the
  * design shown, the view, the input, the output or n changed.  NULL in
@@ -314,48 +407,5 @@ double td_editor_plot_speed(const struct td_editor *ed);
 /* The modes of the design shown at that speed; returns their count, or
  * -1 when the eigen solver failed. */
 int td_editor_modes(const struct td_editor *ed, struct td_mode modes[4]);
-/* The value of a row in the design's own units (d->units). */
-double td_row_value_in(const struct td_design *d, int row);
-/* The unit of a row in units u. */
-const char *td_row_unit(int row, enum td_units u);
-/* The text of a row's value in the design's units: the shortest decimal
- * that reads back as the value; buf holds TD_NUM_BUF bytes. */
-void td_row_format(const struct td_design *d, int row, char *buf);
-/* An undo step that switched the units, not a row's value. */
-#define TD_UNDO_UNITS (-1)
-
-/* The goal-seek dialog (editor_goal.c). */
-void td_editor_goal_open(struct td_editor *ed);
-int td_editor_key_goal(struct td_editor *ed, enum td_action a, int key);
-/* Applies one committed value to a row, as one undoable edit. */
-void td_editor_set_row(struct td_editor *ed, int row, double v);
-
-/* The Markdown report (w): written atomically to td_editor_report_path. */
-void td_editor_report(struct td_editor *ed);
-/* NAME.md beside NAME.truck; for the built-in design truckdyn-report.md
- * in the current folder.  Returns 0, or -1 when the path is too long. */
-int td_editor_report_path(const struct td_editor *ed, char *buf,
-    size_t size);
-
-/* Recovery files (editor_recover.c).  The file for a preset path (NULL:
- * the built-in design) in td_user_state_dir()/recovery.  Returns 0 or -1
- * when no state folder is known or the path is too long. */
-int td_recovery_path(const char *preset, char *buf, size_t size);
-/* Writes the committed design to its recovery file when it has unsaved
- * changes.  Returns 1 when written (where holds the path), 0 when there
- * was nothing to save, -1 on failure (err says why). */
-int td_editor_write_recovery(const struct td_editor *ed, char *where,
-    size_t size, struct td_error *err);
-/* At start: when a recovery file exists for the editor's file, asks
- * "Restore unsaved changes from DATE? (y)es (n)o".  Returns 1 when it
- * asks. */
-int td_editor_offer_recovery(struct td_editor *ed);
-/* The answer to that question. */
-int td_editor_key_restore(struct td_editor *ed, enum td_action a);
-
-/* Records what a file looks like on disk now. */
-void td_file_id_read(const char *path, struct td_file_id *id);
-/* Non-zero when the file on disk is no longer the one recorded. */
-int td_file_id_changed(const char *path, const struct td_file_id *id);
 
 #endif

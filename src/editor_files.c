@@ -235,8 +235,6 @@ td_editor_quit(struct td_editor *ed)
 int
 td_editor_key_ask(struct td_editor *ed, enum td_action a)
 {
-	if (ed->ask == TD_ASK_RESTORE)
-		return td_editor_key_restore(ed, a);
 	switch (a) {
 	case TD_A_YES:
 		if (ed->ask == TD_ASK_OVERWRITE) {

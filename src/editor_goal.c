@@ -1,12 +1,19 @@
 /* The goal-seek dialog (g): one input, one output, a condition and a
  * target; the library's td_solve() finds the value and the dialog shows
- * the solved design before Enter applies it as one undoable edit. */
+ * the solved design before Enter applies it as one undoable edit.  A
+ * panel with a mode of its own: it takes the table's place and the keys
+ * while it is open.  tui_goal.c draws it. */
 #include <stdio.h>
 #include <string.h>
 
 #include "td_editor.h"
 #include "td_num.h"
 #include "td_report.h"
+
+const int td_goal_outputs[TD_GOAL_NOUT] = {
+	TD_RF_VERTICAL_HZ, TD_RF_ROLL_HZ, TD_RF_HUNTING_MPH, TD_RF_ROLL_CENTER_IN,
+	TD_RF_HUNTING_MARGIN,
+};
 
 /* Solves for the fields as they are; the screen shows the outcome. */
 static void
@@ -43,8 +50,8 @@ goal_update(struct td_editor *ed)
 	}
 }
 
-void
-td_editor_goal_open(struct td_editor *ed)
+static void
+goal_open(struct td_editor *ed)
 {
 	struct td_goal *g = &ed->goal;
 
@@ -110,8 +117,8 @@ goal_apply(struct td_editor *ed)
 	}
 }
 
-int
-td_editor_key_goal(struct td_editor *ed, enum td_action a, int key)
+static int
+goal_key(struct td_editor *ed, enum td_action a, int key)
 {
 	struct td_goal *g = &ed->goal;
 	int r;
@@ -151,3 +158,33 @@ td_editor_key_goal(struct td_editor *ed, enum td_action a, int key)
 		goal_update(ed);
 	return TD_F_HANDLED | TD_F_REDRAW;
 }
+
+static void
+goal_init(struct td_editor *ed)
+{
+	ed->goal.output = 2; /* hunting_mph */
+	ed->goal.op = TD_TGT_GE;
+}
+
+/* g opens the dialog; then it has every key until Enter or Esc. */
+static int
+goal_keys(struct td_editor *ed, enum td_action a, int key)
+{
+	if (ed->mode == TD_ED_GOAL)
+		return goal_key(ed, a, key);
+	if (a != TD_A_GOAL)
+		return 0;
+	goal_open(ed);
+	return TD_F_HANDLED | TD_F_REDRAW;
+}
+
+const struct td_panel td_panel_goal = {
+	.name = "goal seek",
+	.toggle = TD_A_GOAL,
+	.mode = TD_ED_GOAL,
+	.ctx = TD_CTX_GOAL,
+	.help = "Goal seek (g); Left and Right change the input, output or "
+	    "condition",
+	.init = goal_init,
+	.key = goal_keys,
+};

@@ -1,7 +1,7 @@
 /* The key table: the dispatcher, the key bar and the help screen all
- * read it, so a binding is changed in one place. */
+ * read it, so a binding is changed in one place.  The panels' actions
+ * go to the panel listed in td_panels that takes them. */
 #include "td_editor.h"
-#include "td_report.h"
 
 #define ALL (TD_CTX_TABLE | TD_CTX_EDIT | TD_CTX_PICKER | TD_CTX_ASK | \
 	TD_CTX_PROMPT | TD_CTX_HELP | TD_CTX_GOAL)
@@ -129,10 +129,14 @@ const struct td_keybind td_keytable[] = {
 
 const size_t td_nkeytable = sizeof(td_keytable) / sizeof(td_keytable[0]);
 
-const int td_goal_outputs[TD_GOAL_NOUT] = {
-	TD_RF_VERTICAL_HZ, TD_RF_ROLL_HZ, TD_RF_HUNTING_MPH, TD_RF_ROLL_CENTER_IN,
-	TD_RF_HUNTING_MARGIN,
+/* The panels whose actions the rows above name, in the order the
+ * dispatcher offers them an action; the screen's table of panels
+ * (tui_panels.c) says where each is drawn. */
+const struct td_panel *const td_panels[] = {
+	&td_panel_sens, &td_panel_plot, &td_panel_goal,
 };
+
+const size_t td_npanels = sizeof(td_panels) / sizeof(td_panels[0]);
 
 enum td_action
 td_keytable_lookup(int ctx, int key)
@@ -146,4 +150,37 @@ td_keytable_lookup(int ctx, int key)
 				return b->action;
 	}
 	return TD_A_NONE;
+}
+
+const struct td_panel *
+td_editor_mode_panel(const struct td_editor *ed)
+{
+	if (ed->mode == TD_ED_TABLE)
+		return NULL;
+	for (size_t i = 0; i < td_npanels; i++)
+		if (td_panels[i]->mode == ed->mode)
+			return td_panels[i];
+	return NULL;
+}
+
+int
+td_editor_ctx(const struct td_editor *ed)
+{
+	const struct td_panel *p;
+
+	switch (ed->mode) {
+	case TD_ED_EDIT:
+		return TD_CTX_EDIT;
+	case TD_ED_PROMPT:
+		return TD_CTX_PROMPT;
+	case TD_ED_ASK:
+		return TD_CTX_ASK;
+	case TD_ED_PICKER:
+		return TD_CTX_PICKER;
+	case TD_ED_HELP:
+		return TD_CTX_HELP;
+	default:
+		p = td_editor_mode_panel(ed);
+		return p ? p->ctx : TD_CTX_TABLE;
+	}
 }

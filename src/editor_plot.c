@@ -1,7 +1,7 @@
 /* The plot panel's state without a terminal: its views, the keys that
  * choose the output and the speed, and the plot itself, computed again
  * only when what it shows changed (the damping view costs one eigen
- * solve a point). */
+ * solve a point).  tui_plot.c draws it. */
 #include <string.h>
 
 #include "td_editor.h"
@@ -61,28 +61,35 @@ step_speed(struct td_editor *ed, int dir)
 	td_editor_msg(ed, 0, "Modes at %.4g %s", v, td_dim_unit(TD_DIM_SPEED, u));
 }
 
-int
-td_editor_plot_key(struct td_editor *ed, enum td_action a)
+static void
+plot_init(struct td_editor *ed)
+{
+	ed->plot.output = 3; /* hunting_mph */
+}
+
+static int *
+plot_open(struct td_editor *ed)
+{
+	return &ed->plot.open;
+}
+
+static int
+plot_key(struct td_editor *ed, enum td_action a, int key)
 {
 	struct td_plot_panel *pp = &ed->plot;
 	enum td_units u = ed->d.units;
 	int f;
 
-	if (a == TD_A_PLOT) {
+	(void)key;
+	switch (a) {
+	case TD_A_PLOT:
 		pp->open = !pp->open;
-		if (pp->open) {
-			ed->sens.open = 0;
+		if (pp->open)
 			td_editor_msg(ed, 0, "Plot: %s; P changes the view",
 			    view_names[pp->view]);
-		}
 		return TD_F_HANDLED | TD_F_REDRAW;
-	}
-	if (!pp->open) {
-		pp->open = 1;
-		ed->sens.open = 0;
-	}
-	switch (a) {
 	case TD_A_PLOT_VIEW:
+		pp->open = 1;
 		pp->view = (enum td_plot_view)((pp->view + 1) % TD_PV_COUNT);
 		td_editor_msg(ed, 0, "Plot: %s%s", view_names[pp->view],
 		    pp->view == TD_PV_OUTPUT ? "; < and > choose the output" :
@@ -90,6 +97,7 @@ td_editor_plot_key(struct td_editor *ed, enum td_action a)
 		break;
 	case TD_A_PLOT_NEXT_OUT:
 	case TD_A_PLOT_PREV_OUT:
+		pp->open = 1;
 		pp->view = TD_PV_OUTPUT;
 		pp->output = (pp->output + (a == TD_A_PLOT_NEXT_OUT ? 1 :
 		    TD_PLOT_NOUT - 1)) % TD_PLOT_NOUT;
@@ -97,13 +105,26 @@ td_editor_plot_key(struct td_editor *ed, enum td_action a)
 		td_editor_msg(ed, 0, "Plot: %s against %s",
 		    td_rfield_name(f, u), td_params[td_editor_plot_input(ed)].key);
 		break;
-	default: /* TD_A_PLOT_FASTER, TD_A_PLOT_SLOWER */
+	case TD_A_PLOT_FASTER:
+	case TD_A_PLOT_SLOWER:
+		pp->open = 1;
 		pp->view = TD_PV_MODES;
 		step_speed(ed, a == TD_A_PLOT_FASTER ? 1 : -1);
 		break;
+	default:
+		return 0;
 	}
 	return TD_F_HANDLED | TD_F_REDRAW;
 }
+
+const struct td_panel td_panel_plot = {
+	.name = "plot",
+	.toggle = TD_A_PLOT,
+	.mode = TD_ED_TABLE,
+	.init = plot_init,
+	.open = plot_open,
+	.key = plot_key,
+};
 
 const struct td_plot *
 td_editor_plot(struct td_editor *ed, int n)

@@ -1,0 +1,127 @@
+/* Typing a value into a row: the text is checked as it is typed, a valid
+ * value is previewed at once (the outputs show the design it would
+ * make), Enter commits it as one undoable edit and Esc drops it.  Ctrl-C
+ * (cancel, then quit) is the dispatcher's. */
+#include <stdio.h>
+#include <string.h>
+
+#include "td_editor.h"
+#include "td_num.h"
+
+/* A value typed with a unit suffix, rounded to 12 significant digits in
+ * the design's units, as td_design_set_units() rounds: "711.2 mm" in a
+ * US design is 28 in, not 28.000000000000004. */
+static double
+round_typed(const struct td_design *d, int row, double v)
+{
+	char buf[40];
+	double r;
+	int n = snprintf(buf, sizeof(buf), "%.12g",
+	    td_to_units(v, td_row_dim(row), d->units));
+	if (n <= 0 || (size_t)n >= sizeof(buf) ||
+	    td_num_parse(buf, (size_t)n, &r) != TD_NUM_OK)
+		return v;
+	r = td_from_units(r, td_row_dim(row), d->units);
+	return r > 0 || v <= 0 ? r : v;
+}
+
+/* Checks the text being typed; a valid value is previewed at once. */
+static void
+update_preview(struct td_editor *ed)
+{
+	char text[TD_LE_MAX * 4 + 1];
+	double v;
+	int n = td_le_text(&ed->le, text, sizeof(text));
+
+	ed->preview_ok = 0;
+	ed->msg[0] = '\0';
+	ed->msg_error = 0;
+	if (n < 0) {
+		td_editor_msg(ed, 1, "%s: the text is too long",
+		    td_row_key(ed->row));
+		return;
+	}
+	if ((ed->row < TD_NPARAM ?
+	    td_param_parse_in(ed->row, text, (size_t)n, ed->d.units, &v,
+	    ed->msg, sizeof(ed->msg)) :
+	    td_limit_parse_in(ed->row - TD_NPARAM, text, (size_t)n,
+	    ed->d.units, &v, ed->msg, sizeof(ed->msg))) != 0) {
+		ed->msg_error = 1;
+		return;
+	}
+	/* Any letter: a unit suffix (or an exponent, which has few digits
+	 * as typed and comes through the rounding unchanged). */
+	for (int i = 0; i < n; i++)
+		if ((text[i] >= 'a' && text[i] <= 'z') ||
+		    (text[i] >= 'A' && text[i] <= 'Z')) {
+			v = round_typed(&ed->d, ed->row, v);
+			break;
+		}
+	ed->pd = ed->d;
+	*td_row_slot(&ed->pd, ed->row) = v;
+	if (td_design_check(&ed->pd, ed->msg, sizeof(ed->msg)) != 0) {
+		ed->msg_error = 1;
+		return;
+	}
+	td_compute(&ed->pd, &ed->pr);
+	ed->preview_ok = 1;
+}
+
+void
+td_editor_edit_start(struct td_editor *ed, int first)
+{
+	ed->mode = TD_ED_EDIT;
+	ed->le_first = 0;
+	if (first) {
+		td_le_clear(&ed->le);
+		td_le_insert(&ed->le, (wchar_t)first);
+	} else {
+		char num[TD_NUM_BUF];
+		td_row_format(&ed->d, ed->row, num);
+		td_le_set(&ed->le, num);
+	}
+	update_preview(ed);
+}
+
+static void
+commit(struct td_editor *ed)
+{
+	if (!ed->preview_ok) {
+		/* Enter is refused; the reason stays on the message line. */
+		if (!ed->msg[0])
+			td_editor_msg(ed, 1, "%s: not a valid value",
+			    td_row_key(ed->row));
+		return;
+	}
+	ed->mode = TD_ED_TABLE;
+	ed->msg[0] = '\0';
+	ed->msg_error = 0;
+	td_editor_set_row(ed, ed->row, td_row_value(&ed->pd, ed->row));
+}
+
+int
+td_editor_key_edit(struct td_editor *ed, enum td_action a, int key)
+{
+	int r;
+
+	switch (a) {
+	case TD_A_COMMIT:
+		commit(ed);
+		return TD_F_HANDLED | TD_F_REDRAW;
+	case TD_A_CANCEL:
+		ed->mode = TD_ED_TABLE;
+		ed->msg[0] = '\0';
+		ed->msg_error = 0;
+		return TD_F_HANDLED | TD_F_REDRAW;
+	default:
+		break;
+	}
+	r = td_editor_field_key(&ed->le, a, key);
+	if (r < 0)
+		return 0;
+	if (r > 0)
+		update_preview(ed);
+	else if (a == TD_A_NONE)
+		td_editor_msg(ed, 1, "the field is full");
+	return TD_F_HANDLED | TD_F_REDRAW;
+}

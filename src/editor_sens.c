@@ -1,0 +1,124 @@
+/* The sensitivity panel's state without a terminal (the thesis's Table 2,
+ * live): show or hide it (t), its sort (T), its step (% and a prompt),
+ * and the table itself, computed again only when the design shown, the
+ * step or the sort changed.  tui_sens.c draws it. */
+#include <string.h>
+
+#include "td_editor.h"
+#include "td_num.h"
+
+static const char *const sort_names[] = { "thesis order", "vertical",
+	"roll", "hunting" };
+
+static void
+sens_init(struct td_editor *ed)
+{
+	ed->sens.sort = -1;
+	ed->sens.step = TD_SENS_STEP_DEFAULT;
+}
+
+static int *
+sens_open(struct td_editor *ed)
+{
+	return &ed->sens.open;
+}
+
+static int
+sens_key(struct td_editor *ed, enum td_action a, int key)
+{
+	char num[TD_NUM_BUF];
+
+	(void)key;
+	switch (a) {
+	case TD_A_SENS:
+		ed->sens.open = !ed->sens.open;
+		ed->sens.top = 0;
+		ed->sens.top_for = ed->row;
+		if (ed->sens.open)
+			td_editor_msg(ed, 0, "Table 2: T sorts, %% sets the step");
+		break;
+	case TD_A_SENS_SORT:
+		ed->sens.sort = ed->sens.sort + 1 < TD_NOUT ? ed->sens.sort + 1 :
+		    -1;
+		ed->sens.open = 1;
+		ed->sens.top = 0;
+		ed->sens.top_for = ed->row;
+		td_editor_msg(ed, 0, "Table 2 sorted by %s%s",
+		    sort_names[ed->sens.sort + 1],
+		    ed->sens.sort < 0 ? "" : " (largest effect first)");
+		break;
+	case TD_A_SENS_STEP:
+		td_num_format(ed->sens.step, num);
+		ed->mode = TD_ED_PROMPT;
+		ed->prompt_kind = TD_PROMPT_STEP;
+		ed->prompt_label = "Table 2 step, %: ";
+		ed->prompt_first = 0;
+		td_le_set(&ed->prompt, num);
+		ed->sens.open = 1;
+		break;
+	default:
+		return 0;
+	}
+	return TD_F_HANDLED | TD_F_REDRAW;
+}
+
+const struct td_panel td_panel_sens = {
+	.name = "Table 2",
+	.toggle = TD_A_SENS,
+	.mode = TD_ED_TABLE,
+	.init = sens_init,
+	.open = sens_open,
+	.key = sens_key,
+};
+
+/* The step typed at its prompt: 0 < step < 100. */
+int
+td_editor_key_step(struct td_editor *ed, enum td_action a, int key)
+{
+	char text[TD_LE_MAX * 4 + 1];
+	double v;
+	int n;
+
+	switch (a) {
+	case TD_A_CANCEL:
+		ed->mode = TD_ED_TABLE;
+		td_editor_msg(ed, 0, "Step kept at %g %%", ed->sens.step);
+		return TD_F_HANDLED | TD_F_REDRAW;
+	case TD_A_COMMIT:
+		n = td_le_text(&ed->prompt, text, sizeof(text));
+		if (n <= 0 || td_num_parse(text, (size_t)n, &v) != TD_NUM_OK ||
+		    !(v > 0 && v < 100)) {
+			td_editor_msg(ed, 1, "the step is a percentage greater "
+			    "than 0 and less than 100, such as 10 or 2.5");
+			return TD_F_HANDLED | TD_F_REDRAW;
+		}
+		ed->sens.step = v;
+		ed->mode = TD_ED_TABLE;
+		td_editor_msg(ed, 0, "Table 2 step: %g %%", v);
+		return TD_F_HANDLED | TD_F_REDRAW;
+	default:
+		n = td_editor_field_key(&ed->prompt, a, key);
+		return n < 0 ? 0 : TD_F_HANDLED | TD_F_REDRAW;
+	}
+}
+
+int
+td_editor_sens(struct td_editor *ed)
+{
+	struct td_sens_panel *p = &ed->sens;
+	const struct td_design *d = td_editor_shown(ed);
+
+	if (p->valid && p->of_sort == p->sort && p->of_step == p->step &&
+	    memcmp(p->of.v, d->v, sizeof(d->v)) == 0 &&
+	    memcmp(p->of.lim, d->lim, sizeof(d->lim)) == 0)
+		return p->n;
+	p->n = td_sens_table(d, td_editor_results(ed, NULL), p->step, p->rows);
+	p->nlevers = td_sens_levers(p->rows, p->n, p->levers, TD_SENS_LEVERS);
+	if (p->sort >= 0)
+		td_sens_sort(p->rows, p->n, p->sort);
+	p->of = *d;
+	p->of_sort = p->sort;
+	p->of_step = p->step;
+	p->valid = 1;
+	return p->n;
+}

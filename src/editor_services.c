@@ -1,0 +1,166 @@
+/* What every part of the editor uses: the message line, the field
+ * editor, the modified flag, the rows' values and their text, one value
+ * set as one undoable edit, the file's name, and the design shown (the
+ * preview while a valid value is typed).  The key dispatcher (editor.c)
+ * and the modes and panels (editor_*.c) call these; these call neither. */
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+#include <wctype.h>
+
+#include "td_editor.h"
+#include "td_num.h"
+
+void
+td_editor_msg(struct td_editor *ed, int error, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(ed->msg, sizeof(ed->msg), fmt, ap);
+	va_end(ap);
+	ed->msg_error = error;
+}
+
+int
+td_editor_modified(const struct td_editor *ed)
+{
+	return !ed->saved_known || ed->d.units != ed->saved.units ||
+	    memcmp(ed->d.v, ed->saved.v, sizeof(ed->d.v)) != 0 ||
+	    memcmp(ed->d.lim, ed->saved.lim, sizeof(ed->d.lim)) != 0;
+}
+
+const char *
+td_editor_filename(const struct td_editor *ed)
+{
+	return ed->path[0] ? ed->path : "built-in";
+}
+
+double
+td_row_value(const struct td_design *d, int row)
+{
+	return row < TD_NPARAM ? d->v[row] : d->lim[row - TD_NPARAM];
+}
+
+enum td_dim
+td_row_dim(int row)
+{
+	return row < TD_NPARAM ? td_params[row].dim :
+	    td_limits[row - TD_NPARAM].dim;
+}
+
+double
+td_row_value_in(const struct td_design *d, int row)
+{
+	return td_to_units(td_row_value(d, row), td_row_dim(row), d->units);
+}
+
+const char *
+td_row_unit(int row, enum td_units u)
+{
+	if (row < TD_NPARAM)
+		return td_param_unit(row, u);
+	return u == TD_UNITS_SI ? td_limits[row - TD_NPARAM].si_unit :
+	    td_limits[row - TD_NPARAM].unit;
+}
+
+void
+td_row_format(const struct td_design *d, int row, char *buf)
+{
+	td_format_in(td_row_value(d, row), td_row_dim(row), d->units, buf);
+}
+
+double *
+td_row_slot(struct td_design *d, int row)
+{
+	return row < TD_NPARAM ? &d->v[row] : &d->lim[row - TD_NPARAM];
+}
+
+const char *
+td_row_key(int row)
+{
+	return row < TD_NPARAM ? td_params[row].key :
+	    td_limits[row - TD_NPARAM].key;
+}
+
+int
+td_editor_ref_differs(const struct td_editor *ed, int row)
+{
+	double a, b;
+
+	if (!ed->has_ref)
+		return 0;
+	a = td_row_value(&ed->d, row);
+	b = td_row_value(&ed->ref, row);
+	return memcmp(&a, &b, sizeof(a)) != 0;
+}
+
+static int
+showing_preview(const struct td_editor *ed)
+{
+	double a, b;
+
+	if (ed->mode != TD_ED_EDIT || !ed->preview_ok)
+		return 0;
+	a = td_row_value(&ed->pd, ed->row);
+	b = td_row_value(&ed->d, ed->row);
+	return memcmp(&a, &b, sizeof(a)) != 0;
+}
+
+const struct td_results *
+td_editor_results(const struct td_editor *ed, int *preview)
+{
+	int p = showing_preview(ed);
+
+	if (preview)
+		*preview = p;
+	return p ? &ed->pr : &ed->r;
+}
+
+const struct td_design *
+td_editor_shown(const struct td_editor *ed)
+{
+	return showing_preview(ed) ? &ed->pd : &ed->d;
+}
+
+/* Replaces one committed value (an input or a limit), recording the
+ * step for undo; the caller has checked the design it makes. */
+void
+td_editor_set_row(struct td_editor *ed, int row, double v)
+{
+	double *slot = td_row_slot(&ed->d, row), old = *slot;
+
+	if (memcmp(&old, &v, sizeof(v)) == 0)
+		return;
+	if (td_undo_push(&ed->undo, row, old, v) != 0)
+		td_editor_msg(ed, 1, "out of memory: this edit cannot be undone");
+	*slot = v;
+	td_compute(&ed->d, &ed->r);
+	if (!ed->msg_error) {
+		char num[TD_NUM_BUF];
+		td_row_format(&ed->d, row, num);
+		td_editor_msg(ed, 0, "%s = %s", td_row_key(row), num);
+	}
+}
+
+int
+td_editor_field_key(struct td_lineedit *le, enum td_action a, int key)
+{
+	static const struct {
+		enum td_action a;
+		enum td_le_op op;
+	} ops[] = {
+		{ TD_A_LE_LEFT, TD_LE_LEFT }, { TD_A_LE_RIGHT, TD_LE_RIGHT },
+		{ TD_A_LE_HOME, TD_LE_HOME }, { TD_A_LE_END, TD_LE_END },
+		{ TD_A_LE_BACKSPACE, TD_LE_BACKSPACE },
+		{ TD_A_LE_DELETE, TD_LE_DELETE }, { TD_A_LE_KILL, TD_LE_KILL },
+	};
+
+	for (size_t i = 0; i < sizeof(ops) / sizeof(ops[0]); i++)
+		if (ops[i].a == a)
+			return td_le_apply(le, ops[i].op);
+	if (a == TD_A_NONE && key >= 0x20 && key < 0x110000 &&
+	    key != 0x7f && iswprint((wint_t)key))
+		return td_le_insert(le, (wchar_t)key) == 0 ? 1 : 0;
+	return -1;
+}

@@ -1,0 +1,85 @@
+/* Unit tests of the editor without a terminal: the panel interface. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "td_editor.h"
+
+#include "unit.h"
+
+/* Each panel is complete, its toggle is a key of the table, and its key
+ * handler takes that toggle and nothing typed. */
+static void
+test_panel_table(void **state)
+{
+	struct td_editor ed;
+	struct td_design d;
+
+	(void)state;
+	assert_true(td_npanels >= 3);
+	td_design_default(&d);
+	for (size_t i = 0; i < td_npanels; i++) {
+		const struct td_panel *p = td_panels[i];
+		int bound = 0;
+		assert_non_null(p->name);
+		assert_non_null(p->key);
+		for (size_t k = 0; k < td_nkeytable; k++)
+			if (td_keytable[k].action == p->toggle &&
+			    (td_keytable[k].ctx & TD_CTX_TABLE))
+				bound = 1;
+		assert_true(bound);
+		if (p->mode == TD_ED_TABLE) {
+			assert_non_null(p->open);
+		} else {
+			assert_true(p->ctx != 0 && p->ctx != TD_CTX_TABLE);
+			assert_non_null(p->help);
+		}
+		td_editor_init(&ed, &d, NULL, 0);
+		assert_int_equal(p->key(&ed, TD_A_NONE, '5'), 0);
+		assert_true(p->key(&ed, p->toggle, 0) & TD_F_HANDLED);
+		if (p->mode == TD_ED_TABLE)
+			assert_true(*p->open(&ed));
+		else
+			assert_ptr_equal(td_editor_mode_panel(&ed), p);
+		td_editor_free(&ed);
+	}
+}
+
+/* The dispatcher shows one side panel at a time, whichever key opened
+ * it, and a panel with a mode hides them while it is open. */
+static void
+test_side_panels_exclusive(void **state)
+{
+	struct td_editor ed;
+	struct td_design d;
+
+	(void)state;
+	td_design_default(&d);
+	td_editor_init(&ed, &d, NULL, 0);
+	for (const char *k = "tpTP%"; *k; k++) {
+		int shown = 0;
+		td_editor_key(&ed, *k);
+		if (ed.mode == TD_ED_PROMPT)
+			td_editor_key(&ed, TD_K_ESC);
+		for (size_t i = 0; i < td_npanels; i++)
+			if (td_panels[i]->mode == TD_ED_TABLE)
+				shown += *td_panels[i]->open(&ed) != 0;
+		assert_int_equal(shown, 1);
+	}
+	td_editor_key(&ed, 'g');
+	assert_int_equal(ed.mode, TD_ED_GOAL);
+	assert_int_equal(td_editor_ctx(&ed), TD_CTX_GOAL);
+	td_editor_key(&ed, TD_K_ESC);
+	assert_int_equal(ed.mode, TD_ED_TABLE);
+	assert_true(ed.sens.open);
+	td_editor_free(&ed);
+}
+
+static const struct CMUnitTest tests[] = {
+	cmocka_unit_test(test_panel_table),
+	cmocka_unit_test(test_side_panels_exclusive),
+};
+UNIT_TESTS(tests)
