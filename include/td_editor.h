@@ -56,6 +56,11 @@ enum td_ctx {
 	TD_CTX_TABLE = 1, TD_CTX_EDIT = 2, TD_CTX_PICKER = 4, TD_CTX_ASK = 8,
 	TD_CTX_PROMPT = 16, TD_CTX_HELP = 32, TD_CTX_GOAL = 64
 };
+/* Where a text field has the keys; and everywhere. */
+#define TD_CTX_FIELD (TD_CTX_EDIT | TD_CTX_PROMPT | TD_CTX_PICKER | \
+	TD_CTX_GOAL)
+#define TD_CTX_ALL (TD_CTX_TABLE | TD_CTX_EDIT | TD_CTX_PICKER | \
+	TD_CTX_ASK | TD_CTX_PROMPT | TD_CTX_HELP | TD_CTX_GOAL)
 
 enum td_action {
 	TD_A_NONE, TD_A_UP, TD_A_DOWN, TD_A_PGUP, TD_A_PGDN, TD_A_FIRST,

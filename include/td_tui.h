@@ -2,13 +2,18 @@
  *
  * td_tui_run() is what main() calls.  The rest is shared by the screen
  * files (src/tui*.c), the headless screen tests, the benchmark and the
- * self-test; none of it needs <curses.h> to be included. */
+ * self-test; none of it needs <curses.h> to be included.  The screen
+ * files call downwards only: tui.c (the terminal) -> tui_draw.c (the
+ * frame) -> tui_panels.c -> the panels (tui_sens.c, tui_plot.c,
+ * tui_goal.c) and tui_screens.c -> tui_results.c -> tui_text.c. */
 #ifndef TD_TUI_H
 #define TD_TUI_H
 
 #include <stddef.h>
 
 #include "td_params.h"
+#include "td_physics.h"
+#include "td_units.h"
 
 struct td_tui_options {
 	const char *path; /* the file the design came from; NULL: built-in */
@@ -45,37 +50,100 @@ enum td_role {
 	TD_R_LEVER, TD_R_LEVER_SEL, TD_R_COUNT
 };
 
+/* ---- text on the screen (tui_text.c) ---- */
+
 /* Sets up colour pairs (after the screen is open) and the look. */
 void td_tui_theme(const struct td_tui_look *lk);
-/* Draws the whole screen for the editor's state into stdscr (no
- * refresh); keeps ed->top and ed->page in step with the layout. */
-void td_tui_draw(struct td_editor *ed);
-/* Where the last td_tui_draw() put the plot panel's td_plot_text lines:
- * first line, column, width and height; y and x -1 when no plot was
- * drawn (closed, the modes view, or too small). */
-void td_tui_plot_geometry(int *y, int *x, int *w, int *h);
-/* Where the terminal cursor belongs after td_tui_draw(), or -1. */
-void td_tui_cursor(int *y, int *x);
-void td_tui_set_cursor(int y, int x);
-/* A mouse click at a cell: selects a row or a preset. */
-int td_tui_click(struct td_editor *ed, int y, int x);
+int td_tui_utf8(void);
 /* Text in a cell range, clipped to width columns (never past the
  * screen); pad fills the rest with blanks.  Returns columns used. */
 int td_tui_put(int y, int x, int width, const char *s, enum td_role role,
     int pad);
-int td_tui_utf8(void);
-
-/* The screens other than the main one (tui_screens.c). */
-void td_tui_draw_help(struct td_editor *ed);
-void td_tui_draw_picker(struct td_editor *ed);
-void td_tui_draw_small(const struct td_editor *ed);
-void td_tui_draw_keybar(const struct td_editor *ed, int y);
-/* The goal-seek dialog in a pane (tui_screens.c). */
-void td_tui_draw_goal(struct td_editor *ed, int x, int y0, int y1, int w);
 /* Text wrapped at spaces into lines y.. y1-1 of a pane; returns the
  * next free line. */
 int td_tui_wrap(int y, int y1, int x, int w, const char *s,
     enum td_role role);
+/* A vertical rule in column x, lines y0..y1-1. */
+void td_tui_rule(int x, int y0, int y1);
+/* Where the terminal cursor belongs after td_tui_draw(), or -1. */
+void td_tui_cursor(int *y, int *x);
+void td_tui_set_cursor(int y, int x);
+/* Starts a frame: no cursor yet.  td_tui_frame() counts the frames, so
+ * that a panel can tell whether it was drawn in the last one. */
+void td_tui_frame_begin(void);
+unsigned long td_tui_frame(void);
+
+/* ---- the results column (tui_results.c) ---- */
+
+/* Where results go, and what they are compared with. */
+struct td_tui_pane {
+	int x, w, y, y1;   /* text from column x, w wide, lines y..y1-1 */
+	enum td_units units;          /* shown in */
+	const struct td_design *d;
+	const struct td_results *r;
+	const struct td_results *ref; /* NULL: no change shown */
+	const char *ref_word;         /* "reference", "now" */
+};
+/* A heading, then the results: in full with blank lines when they fit,
+ * else in full without them, else one line each (compact 1, or 2 for
+ * the four main ones only).  p->y ends below the last line. */
+void td_tui_results(struct td_tui_pane *p, const char *head,
+    enum td_role hrole, int compact);
+
+/* ---- the main screen (tui_draw.c) and its panels ---- */
+
+/* Draws the whole screen for the editor's state into stdscr (no
+ * refresh); keeps ed->top and ed->page in step with the layout. */
+void td_tui_draw(struct td_editor *ed);
+/* A mouse click at a cell: selects a row or a preset. */
+int td_tui_click(struct td_editor *ed, int y, int x);
+
+/* A rectangle of the screen: lines y..y+h-1, columns x..x+w-1. */
+struct td_rect {
+	int y, x, h, w;
+};
+
+/* At this width and more a side panel gets a column of its own right of
+ * the results; below it goes where its row says. */
+#define TD_TUI_WIDE_COLS 120
+enum td_tui_place {
+	TD_TUI_UNDER_TABLE,    /* a shorter table, the panel below it */
+	TD_TUI_UNDER_RESULTS   /* a slimmer table, one line a result, the
+	                        * panel below them */
+};
+
+/* An editor panel, its half on the screen (its other half, keys and
+ * state, is its struct td_panel).  The layout walks td_tui_panels: the
+ * panel whose mode the editor is in takes the table's place; else the
+ * side panel open is drawn beside the results or where .narrow says. */
+struct td_tui_panel {
+	const struct td_panel *panel;
+	enum td_tui_place narrow;
+	int min_w, min_h;  /* it is not drawn in a smaller rectangle */
+	int want_h;        /* narrow: the lines it needs to show its content */
+	void (*draw)(struct td_editor *ed, const struct td_rect *r);
+	/* A panel with a mode: the results column while it is open; NULL:
+	 * the results of the design shown, as without it. */
+	void (*results)(struct td_editor *ed, const struct td_rect *r);
+};
+extern const struct td_tui_panel td_tui_panels[]; /* tui_panels.c */
+extern const size_t td_tui_npanels;
+
+/* The panels' draw functions (tui_sens.c, tui_plot.c, tui_goal.c). */
+void td_tui_draw_sens(struct td_editor *ed, const struct td_rect *r);
+void td_tui_draw_plot(struct td_editor *ed, const struct td_rect *r);
+void td_tui_draw_goal(struct td_editor *ed, const struct td_rect *r);
+void td_tui_goal_results(struct td_editor *ed, const struct td_rect *r);
+/* Where the last td_tui_draw() put the plot panel's td_plot_text lines:
+ * first line, column, width and height; y and x -1 when no plot was
+ * drawn (closed, the modes view, or too small). */
+void td_tui_plot_geometry(int *y, int *x, int *w, int *h);
+
+/* ---- the screens other than the main one (tui_screens.c) ---- */
+
+void td_tui_draw_help(struct td_editor *ed);
+void td_tui_draw_picker(struct td_editor *ed);
+void td_tui_draw_small(const struct td_editor *ed);
 
 /* A screen with no terminal: newterm() on /dev/null, lines x cols.
  * Returns 0, or -1 when no terminal description could be loaded. */

@@ -3,9 +3,8 @@
  * go to the panel listed in td_panels that takes them. */
 #include "td_editor.h"
 
-#define ALL (TD_CTX_TABLE | TD_CTX_EDIT | TD_CTX_PICKER | TD_CTX_ASK | \
-	TD_CTX_PROMPT | TD_CTX_HELP | TD_CTX_GOAL)
-#define FIELD (TD_CTX_EDIT | TD_CTX_PROMPT | TD_CTX_PICKER | TD_CTX_GOAL)
+#define ALL TD_CTX_ALL
+#define FIELD TD_CTX_FIELD
 
 const struct td_keybind td_keytable[] = {
 	/* The input table. */

@@ -1,7 +1,8 @@
 /* The editor's terminal: start-up, the input loop, signals, suspend, and
  * the headless screen used by the tests, the benchmark and the self-test.
- * The drawing is in tui_draw.c and tui_screens.c; the editor itself
- * (keys, edits, files) has no curses and lives in editor*.c. */
+ * The drawing starts in tui_draw.c (the main screen's frame and layout);
+ * the editor itself (keys, edits, files) has no curses and lives in
+ * editor*.c. */
 #include <curses.h>
 #include <errno.h>
 #include <fcntl.h>

@@ -1,172 +1,40 @@
-/* The main screen: title, input table with the design limits, outputs
- * (with their change from a reference design), the sensitivity panel,
- * the plot panel, the goal-seek screen, message line, key bar.  Values
- * are shown in the design's units (US customary or SI).
- * Everything is drawn on stdscr and clipped to it, so no window of zero
- * or negative size ever exists. */
+/* The main screen's frame: the title, the input table with the design
+ * limits, the results column, the info, message and key bar lines, and
+ * the layout that gives the panel shown (tui_panels.c) its rectangle.
+ * Values are shown in the design's units (US customary or SI).  The
+ * other screens are in tui_screens.c. */
 #include <curses.h>
-#include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <wchar.h>
 
 #include "td_editor.h"
 #include "td_num.h"
-#include "td_report.h"
 #include "td_tui.h"
 
-/* Each role: colour (or -1 for none), attributes with colour, and the
- * attributes on a monochrome terminal or under NO_COLOR. */
-static const struct {
-	short fg;
-	attr_t color_attr;
-	attr_t mono_attr;
-} roles[TD_R_COUNT] = {
-	[TD_R_NORMAL] = { -1, A_NORMAL, A_NORMAL },
-	[TD_R_TITLE] = { COLOR_CYAN, A_REVERSE | A_BOLD, A_REVERSE | A_BOLD },
-	[TD_R_HEADER] = { -1, A_BOLD, A_BOLD },
-	[TD_R_SELECTED] = { -1, A_REVERSE, A_REVERSE },
-	[TD_R_BAND] = { COLOR_RED, A_BOLD, A_BOLD | A_REVERSE },
-	[TD_R_OK] = { COLOR_GREEN, A_NORMAL, A_NORMAL },
-	[TD_R_ERROR] = { COLOR_RED, A_BOLD, A_BOLD },
-	[TD_R_PREVIEW] = { COLOR_YELLOW, A_BOLD, A_BOLD | A_UNDERLINE },
-	[TD_R_KEY] = { COLOR_CYAN, A_REVERSE, A_REVERSE },
-	[TD_R_EDIT] = { -1, A_UNDERLINE | A_BOLD, A_UNDERLINE | A_BOLD },
-	[TD_R_QUESTION] = { COLOR_YELLOW, A_BOLD, A_BOLD | A_REVERSE },
-	[TD_R_LEVER] = { -1, A_BOLD, A_BOLD },
-	[TD_R_LEVER_SEL] = { -1, A_BOLD | A_REVERSE, A_BOLD | A_REVERSE },
-};
-
-static struct td_tui_look look;
 static enum td_units units; /* of the design shown, set on each draw */
-static attr_t role_attr[TD_R_COUNT];
-static int cursor_y = -1, cursor_x = -1;
+
+/* Where a panel is drawn. */
+enum at {
+	AT_NONE,          /* no panel */
+	AT_TABLE,         /* a panel with a mode, in the table's place */
+	AT_BESIDE,        /* right of the results (px, pw) */
+	AT_UNDER_TABLE,   /* under a shorter table (lines py..info_y-1) */
+	AT_UNDER_RESULTS  /* under one-line results */
+};
 
 /* The layout of the main screen for the current size. */
 struct layout {
 	int lw;      /* input table width, from column 0 */
-	int rx, rw;  /* outputs pane */
+	int rx, rw;  /* results column */
 	int vw, uw, labw; /* value, unit and label columns */
 	int ty, th;  /* table rows: first screen row and how many */
 	int info_y, msg_y, bar_y;
-	/* The sensitivity panel: 0 closed, 1 under compact outputs in the
-	 * outputs pane, 2 in a pane of its own right of the outputs. */
-	int panel;
+	const struct td_tui_panel *panel; /* the panel shown, or NULL */
+	enum at at;
 	int px, pw;
-	/* The plot panel: 0 closed, 1 under the table (lines ply..ply1-1,
-	 * the table's width), 2 in a pane right of the outputs (px, pw). */
-	int plot;
-	int ply, ply1;
+	int py;
 };
 static struct layout lay;
-
-int
-td_tui_utf8(void)
-{
-	return look.utf8;
-}
-
-void
-td_tui_theme(const struct td_tui_look *lk)
-{
-	look = *lk;
-	if (look.color && has_colors() && start_color() != ERR) {
-		use_default_colors();
-		for (int i = 0; i < TD_R_COUNT; i++) {
-			role_attr[i] = roles[i].color_attr;
-			if (roles[i].fg >= 0 && init_pair((short)i, roles[i].fg,
-			    -1) != ERR)
-				role_attr[i] |= COLOR_PAIR(i);
-		}
-		return;
-	}
-	look.color = 0;
-	for (int i = 0; i < TD_R_COUNT; i++)
-		role_attr[i] = roles[i].mono_attr;
-}
-
-void
-td_tui_cursor(int *y, int *x)
-{
-	*y = cursor_y;
-	*x = cursor_x;
-}
-
-void
-td_tui_set_cursor(int y, int x)
-{
-	cursor_y = y;
-	cursor_x = x;
-}
-
-int
-td_tui_put(int y, int x, int width, const char *s, enum td_role role,
-    int pad)
-{
-	wchar_t buf[512];
-	mbstate_t st;
-	size_t left = strlen(s), n = 0;
-	int used = 0, cut = 0;
-
-	if (y < 0 || y >= LINES || x < 0 || x >= COLS || width <= 0)
-		return 0;
-	if (width > COLS - x)
-		width = COLS - x;
-	memset(&st, 0, sizeof(st));
-	while (left > 0 && n < sizeof(buf) / sizeof(buf[0]) - 2) {
-		wchar_t wc;
-		size_t k;
-		int w;
-		/* Printable ASCII, most of the screen, needs no conversion. */
-		if ((unsigned char)*s >= 0x20 && (unsigned char)*s < 0x7f) {
-			if (used + 1 > width) {
-				cut = 1;
-				break;
-			}
-			buf[n++] = (wchar_t)*s++;
-			used++;
-			left--;
-			continue;
-		}
-		k = mbrtowc(&wc, s, left, &st);
-		if (k == (size_t)-1 || k == (size_t)-2) {
-			wc = L'?';
-			k = 1;
-			memset(&st, 0, sizeof(st));
-		} else if (k == 0) {
-			break;
-		}
-		w = wcwidth(wc);
-		if (w < 0)
-			wc = L'?', w = 1;
-		if (used + w > width) {
-			cut = 1;
-			break;
-		}
-		buf[n++] = wc;
-		used += w;
-		s += k;
-		left -= k;
-	}
-	if (cut && width > 0) {
-		/* Mark the cut with an ellipsis in the last column. */
-		while (n > 0 && used + 1 > width) {
-			int w = wcwidth(buf[--n]);
-			used -= w > 0 ? w : 1;
-		}
-		buf[n++] = look.utf8 ? L'\x2026' : L'~';
-		used++;
-	}
-	while (pad && used < width && n < sizeof(buf) / sizeof(buf[0]) - 1) {
-		buf[n++] = L' ';
-		used++;
-	}
-	buf[n] = L'\0';
-	attrset(role_attr[role]);
-	mvaddnwstr(y, x, buf, (int)n);
-	attrset(A_NORMAL);
-	return used;
-}
 
 /* The table's columns for a table lw wide. */
 static void
@@ -185,31 +53,45 @@ table_columns(void)
 		lay.labw = 28;
 }
 
+/* The panel to show: the one whose mode the editor is in, else the side
+ * panel that is open. */
+static const struct td_tui_panel *
+shown_panel(struct td_editor *ed)
+{
+	const struct td_panel *m = td_editor_mode_panel(ed);
+
+	for (size_t i = 0; i < td_tui_npanels; i++) {
+		const struct td_tui_panel *tp = &td_tui_panels[i];
+		if (m ? tp->panel == m : tp->panel->mode == TD_ED_TABLE &&
+		    *tp->panel->open(ed))
+			return tp;
+	}
+	return NULL;
+}
+
 static void
 compute_layout(struct td_editor *ed)
 {
-	int panel = ed->sens.open && ed->mode != TD_ED_GOAL;
-	int plot = ed->plot.open && ed->mode != TD_ED_GOAL;
+	const struct td_tui_panel *tp = shown_panel(ed);
 
-	lay.panel = 0;
-	lay.plot = 0;
+	lay.panel = tp;
+	lay.at = AT_NONE;
 	lay.rw = COLS * 3 / 10 > 28 ? COLS * 3 / 10 : 28;
 	lay.lw = COLS - lay.rw - 1;
-	if ((plot || panel) && COLS >= 120) {
-		/* Wide: table | outputs | the plot or Table 2. */
-		if (plot)
-			lay.plot = 2;
-		else
-			lay.panel = 2;
+	if (tp && tp->panel->mode != TD_ED_TABLE) {
+		lay.at = AT_TABLE;
+	} else if (tp && COLS >= TD_TUI_WIDE_COLS) {
+		/* Wide: table | results | the panel. */
+		lay.at = AT_BESIDE;
 		lay.rw = 30;
-		lay.pw = 42 + (COLS - 120) / 2;
+		lay.pw = 42 + (COLS - TD_TUI_WIDE_COLS) / 2;
 		lay.lw = COLS - lay.rw - lay.pw - 2;
 		lay.px = lay.lw + 1 + lay.rw + 1;
-	} else if (plot) {
-		lay.plot = 1;
-	} else if (panel) {
-		/* Narrow: a slimmer table, Table 2 under compact outputs. */
-		lay.panel = 1;
+	} else if (tp && tp->narrow == TD_TUI_UNDER_TABLE) {
+		lay.at = AT_UNDER_TABLE;
+	} else if (tp) {
+		/* Narrow: a slimmer table, the panel under one-line results. */
+		lay.at = AT_UNDER_RESULTS;
 		lay.lw = COLS - 44;
 		lay.lw = lay.lw > 36 ? 36 : lay.lw < 29 ? 29 : lay.lw;
 		lay.rw = COLS - lay.lw - 1;
@@ -221,17 +103,16 @@ compute_layout(struct td_editor *ed)
 	lay.info_y = LINES - 3;
 	lay.msg_y = LINES - 2;
 	lay.bar_y = LINES - 1;
-	if (lay.plot == 1) {
-		/* Narrow: the plot under a shorter table, at least a title
-		 * and TD_PLOT_TEXT_MIN_H lines of it, at least two rows. */
+	if (lay.at == AT_UNDER_TABLE) {
+		/* The panel under a shorter table gets the lines it needs,
+		 * the table at least two rows. */
 		int avail = lay.info_y - 1, rows = avail / 3;
-		if (rows > avail - 2 - TD_PLOT_TEXT_MIN_H)
-			rows = avail - 2 - TD_PLOT_TEXT_MIN_H;
+		if (rows > avail - 1 - tp->want_h)
+			rows = avail - 1 - tp->want_h;
 		if (rows < 2)
 			rows = 2;
 		lay.th = rows;
-		lay.ply = lay.ty + rows;
-		lay.ply1 = lay.info_y;
+		lay.py = lay.ty + rows;
 	}
 
 	ed->page = lay.th;
@@ -245,10 +126,20 @@ compute_layout(struct td_editor *ed)
 		ed->top = 0;
 }
 
+/* The panel shown, in its rectangle when that is not below its size. */
+static void
+draw_panel(struct td_editor *ed, int y, int x, int h, int w)
+{
+	struct td_rect r = { y, x, h, w };
+
+	if (w >= lay.panel->min_w && h >= lay.panel->min_h)
+		lay.panel->draw(ed, &r);
+}
+
 static void
 draw_title(const struct td_editor *ed)
 {
-	const char *dash = look.utf8 ? " \xe2\x80\x94 " : " - ";
+	const char *dash = td_tui_utf8() ? " \xe2\x80\x94 " : " - ";
 	const char *mark = td_editor_modified(ed) ? " [modified]" : "";
 	const char *un = ed->d.units == TD_UNITS_SI ? "  SI units " :
 	    "  US units ";
@@ -296,7 +187,7 @@ draw_row(struct td_editor *ed, int i, int y)
 	td_tui_put(y, 0, 4, buf, role, 1);
 	/* An input that differs from the reference design is marked. */
 	if (td_editor_ref_differs(ed, i))
-		td_tui_put(y, 3, 1, look.utf8 ? "\xe2\x80\xa2" : "*", role, 0);
+		td_tui_put(y, 3, 1, td_tui_utf8() ? "\xe2\x80\xa2" : "*", role, 0);
 	td_tui_put(y, 4, lay.labw + 1, label, role, 1);
 	if (sel && ed->mode == TD_ED_EDIT) {
 		/* The field: typed text, scrolled to keep the cursor shown. */
@@ -305,8 +196,8 @@ draw_row(struct td_editor *ed, int i, int y)
 		ed->le_first = first;
 		td_le_text_from(&ed->le, first, text, sizeof(text));
 		td_tui_put(y, vx, lay.vw, text, TD_R_EDIT, 1);
-		cursor_y = y;
-		cursor_x = vx + td_le_width(&ed->le, first, ed->le.cur);
+		td_tui_set_cursor(y, vx + td_le_width(&ed->le, first,
+		    ed->le.cur));
 	} else {
 		char num[TD_NUM_BUF];
 		int w;
@@ -330,14 +221,6 @@ draw_row(struct td_editor *ed, int i, int y)
 }
 
 static void
-rule(int x)
-{
-	for (int y = 1; y < lay.info_y; y++)
-		td_tui_put(y, x, 1, look.utf8 ? "\xe2\x94\x82" : "|",
-		    TD_R_NORMAL, 0);
-}
-
-static void
 draw_table(struct td_editor *ed)
 {
 	char head[128];
@@ -352,620 +235,40 @@ draw_table(struct td_editor *ed)
 		draw_row(ed, ed->top + k, lay.ty + k);
 }
 
-/* ---- the outputs ---- */
-
-/* Where the outputs go, and what they are compared with. */
-struct pane {
-	int x, w, y, y1;   /* text from column x, w wide, lines y..y1-1 */
-	const struct td_design *d;
-	const struct td_results *r;
-	const struct td_results *ref; /* NULL: no change shown */
-	const char *ref_word;         /* "reference", "now" */
-};
-
-/* One output line: text in a role, then plain text after it. */
 static void
-out_line(struct pane *p, const char *value, enum td_role role,
-    const char *rest)
-{
-	int used;
-
-	if (p->y >= p->y1)
-		return;
-	used = td_tui_put(p->y, p->x, p->w, value, role, 0);
-	if (rest && rest[0])
-		td_tui_put(p->y, p->x + used, p->w - used, rest, TD_R_NORMAL, 0);
-	p->y++;
-}
-
-static const char *
-marker(enum td_band b)
-{
-	if (b == TD_BAND_HIGH)
-		return look.utf8 ? " \xe2\x96\xb2" : " HIGH";
-	if (b == TD_BAND_LOW)
-		return look.utf8 ? " \xe2\x96\xbc" : " LOW";
-	return "";
-}
-
-/* The outputs in the order shown; each has a value or not. */
-enum { O_VERT, O_ROLL, O_CENTER, O_HUNT, O_MARGIN, O_ONSET, O_COUNT };
-
-/* The value of output o in the units shown. */
-static int
-out_value(const struct td_results *r, int o, double *v)
-{
-	int crit = r->hunting_status == TD_HUNT_CRITICAL;
-
-	switch (o) {
-	case O_VERT:
-		*v = r->vertical_hz;
-		return 1;
-	case O_ROLL:
-		*v = r->roll_hz;
-		return r->roll_status == TD_ROLL_OK;
-	case O_CENTER:
-		*v = td_to_units(r->roll_center_in, TD_DIM_LENGTH, units);
-		return 1;
-	case O_HUNT:
-		*v = td_to_units(r->hunting_mph, TD_DIM_SPEED, units);
-		return crit;
-	case O_MARGIN:
-		*v = r->hunting_margin;
-		return crit;
-	default:
-		*v = r->onset_hz;
-		return crit;
-	}
-}
-
-static const enum td_dim out_dim[O_COUNT] = { TD_DIM_FREQ, TD_DIM_FREQ,
-	TD_DIM_LENGTH, TD_DIM_SPEED, TD_DIM_NONE, TD_DIM_FREQ };
-
-static const char *
-out_unit(int o)
-{
-	return out_dim[o] == TD_DIM_NONE ? "" : td_dim_unit(out_dim[o], units);
-}
-
-/* The change of output o from the comparison results: "+0.012 Hz
- * (+1.02 %)", or only the percentage when brief. */
-static void
-delta_text(const struct pane *p, int o, int brief, char *buf, size_t size)
-{
-	const char *d = look.utf8 ? "\xce\x94" : (brief ? "d" : "vs ref");
-	double a, b;
-	int ha = out_value(p->ref, o, &a), hb = out_value(p->r, o, &b);
-
-	if (!ha || !hb) {
-		snprintf(buf, size, "%s%sn/a (%s: %s)", d, brief ? "" : " ",
-		    p->ref_word, ha ? "a value" : "none");
-		if (brief)
-			snprintf(buf, size, "%sn/a", d);
-		return;
-	}
-	if (brief) {
-		if (a != 0)
-			snprintf(buf, size, "%s%+.2f%%", d, 100 * (b - a) / a);
-		else
-			snprintf(buf, size, "%s%+.3g", d, b - a);
-		return;
-	}
-	if (a != 0)
-		snprintf(buf, size, "%s %+.3f%s%s (%+.2f %%)", d, b - a,
-		    out_unit(o)[0] ? " " : "", out_unit(o), 100 * (b - a) / a);
-	else
-		snprintf(buf, size, "%s %+.3f%s%s", d, b - a,
-		    out_unit(o)[0] ? " " : "", out_unit(o));
-}
-
-static void
-band_text(const struct td_design *d, int o, char *buf, size_t size)
-{
-	const char *dash = look.utf8 ? "\xe2\x80\x93" : "-";
-
-	if (o == O_VERT)
-		snprintf(buf, size, " (%.2f%s%.2f)", d->lim[TD_L_VERTICAL_HZ_MIN],
-		    dash, d->lim[TD_L_VERTICAL_HZ_MAX]);
-	else if (o == O_ROLL)
-		snprintf(buf, size, " (%.2f%s%.2f)", d->lim[TD_L_ROLL_HZ_MIN],
-		    dash, d->lim[TD_L_ROLL_HZ_MAX]);
-	else if (o == O_MARGIN)
-		snprintf(buf, size, " (%s%.2f, %.4g %s)", look.utf8 ?
-		    "\xe2\x89\xa5" : ">=", d->lim[TD_L_REQUIRED_MARGIN],
-		    td_to_units(d->lim[TD_L_MAX_SPEED_MPH], TD_DIM_SPEED, units),
-		    td_dim_unit(TD_DIM_SPEED, units));
-	else
-		buf[0] = '\0';
-}
-
-/* The value of output o with its marker and role. */
-static enum td_role
-value_text(const struct td_results *r, int o, char *buf, size_t size)
-{
-	const char *stable = look.utf8 ? "none \xe2\x80\x94 stable at all speeds" :
-	    "none - stable at all speeds";
-	double v;
-
-	if (!out_value(r, o, &v)) {
-		if (o == O_ROLL) {
-			snprintf(buf, size, "unstable in roll");
-			return TD_R_BAND;
-		}
-		snprintf(buf, size, "%s", o == O_HUNT ? stable : "none (stable)");
-		return TD_R_OK;
-	}
-	switch (o) {
-	case O_VERT:
-		snprintf(buf, size, "%.3f Hz%s", v, marker(r->vertical_band));
-		return r->vertical_band == TD_BAND_OK ? TD_R_OK : TD_R_BAND;
-	case O_ROLL:
-		snprintf(buf, size, "%.3f Hz%s", v, marker(r->roll_band));
-		return r->roll_band == TD_BAND_OK ? TD_R_OK : TD_R_BAND;
-	case O_MARGIN:
-		snprintf(buf, size, "%.3f%s", v, marker(r->margin_band));
-		return r->margin_band == TD_BAND_OK ? TD_R_OK : TD_R_BAND;
-	default:
-		snprintf(buf, size, "%.3f %s", v, out_unit(o));
-		return TD_R_NORMAL;
-	}
-}
-
-static const char *const out_label[O_COUNT] = {
-	"Vertical natural frequency", "Roll natural frequency",
-	"Distance to roll centre", "Hunting speed", "Hunting margin",
-	"Hunting frequency at onset"
-};
-static const char *const out_short[O_COUNT] = {
-	"Vert", "Roll", "R.ctr", "Hunt", "Margin", "Onset"
-};
-
-/* Lines the full layout needs, gaps not counted; onset: with the line
- * of the hunting frequency at onset. */
-static int
-full_lines(const struct pane *p, int onset)
-{
-	/* heading, five blocks, "linear critical speed", the onset */
-	int n = 1 + 2 * 5 + 1 + onset;
-
-	if (p->r->hunting_status == TD_HUNT_CRITICAL && p->r->has_restabilize)
-		n++;
-	if (p->ref)
-		n += 5;
-	return n;
-}
-
-/* Label, value and band lines for each output, blank lines between when
- * there is room; the onset frequency goes with the hunting speed. */
-static void
-draw_full(struct pane *p, int gap, int onset)
-{
-	static const int blocks[] = { O_VERT, O_ROLL, O_CENTER, O_HUNT, O_MARGIN };
-	char val[96], rest[64];
-
-	for (size_t b = 0; b < sizeof(blocks) / sizeof(blocks[0]); b++) {
-		int o = blocks[b];
-		enum td_role role;
-		double v;
-		p->y += gap;
-		out_line(p, out_label[o], TD_R_NORMAL, NULL);
-		role = value_text(p->r, o, val, sizeof(val));
-		band_text(p->d, o, rest, sizeof(rest));
-		if (o == O_ROLL && p->r->roll_status != TD_ROLL_OK)
-			rest[0] = '\0';
-		if (o == O_MARGIN && !out_value(p->r, o, &v))
-			rest[0] = '\0';
-		out_line(p, val, role, rest);
-		if (o == O_HUNT && out_value(p->r, o, &v)) {
-			out_line(p, "linear critical speed", TD_R_NORMAL, NULL);
-			if (p->r->has_restabilize) {
-				snprintf(val, sizeof(val), "stable again above %.3f %s",
-				    td_to_units(p->r->restabilize_mph, TD_DIM_SPEED,
-				    units), td_dim_unit(TD_DIM_SPEED, units));
-				out_line(p, val, TD_R_NORMAL, NULL);
-			}
-			snprintf(val, sizeof(val), "onset at %.3f Hz", p->r->onset_hz);
-			if (onset)
-				out_line(p, val, TD_R_NORMAL, NULL);
-		}
-		if (p->ref) {
-			delta_text(p, o, 0, val, sizeof(val));
-			out_line(p, val, TD_R_NORMAL, NULL);
-		}
-	}
-}
-
-/* One line an output: for narrow panes and short screens. */
-static void
-draw_compact(struct pane *p, int brief)
-{
-	static const int all[] = { O_VERT, O_ROLL, O_CENTER, O_HUNT, O_MARGIN,
-		O_ONSET };
-	static const int few[] = { O_VERT, O_ROLL, O_HUNT, O_MARGIN };
-	const int *list = brief ? few : all;
-	int n = brief ? 4 : 6;
-
-	for (int k = 0; k < n; k++) {
-		int o = list[k], used;
-		char lab[16], val[96], rest[64];
-		enum td_role role;
-		double v;
-		if (p->y >= p->y1)
-			return;
-		snprintf(lab, sizeof(lab), "%-7s", out_short[o]);
-		used = td_tui_put(p->y, p->x, p->w, lab, TD_R_NORMAL, 0);
-		role = value_text(p->r, o, val, sizeof(val));
-		if (!out_value(p->r, o, &v) && o != O_ROLL)
-			snprintf(val, sizeof(val), o == O_HUNT ?
-			    "none (stable)" : "none");
-		if (p->ref)
-			delta_text(p, o, 1, rest + 1, sizeof(rest) - 1), rest[0] = ' ';
-		else
-			band_text(p->d, o, rest, sizeof(rest));
-		if (o == O_MARGIN && !out_value(p->r, o, &v) && !p->ref)
-			rest[0] = '\0';
-		used += td_tui_put(p->y, p->x + used, p->w - used, val, role, 0);
-		td_tui_put(p->y, p->x + used, p->w - used, rest, TD_R_NORMAL, 0);
-		p->y++;
-	}
-}
-
-/* The outputs pane: the full layout when it fits, else one line each. */
-static void
-draw_results(struct pane *p, const char *head, enum td_role hrole, int compact)
-{
-	int room = p->y1 - p->y;
-
-	out_line(p, head, hrole, NULL);
-	if (!compact && full_lines(p, 1) <= room)
-		draw_full(p, full_lines(p, 1) + 6 <= room, 1);
-	else if (!compact && full_lines(p, 0) <= room)
-		draw_full(p, 0, 0);
-	else
-		draw_compact(p, compact > 1);
-}
-
-/* ---- the sensitivity panel ---- */
-
-static void
-pct_cell(const struct td_sens_cell *c, char *buf, size_t size)
-{
-	const char *up = look.utf8 ? "\xe2\x86\x91" : "^";
-	const char *dn = look.utf8 ? "\xe2\x86\x93" : "v";
-	char num[16];
-	double a;
-
-	if (!c->valid) {
-		const char *w = !c->why ? "n/a" : strstr(c->why, "base") ? "(base)" :
-		    strstr(c->why, "invalid") ? "invalid" :
-		    strstr(c->why, "unstable") ? "unstab" :
-		    strstr(c->why, "stable") ? "stable" : "n/a";
-		snprintf(buf, size, "%7s", w);
-		return;
-	}
-	a = fabs(c->pct);
-	if (a == 0)
-		snprintf(num, sizeof(num), "0.00");
-	else if (a < 99.995)
-		snprintf(num, sizeof(num), "%+.2f", c->pct);
-	else if (a < 999.95)
-		snprintf(num, sizeof(num), "%+.1f", c->pct);
-	else if (a < 99999.5)
-		snprintf(num, sizeof(num), "%+.0f", c->pct);
-	else
-		snprintf(num, sizeof(num), "%+.0e", c->pct);
-	snprintf(buf, size, "%*s%s", 6, num, c->pct > 0 ? up : c->pct < 0 ?
-	    dn : " ");
-}
-
-static int
-is_lever(const struct td_sens_panel *sp, int id)
-{
-	for (int k = 0; k < sp->nlevers; k++)
-		if (sp->levers[k] == id)
-			return 1;
-	return 0;
-}
-
-/* The outputs shown as columns, most wanted first when few fit. */
-static int
-panel_columns(const struct td_sens_panel *sp, int n, int *cols)
-{
-	static const int pri[] = { TD_OUT_HUNTING, TD_OUT_VERTICAL, TD_OUT_ROLL };
-	int k = 0;
-
-	if (n >= TD_NOUT) {
-		for (int o = 0; o < TD_NOUT; o++)
-			cols[o] = o;
-		return TD_NOUT;
-	}
-	if (sp->sort >= 0)
-		cols[k++] = sp->sort;
-	for (int i = 0; i < 3 && k < n; i++)
-		if (pri[i] != sp->sort)
-			cols[k++] = pri[i];
-	return k;
-}
-
-static void
-draw_panel(struct td_editor *ed, int x, int y0, int y1, int w)
-{
-	static const char *const heads[TD_NOUT] = { "Vert", "Roll", "Hunt" };
-	static const char *const sorts[] = { "thesis order", "vertical",
-		"roll", "hunting" };
-	struct td_sens_panel *sp = &ed->sens;
-	int n = td_editor_sens(ed), h = y1 - y0 - 3, cols[TD_NOUT], nc, namew;
-	int sel = ed->row, i0 = -1, i1 = -1, y;
-	char buf[512], cell[48];
-	size_t len;
-
-	if (w < 12 || y1 - y0 < 2)
-		return;
-	nc = (w - 15) / 8;
-	nc = panel_columns(sp, nc < 1 ? 1 : nc > 3 ? 3 : nc, cols);
-	namew = w - 8 - 8 * nc;
-	if (namew < 5)
-		namew = 5;
-
-	snprintf(buf, sizeof(buf), "Table 2: %s%g %%, %s", look.utf8 ?
-	    "\xc2\xb1" : "+-", sp->step, sorts[sp->sort + 1]);
-	td_tui_put(y0, x, w, buf, TD_R_HEADER, 1);
-	len = (size_t)snprintf(buf, sizeof(buf), " %-*.*s %-6s", namew, namew,
-	    "Input", "Change");
-	for (int c = 0; c < nc && len < sizeof(buf); c++)
-		len += (size_t)snprintf(buf + len, sizeof(buf) - len, " %7s",
-		    heads[cols[c]]);
-	td_tui_put(y0 + 1, x, w, buf, TD_R_HEADER, 1);
-
-	/* Bring the selected input's rows into view when the selection
-	 * moves (not while it stays, so a fresh sort shows its top). */
-	for (int i = 0; i < n; i++)
-		if (sp->rows[i].id == sel) {
-			if (i0 < 0)
-				i0 = i;
-			i1 = i;
-		}
-	if (h < 1)
-		h = 0;
-	if (i0 >= 0 && sel != sp->top_for) {
-		sp->top_for = sel;
-		if (i1 >= sp->top + h)
-			sp->top = i1 - h + 1;
-		if (i0 < sp->top)
-			sp->top = i0;
-	}
-	if (sp->top > n - h)
-		sp->top = n - h;
-	if (sp->top < 0)
-		sp->top = 0;
-
-	for (y = 0; y < h && sp->top + y < n; y++) {
-		const struct td_sens_row *row = &sp->rows[sp->top + y];
-		const struct td_param *p = &td_params[row->id];
-		int lever = is_lever(sp, row->id), on = row->id == sel;
-		enum td_role role = lever ? (on ? TD_R_LEVER_SEL : TD_R_LEVER) :
-		    on ? TD_R_SELECTED : TD_R_NORMAL;
-		char name[64];
-		if (namew >= 20)
-			snprintf(name, sizeof(name), "%2d. %s", p->item, p->label);
-		else
-			snprintf(name, sizeof(name), "%2d %s", p->item, p->symbol);
-		len = (size_t)snprintf(buf, sizeof(buf), "%s%-*.*s %-6s",
-		    lever ? "*" : " ", namew, namew, name, row->change);
-		for (int c = 0; c < nc && len < sizeof(buf); c++) {
-			pct_cell(&row->cell[cols[c]], cell, sizeof(cell));
-			len += (size_t)snprintf(buf + len, sizeof(buf) - len, " %s",
-			    cell);
-		}
-		if (row->note[0] && len < sizeof(buf))
-			snprintf(buf + len, sizeof(buf) - len, "  %s", row->note);
-		td_tui_put(y0 + 2 + y, x, w, buf, role, 1);
-	}
-
-	/* The footer: why the selected input's cells are empty, else what
-	 * the marks mean. */
-	len = 0;
-	buf[0] = '\0';
-	for (int i = 0; i < n; i++) {
-		const struct td_sens_row *row = &sp->rows[i];
-		if (row->id != sel || !row->note[0] || len >= sizeof(buf))
-			continue;
-		len += (size_t)snprintf(buf + len, sizeof(buf) - len, "%s%s %s: %s",
-		    len ? "; " : "", td_params[sel].symbol, row->change, row->note);
-	}
-	if (!buf[0])
-		snprintf(buf, sizeof(buf), "* bold: the %d strongest hunting levers",
-		    sp->nlevers);
-	td_tui_put(y1 - 1, x, w, buf, TD_R_NORMAL, 1);
-}
-
-/* ---- the plot panel ---- */
-
-#define PLOT_MAXW 500
-#define PLOT_TALL 24
-static char plot_buf[PLOT_TALL * (PLOT_MAXW * 3 + 1) + 1];
-static int plot_geo[4] = { -1, -1, 0, 0 };
-
-void
-td_tui_plot_geometry(int *y, int *x, int *w, int *h)
-{
-	*y = plot_geo[0];
-	*x = plot_geo[1];
-	*w = plot_geo[2];
-	*h = plot_geo[3];
-}
-
-/* The modes view: the eigenvalues at a speed and the hunting figures. */
-static void
-draw_modes(struct td_editor *ed, int x, int y, int y1, int w)
-{
-	const struct td_results *r = td_editor_results(ed, NULL);
-	const char *su = td_dim_unit(TD_DIM_SPEED, units);
-	const char *fu = td_dim_unit(TD_DIM_FEET, units);
-	const char *pm = look.utf8 ? "\xc2\xb1" : "+-";
-	int wide = w >= 51, n;
-	struct td_mode m[4];
-	char buf[192];
-
-	snprintf(buf, sizeof(buf), "Modes at %.4g %s ([ ] change the speed)",
-	    td_to_units(td_editor_plot_speed(ed), TD_DIM_SPEED, units), su);
-	td_tui_put(y++, x, w, buf, TD_R_HEADER, 1);
-	n = td_editor_modes(ed, m);
-	if (n < 0) {
-		td_tui_put(y, x, w, "no modes: the eigen solver failed",
-		    TD_R_ERROR, 0);
-		return;
-	}
-	if (y < y1)
-		td_tui_put(y++, x, w, wide ?
-		    "Mode     Eigenvalue (1/s)  f (Hz) Damping" :
-		    "Mode    f (Hz) Damping", TD_R_HEADER, 0);
-	for (int i = 0; i < n && y < y1; i++) {
-		char f[16], ev[48];
-		if (m[i].oscillatory) {
-			snprintf(f, sizeof(f), "%6.3f", m[i].frequency_hz);
-			snprintf(ev, sizeof(ev), "%.4g %s %.4gi", m[i].re, pm,
-			    m[i].im);
-		} else {
-			snprintf(f, sizeof(f), "%6s", "-");
-			snprintf(ev, sizeof(ev), "%.4g", m[i].re);
-		}
-		if (wide)
-			snprintf(buf, sizeof(buf), "%-8s %-17s %s %7.4f%s",
-			    td_mode_name(m[i].kind), ev, f, m[i].damping_ratio,
-			    m[i].damping_ratio < 0 ? " unstable" : "");
-		else
-			snprintf(buf, sizeof(buf), "%-8s%s %7.4f%s",
-			    td_mode_name(m[i].kind), f, m[i].damping_ratio,
-			    m[i].damping_ratio < 0 ? " unstable" : "");
-		td_tui_put(y++, x, w, buf, m[i].damping_ratio < 0 ? TD_R_BAND :
-		    TD_R_NORMAL, 0);
-	}
-	if (r->hunting_status == TD_HUNT_CRITICAL) {
-		snprintf(buf, sizeof(buf), "Onset %.3f Hz at %.3f %s",
-		    r->onset_hz, td_to_units(r->hunting_mph, TD_DIM_SPEED, units),
-		    su);
-		if (y < y1)
-			td_tui_put(y++, x, w, buf, TD_R_NORMAL, 0);
-		snprintf(buf, sizeof(buf), "Hunting wavelength %.2f %s",
-		    td_to_units(r->wavelength_ft, TD_DIM_FEET, units), fu);
-		if (y < y1)
-			td_tui_put(y++, x, w, buf, TD_R_NORMAL, 0);
-	} else if (y < y1) {
-		td_tui_put(y++, x, w, "Stable at all speeds", TD_R_OK, 0);
-	}
-	if (r->has_kinematic && y < y1) {
-		snprintf(buf, sizeof(buf), "Kinematic wavelength %.2f %s",
-		    td_to_units(r->kinematic_wavelength_ft, TD_DIM_FEET, units),
-		    fu);
-		td_tui_put(y++, x, w, buf, TD_R_NORMAL, 0);
-	}
-	if (r->hunting_status == TD_HUNT_CRITICAL && r->has_restabilize &&
-	    y < y1) {
-		snprintf(buf, sizeof(buf), "Stable again above %.3f %s",
-		    td_to_units(r->restabilize_mph, TD_DIM_SPEED, units), su);
-		td_tui_put(y, x, w, buf, TD_R_NORMAL, 0);
-	}
-}
-
-/* The plot panel in lines y0..y1-1 from column x, w wide: a title (the
- * y axis label), then the plot as text, or the modes. */
-static void
-draw_plot_panel(struct td_editor *ed, int x, int y0, int y1, int w)
-{
-	int h = y1 - y0 - 1;
-	const struct td_plot *p;
-	char title[192];
-	size_t len;
-	const char *line;
-
-	plot_geo[0] = plot_geo[1] = -1;
-	if (w > PLOT_MAXW)
-		w = PLOT_MAXW;
-	/* Taller than this, a plot this narrow reads no better and costs
-	 * more to draw on every keystroke. */
-	if (h > PLOT_TALL)
-		h = PLOT_TALL;
-	if (w < 1 || h < 0)
-		return;
-	if (ed->plot.view == TD_PV_MODES) {
-		draw_modes(ed, x, y0, y1, w);
-		return;
-	}
-	if (w < TD_PLOT_TEXT_MIN_W || h < TD_PLOT_TEXT_MIN_H) {
-		td_tui_put(y0, x, w, "Plot", TD_R_HEADER, 1);
-		td_tui_put(y0 + 1, x, w, "too small for the plot", TD_R_NORMAL, 0);
-		return;
-	}
-	/* About one point a braille column: two a cell of the plot area,
-	 * which td_plot_text leaves after 10 columns of y labels. */
-	p = td_editor_plot(ed, 2 * (w - 10));
-	if (ed->plot.view == TD_PV_DAMPING)
-		snprintf(title, sizeof(title), "%s of the least damped mode",
-		    p->ylabel);
-	else
-		snprintf(title, sizeof(title), "%s against %s", p->ylabel,
-		    td_params[td_editor_plot_input(ed)].key);
-	td_tui_put(y0, x, w, title, TD_R_HEADER, 1);
-	len = td_plot_text(p, w, h, look.utf8, plot_buf, sizeof(plot_buf));
-	if (len == 0) {
-		td_tui_put(y0 + 1, x, w, "no values to plot", TD_R_NORMAL, 0);
-		return;
-	}
-	line = plot_buf;
-	for (int k = 0; k < h && *line; k++) {
-		const char *nl = strchr(line, '\n');
-		char row[PLOT_MAXW * 3 + 1];
-		size_t n = nl ? (size_t)(nl - line) : strlen(line);
-		if (n >= sizeof(row))
-			n = sizeof(row) - 1;
-		memcpy(row, line, n);
-		row[n] = '\0';
-		td_tui_put(y0 + 1 + k, x, w, row, TD_R_NORMAL, 0);
-		line = nl ? nl + 1 : line + n;
-	}
-	plot_geo[0] = y0 + 1;
-	plot_geo[1] = x;
-	plot_geo[2] = w;
-	plot_geo[3] = h;
-}
-
-static void
-draw_outputs(struct td_editor *ed)
+draw_results(struct td_editor *ed)
 {
 	int preview;
 	const struct td_results *r = td_editor_results(ed, &preview);
-	struct pane p;
+	struct td_tui_pane p;
 	char head[64];
 
 	p.x = lay.rx + 1;
 	p.w = lay.rw - 1;
 	p.y = 1;
 	p.y1 = lay.info_y;
+	p.units = units;
 	p.d = td_editor_shown(ed);
 	p.r = r;
 	p.ref = ed->has_ref ? &ed->ref_r : NULL;
 	p.ref_word = "reference";
 	snprintf(head, sizeof(head), "%s%s", preview ? "Results (preview)" :
-	    "Results", ed->has_ref ? (look.utf8 ? ", \xce\x94 from reference" :
+	    "Results", ed->has_ref ? (td_tui_utf8() ? ", \xce\x94 from reference" :
 	    ", change from reference") : "");
-	if (lay.panel == 1) {
-		/* Compact outputs, then the panel below them; the roll
-		 * centre and onset go when the panel would be too short. */
-		int brief = lay.info_y - 1 - 7 < 3 + 6;
-		draw_results(&p, head, preview ? TD_R_PREVIEW : TD_R_HEADER,
+	if (lay.at == AT_UNDER_RESULTS) {
+		/* One line a result, then the panel below them; the roll
+		 * centre and onset go when the panel would get fewer lines
+		 * than it needs. */
+		int brief = lay.info_y - 1 - 7 < lay.panel->want_h;
+		td_tui_results(&p, head, preview ? TD_R_PREVIEW : TD_R_HEADER,
 		    brief ? 2 : 1);
-		draw_panel(ed, p.x, p.y, lay.info_y, p.w);
+		draw_panel(ed, p.y, p.x, lay.info_y - p.y, p.w);
 		return;
 	}
-	draw_results(&p, head, preview ? TD_R_PREVIEW : TD_R_HEADER, 0);
-	if (lay.plot == 2) {
-		rule(lay.px - 1);
-		draw_plot_panel(ed, lay.px + 1, 1, lay.info_y, lay.pw - 1);
-	}
-	if (lay.panel == 2) {
-		rule(lay.px - 1);
-		draw_panel(ed, lay.px + 1, 1, lay.info_y, lay.pw - 1);
+	td_tui_results(&p, head, preview ? TD_R_PREVIEW : TD_R_HEADER, 0);
+	if (lay.at == AT_BESIDE) {
+		td_tui_rule(lay.px - 1, 1, lay.info_y);
+		draw_panel(ed, 1, lay.px + 1, lay.info_y - 1, lay.pw - 1);
 	}
 }
 
@@ -1023,8 +326,8 @@ draw_message(struct td_editor *ed)
 		ed->prompt_first = first;
 		td_le_text_from(&ed->prompt, first, text, sizeof(text));
 		td_tui_put(lay.msg_y, lx, fw, text, TD_R_NORMAL, 0);
-		cursor_y = lay.msg_y;
-		cursor_x = lx + td_le_width(&ed->prompt, first, ed->prompt.cur);
+		td_tui_set_cursor(lay.msg_y, lx + td_le_width(&ed->prompt, first,
+		    ed->prompt.cur));
 		/* The message, if any, goes where the info line was. */
 		if (ed->msg[0])
 			td_tui_put(lay.info_y, 0, COLS, ed->msg, ed->msg_error ?
@@ -1044,8 +347,8 @@ bar_width(const struct td_keybind *b)
 
 /* The labels of the context, in table order; when they do not fit, those
  * of the highest barprio go first, the last of them first. */
-void
-td_tui_draw_keybar(const struct td_editor *ed, int y)
+static void
+draw_keybar(const struct td_editor *ed, int y)
 {
 	int ctx = td_editor_ctx(ed), x = 0, total = 0;
 	unsigned char drop[256];
@@ -1084,40 +387,10 @@ td_tui_draw_keybar(const struct td_editor *ed, int y)
 	}
 }
 
-/* The goal dialog takes the table's place; the outputs pane shows the
- * design it would make, with its change from the design as it is. */
-static void
-draw_goal_screen(struct td_editor *ed)
-{
-	struct td_goal *g = &ed->goal;
-	struct pane p;
-
-	td_tui_draw_goal(ed, 0, 1, lay.info_y, lay.lw);
-	rule(lay.lw);
-	p.x = lay.rx + 1;
-	p.w = lay.rw - 1;
-	p.y = 1;
-	p.y1 = lay.info_y;
-	p.ref_word = "now";
-	if (g->solved && g->s.status == TD_SOLVE_OK) {
-		p.d = &g->d;
-		p.r = &g->r;
-		p.ref = &ed->r;
-		draw_results(&p, look.utf8 ? "If applied (\xce\x94 from now)" :
-		    "If applied (change from now)", TD_R_PREVIEW, 0);
-	} else {
-		p.d = &ed->d;
-		p.r = &ed->r;
-		p.ref = NULL;
-		draw_results(&p, "Results (as they are)", TD_R_HEADER, 0);
-	}
-}
-
 void
 td_tui_draw(struct td_editor *ed)
 {
-	cursor_y = cursor_x = -1;
-	plot_geo[0] = plot_geo[1] = -1;
+	td_tui_frame_begin();
 	units = ed->d.units;
 	erase();
 	if (COLS < TD_TUI_MIN_COLS || LINES < TD_TUI_MIN_LINES) {
@@ -1126,27 +399,32 @@ td_tui_draw(struct td_editor *ed)
 	}
 	compute_layout(ed);
 	draw_title(ed);
-	if (ed->mode == TD_ED_HELP) {
-		td_tui_draw_help(ed);
+	if (ed->mode == TD_ED_HELP || ed->mode == TD_ED_PICKER) {
+		if (ed->mode == TD_ED_HELP)
+			td_tui_draw_help(ed);
+		else
+			td_tui_draw_picker(ed);
+		draw_keybar(ed, lay.bar_y);
 		return;
 	}
-	if (ed->mode == TD_ED_PICKER) {
-		td_tui_draw_picker(ed);
-		td_tui_draw_keybar(ed, lay.bar_y);
-		return;
-	}
-	if (ed->mode == TD_ED_GOAL) {
-		draw_goal_screen(ed);
+	if (lay.at == AT_TABLE) {
+		struct td_rect rr = { 1, lay.rx, lay.info_y - 1, lay.rw };
+		draw_panel(ed, 1, 0, lay.info_y - 1, lay.lw);
+		td_tui_rule(lay.lw, 1, lay.info_y);
+		if (lay.panel->results)
+			lay.panel->results(ed, &rr);
+		else
+			draw_results(ed);
 	} else {
 		draw_table(ed);
-		if (lay.plot == 1)
-			draw_plot_panel(ed, 0, lay.ply, lay.ply1, lay.lw);
-		rule(lay.lw);
-		draw_outputs(ed);
+		if (lay.at == AT_UNDER_TABLE)
+			draw_panel(ed, lay.py, 0, lay.info_y - lay.py, lay.lw);
+		td_tui_rule(lay.lw, 1, lay.info_y);
+		draw_results(ed);
 	}
 	draw_info(ed);
 	draw_message(ed);
-	td_tui_draw_keybar(ed, lay.bar_y);
+	draw_keybar(ed, lay.bar_y);
 }
 
 int

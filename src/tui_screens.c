@@ -1,16 +1,16 @@
-/* The screens other than the main one: help, the preset picker, the
- * goal-seek dialog and "terminal too small".  Each has its draw function; their keys are
- * handled by the editor (editor.c, editor_files.c). */
+/* The screens other than the main one: help, the preset picker and
+ * "terminal too small".  Each has its draw function (the frame adds the
+ * key bar); their keys are handled by the editor (editor.c,
+ * editor_files.c). */
 #include <curses.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "td_editor.h"
-#include "td_num.h"
-#include "td_report.h"
 #include "td_tui.h"
 
-/* Help groups, in the order shown; a binding belongs to the first group
+/* Help groups, in the order shown, the panels with a mode of their own
+ * where the entry of context 0 is; a binding belongs to the first group
  * whose contexts it matches exactly, else to the one of its lowest
  * context. */
 static const struct {
@@ -18,41 +18,75 @@ static const struct {
 	const char *title;
 } groups[] = {
 	{ TD_CTX_TABLE, "The table of inputs and design limits" },
-	{ TD_CTX_EDIT | TD_CTX_PROMPT | TD_CTX_PICKER | TD_CTX_GOAL,
-	  "Typing a value, a path or a target" },
+	{ TD_CTX_FIELD, "Typing a value, a path or a target" },
 	{ TD_CTX_EDIT, "Typing a value (Esc and Ctrl-G also cancel a prompt)" },
 	{ TD_CTX_PROMPT, "At a prompt (save as, Table 2 step)" },
-	{ TD_CTX_GOAL, "Goal seek (g); Left and Right change the input, output "
-	  "or condition" },
+	{ 0, NULL },
 	{ TD_CTX_PICKER, "The preset picker (o, F3)" },
 	{ TD_CTX_ASK, "Questions (save changes, overwrite, restore)" },
 	{ TD_CTX_HELP, "This help" },
-	{ TD_CTX_TABLE | TD_CTX_EDIT | TD_CTX_PICKER | TD_CTX_ASK |
-	  TD_CTX_PROMPT | TD_CTX_HELP | TD_CTX_GOAL, "Everywhere" },
+	{ TD_CTX_ALL, "Everywhere" },
 };
-#define NGROUPS (int)(sizeof(groups) / sizeof(groups[0]))
+#define NFIXED (int)(sizeof(groups) / sizeof(groups[0]))
+
+static int
+ngroups(void)
+{
+	int n = NFIXED - 1;
+
+	for (size_t i = 0; i < td_npanels; i++)
+		n += td_panels[i]->mode != TD_ED_TABLE;
+	return n;
+}
+
+/* The context of help group g and its title: the fixed groups, with
+ * the panels' in place of the entry of context 0. */
+static int
+group(int g, const char **title)
+{
+	int k;
+
+	for (k = 0; groups[k].ctx; k++)
+		if (k == g) {
+			*title = groups[k].title;
+			return groups[k].ctx;
+		}
+	g -= k;
+	for (size_t i = 0; i < td_npanels; i++)
+		if (td_panels[i]->mode != TD_ED_TABLE && g-- == 0) {
+			*title = td_panels[i]->help;
+			return td_panels[i]->ctx;
+		}
+	*title = groups[k + 1 + g].title;
+	return groups[k + 1 + g].ctx;
+}
 
 static int
 group_of(int ctx)
 {
-	for (int g = 0; g < NGROUPS; g++)
-		if (groups[g].ctx == ctx)
+	int n = ngroups();
+	const char *title;
+
+	for (int g = 0; g < n; g++)
+		if (group(g, &title) == ctx)
 			return g;
-	for (int g = 0; g < NGROUPS; g++)
-		if (groups[g].ctx == (ctx & -ctx))
+	for (int g = 0; g < n; g++)
+		if (group(g, &title) == (ctx & -ctx))
 			return g;
-	return NGROUPS - 1;
+	return n - 1;
 }
 
 /* Line n of the help text; returns 0 past the end. */
 static int
 help_line(int n, char *buf, size_t size, int *header, const char *mouse)
 {
-	int line = 0;
+	int line = 0, ng = ngroups();
+	const char *title;
 
-	for (int g = 0; g < NGROUPS; g++) {
+	for (int g = 0; g < ng; g++) {
+		group(g, &title);
 		if (line++ == n) {
-			snprintf(buf, size, "%s", groups[g].title);
+			snprintf(buf, size, "%s", title);
 			*header = 1;
 			return 1;
 		}
@@ -99,7 +133,6 @@ td_tui_draw_help(struct td_editor *ed)
 		td_tui_put(2 + k, 1, COLS - 1, buf,
 		    header ? TD_R_HEADER : TD_R_NORMAL, 0);
 	}
-	td_tui_draw_keybar(ed, LINES - 1);
 }
 
 void
@@ -163,122 +196,4 @@ td_tui_draw_small(const struct td_editor *ed)
 		td_tui_put(y, 0, COLS, "(unsaved changes kept)", TD_R_NORMAL, 0);
 	else
 		td_tui_put(y, 0, COLS, "Ctrl-C quits", TD_R_NORMAL, 0);
-}
-
-int
-td_tui_wrap(int y, int y1, int x, int w, const char *s, enum td_role role)
-{
-	char line[512];
-
-	while (*s && y < y1 && w > 0) {
-		size_t len = strlen(s), cut = len, cols = 0, i;
-		/* Up to w columns (UTF-8 continuation bytes take none), cut
-		 * at the last space when the rest does not fit. */
-		for (i = 0; i < len; i++) {
-			if (((unsigned char)s[i] & 0xc0) != 0x80 && cols++ == (size_t)w)
-				break;
-		}
-		if (i < len) {
-			cut = i;
-			while (cut > 0 && s[cut] != ' ')
-				cut--;
-			if (cut == 0)
-				cut = i;
-		}
-		if (cut >= sizeof(line))
-			cut = sizeof(line) - 1;
-		memcpy(line, s, cut);
-		line[cut] = '\0';
-		td_tui_put(y++, x, w, line, role, 0);
-		s += cut;
-		while (*s == ' ')
-			s++;
-	}
-	return y;
-}
-
-/* One field of the dialog: its label, then the choice between arrows. */
-static void
-goal_choice(int y, int x, int w, const char *label, const char *value,
-    int focus)
-{
-	char buf[160];
-	int used;
-
-	used = td_tui_put(y, x, w, label, TD_R_NORMAL, 0);
-	snprintf(buf, sizeof(buf), "%s %s %s", td_tui_utf8() ? "\xe2\x97\x80" :
-	    "<", value, td_tui_utf8() ? "\xe2\x96\xb6" : ">");
-	td_tui_put(y, x + used, w - used, buf, focus ? TD_R_SELECTED :
-	    TD_R_NORMAL, 0);
-}
-
-void
-td_tui_draw_goal(struct td_editor *ed, int x, int y0, int y1, int w)
-{
-	static const char *const opw[] = { "= (exactly)", ">= (at least)",
-		"<= (at most)" };
-	struct td_goal *g = &ed->goal;
-	const struct td_param *p = &td_params[g->input];
-	char buf[700], num[TD_NUM_BUF], text[TD_LE_MAX * 4 + 1], tt[128];
-	int y = y0, used, fw, room;
-	size_t first;
-
-	x++;
-	w -= 2;
-	if (w < 10)
-		return;
-	td_tui_put(y++, x, w, "Goal seek", TD_R_HEADER, 0);
-	y++;
-	snprintf(buf, sizeof(buf), "%d. %s", p->item, p->label);
-	goal_choice(y++, x, w, "Input      ", buf, g->field == TD_GF_INPUT);
-	goal_choice(y++, x, w, "Output     ",
-	    td_rfields[td_goal_outputs[g->output]].name,
-	    g->field == TD_GF_OUTPUT);
-	goal_choice(y++, x, w, "Condition  ", opw[g->op], g->field == TD_GF_OP);
-	used = td_tui_put(y, x, w, "Target     ", TD_R_NORMAL, 0);
-	room = w - used;
-	fw = room > 16 ? 16 : room;
-	first = td_le_scroll(&g->text, fw, g->text_first);
-	g->text_first = first;
-	td_le_text_from(&g->text, first, text, sizeof(text));
-	td_tui_put(y, x + used, fw, text, g->field == TD_GF_TARGET ? TD_R_EDIT :
-	    TD_R_SELECTED, 1);
-	if (g->field == TD_GF_TARGET && y < y1)
-		td_tui_set_cursor(y, x + used + td_le_width(&g->text, first,
-		    g->text.cur));
-	if (room > fw && td_rfields[td_goal_outputs[g->output]].unit[0])
-		td_tui_put(y, x + used + fw + 1, room - fw - 1,
-		    td_rfields[td_goal_outputs[g->output]].unit, TD_R_NORMAL, 0);
-	y += 2;
-
-	if (!g->have_target) {
-		td_tui_wrap(y, y1, x, w, g->why, TD_R_NORMAL);
-		return;
-	}
-	td_target_text(&g->t, tt, sizeof(tt));
-	switch (g->s.status) {
-	case TD_SOLVE_OK:
-		/* Six digits to read; the full value is what is applied. */
-		snprintf(buf, sizeof(buf), "%s = %.6g %s", p->key, g->s.value,
-		    p->unit);
-		y = td_tui_wrap(y, y1, x, w, buf, TD_R_PREVIEW);
-		td_num_format(ed->d.v[g->input], num);
-		snprintf(buf, sizeof(buf), "meets %s (now %s). Enter applies it "
-		    "as one edit; u undoes it.", tt, num);
-		td_tui_wrap(y, y1, x, w, buf, TD_R_NORMAL);
-		break;
-	case TD_SOLVE_ALREADY:
-		snprintf(buf, sizeof(buf), "Already met: the design meets %s as it "
-		    "is; nothing to change.", tt);
-		td_tui_wrap(y, y1, x, w, buf, TD_R_OK);
-		break;
-	case TD_SOLVE_UNREACHABLE:
-		y = td_tui_wrap(y, y1, x, w, "Unreachable:", TD_R_ERROR);
-		td_tui_wrap(y, y1, x, w, g->s.msg, TD_R_NORMAL);
-		break;
-	default:
-		y = td_tui_wrap(y, y1, x, w, "No effect:", TD_R_ERROR);
-		td_tui_wrap(y, y1, x, w, g->s.msg, TD_R_NORMAL);
-		break;
-	}
 }

@@ -1,0 +1,165 @@
+/* The plot panel on the screen: the damping of the least damped mode
+ * against speed, or an output against an input, as braille or ASCII
+ * text (td_plot_text), or the modes view at one speed.  Its state and
+ * keys are in editor_plot.c. */
+#include <stdio.h>
+#include <string.h>
+
+#include "td_editor.h"
+#include "td_tui.h"
+
+#define PLOT_MAXW 500
+#define PLOT_TALL 24
+static char plot_buf[PLOT_TALL * (PLOT_MAXW * 3 + 1) + 1];
+static int plot_geo[4] = { -1, -1, 0, 0 };
+static unsigned long plot_frame; /* the frame plot_geo was set in */
+static enum td_units units;      /* of the design shown */
+
+void
+td_tui_plot_geometry(int *y, int *x, int *w, int *h)
+{
+	if (plot_frame != td_tui_frame())
+		plot_geo[0] = plot_geo[1] = -1;
+	*y = plot_geo[0];
+	*x = plot_geo[1];
+	*w = plot_geo[2];
+	*h = plot_geo[3];
+}
+
+/* The modes view: the eigenvalues at a speed and the hunting figures. */
+static void
+draw_modes(struct td_editor *ed, int x, int y, int y1, int w)
+{
+	const struct td_results *r = td_editor_results(ed, NULL);
+	const char *su = td_dim_unit(TD_DIM_SPEED, units);
+	const char *fu = td_dim_unit(TD_DIM_FEET, units);
+	const char *pm = td_tui_utf8() ? "\xc2\xb1" : "+-";
+	int wide = w >= 51, n;
+	struct td_mode m[4];
+	char buf[192];
+
+	snprintf(buf, sizeof(buf), "Modes at %.4g %s ([ ] change the speed)",
+	    td_to_units(td_editor_plot_speed(ed), TD_DIM_SPEED, units), su);
+	td_tui_put(y++, x, w, buf, TD_R_HEADER, 1);
+	n = td_editor_modes(ed, m);
+	if (n < 0) {
+		td_tui_put(y, x, w, "no modes: the eigen solver failed",
+		    TD_R_ERROR, 0);
+		return;
+	}
+	if (y < y1)
+		td_tui_put(y++, x, w, wide ?
+		    "Mode     Eigenvalue (1/s)  f (Hz) Damping" :
+		    "Mode    f (Hz) Damping", TD_R_HEADER, 0);
+	for (int i = 0; i < n && y < y1; i++) {
+		char f[16], ev[48];
+		if (m[i].oscillatory) {
+			snprintf(f, sizeof(f), "%6.3f", m[i].frequency_hz);
+			snprintf(ev, sizeof(ev), "%.4g %s %.4gi", m[i].re, pm,
+			    m[i].im);
+		} else {
+			snprintf(f, sizeof(f), "%6s", "-");
+			snprintf(ev, sizeof(ev), "%.4g", m[i].re);
+		}
+		if (wide)
+			snprintf(buf, sizeof(buf), "%-8s %-17s %s %7.4f%s",
+			    td_mode_name(m[i].kind), ev, f, m[i].damping_ratio,
+			    m[i].damping_ratio < 0 ? " unstable" : "");
+		else
+			snprintf(buf, sizeof(buf), "%-8s%s %7.4f%s",
+			    td_mode_name(m[i].kind), f, m[i].damping_ratio,
+			    m[i].damping_ratio < 0 ? " unstable" : "");
+		td_tui_put(y++, x, w, buf, m[i].damping_ratio < 0 ? TD_R_BAND :
+		    TD_R_NORMAL, 0);
+	}
+	if (r->hunting_status == TD_HUNT_CRITICAL) {
+		snprintf(buf, sizeof(buf), "Onset %.3f Hz at %.3f %s",
+		    r->onset_hz, td_to_units(r->hunting_mph, TD_DIM_SPEED, units),
+		    su);
+		if (y < y1)
+			td_tui_put(y++, x, w, buf, TD_R_NORMAL, 0);
+		snprintf(buf, sizeof(buf), "Hunting wavelength %.2f %s",
+		    td_to_units(r->wavelength_ft, TD_DIM_FEET, units), fu);
+		if (y < y1)
+			td_tui_put(y++, x, w, buf, TD_R_NORMAL, 0);
+	} else if (y < y1) {
+		td_tui_put(y++, x, w, "Stable at all speeds", TD_R_OK, 0);
+	}
+	if (r->has_kinematic && y < y1) {
+		snprintf(buf, sizeof(buf), "Kinematic wavelength %.2f %s",
+		    td_to_units(r->kinematic_wavelength_ft, TD_DIM_FEET, units),
+		    fu);
+		td_tui_put(y++, x, w, buf, TD_R_NORMAL, 0);
+	}
+	if (r->hunting_status == TD_HUNT_CRITICAL && r->has_restabilize &&
+	    y < y1) {
+		snprintf(buf, sizeof(buf), "Stable again above %.3f %s",
+		    td_to_units(r->restabilize_mph, TD_DIM_SPEED, units), su);
+		td_tui_put(y, x, w, buf, TD_R_NORMAL, 0);
+	}
+}
+
+/* The plot panel in lines y0..y1-1 from column x, w wide: a title (the
+ * y axis label), then the plot as text, or the modes. */
+void
+td_tui_draw_plot(struct td_editor *ed, const struct td_rect *r)
+{
+	int x = r->x, y0 = r->y, y1 = r->y + r->h, w = r->w;
+	int h = y1 - y0 - 1;
+	const struct td_plot *p;
+	char title[192];
+	size_t len;
+	const char *line;
+
+	plot_geo[0] = plot_geo[1] = -1;
+	plot_frame = td_tui_frame();
+	units = ed->d.units;
+	if (w > PLOT_MAXW)
+		w = PLOT_MAXW;
+	/* Taller than this, a plot this narrow reads no better and costs
+	 * more to draw on every keystroke. */
+	if (h > PLOT_TALL)
+		h = PLOT_TALL;
+	if (w < 1 || h < 0)
+		return;
+	if (ed->plot.view == TD_PV_MODES) {
+		draw_modes(ed, x, y0, y1, w);
+		return;
+	}
+	if (w < TD_PLOT_TEXT_MIN_W || h < TD_PLOT_TEXT_MIN_H) {
+		td_tui_put(y0, x, w, "Plot", TD_R_HEADER, 1);
+		td_tui_put(y0 + 1, x, w, "too small for the plot", TD_R_NORMAL, 0);
+		return;
+	}
+	/* About one point a braille column: two a cell of the plot area,
+	 * which td_plot_text leaves after 10 columns of y labels. */
+	p = td_editor_plot(ed, 2 * (w - 10));
+	if (ed->plot.view == TD_PV_DAMPING)
+		snprintf(title, sizeof(title), "%s of the least damped mode",
+		    p->ylabel);
+	else
+		snprintf(title, sizeof(title), "%s against %s", p->ylabel,
+		    td_params[td_editor_plot_input(ed)].key);
+	td_tui_put(y0, x, w, title, TD_R_HEADER, 1);
+	len = td_plot_text(p, w, h, td_tui_utf8(), plot_buf, sizeof(plot_buf));
+	if (len == 0) {
+		td_tui_put(y0 + 1, x, w, "no values to plot", TD_R_NORMAL, 0);
+		return;
+	}
+	line = plot_buf;
+	for (int k = 0; k < h && *line; k++) {
+		const char *nl = strchr(line, '\n');
+		char row[PLOT_MAXW * 3 + 1];
+		size_t n = nl ? (size_t)(nl - line) : strlen(line);
+		if (n >= sizeof(row))
+			n = sizeof(row) - 1;
+		memcpy(row, line, n);
+		row[n] = '\0';
+		td_tui_put(y0 + 1 + k, x, w, row, TD_R_NORMAL, 0);
+		line = nl ? nl + 1 : line + n;
+	}
+	plot_geo[0] = y0 + 1;
+	plot_geo[1] = x;
+	plot_geo[2] = w;
+	plot_geo[3] = h;
+}
