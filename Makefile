@@ -38,7 +38,9 @@ LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 EDITOR_SRC = $(sort $(wildcard src/editor*.c)) src/lineedit.c src/undo.c
 # The editor's screen: every curses call lives in these files (src/tui*.c).
 TUI_SRC = $(sort $(wildcard src/tui*.c))
-CLI_SRC = src/main.c src/cli_run.c src/cli_tools.c src/selftest.c
+# The command line: options and the table of modes (cmd.c), one
+# src/cmd_*.c a mode, the helpers they share (cli.c).
+CLI_SRC = src/main.c src/cli.c $(sort $(wildcard src/cmd*.c)) src/selftest.c
 
 LIB_OBJ = $(LIB_SRC:src/%.c=$(BUILD)/%.o)
 TUI_OBJ = $(TUI_SRC:src/%.c=$(BUILD)/%.o)

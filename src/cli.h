@@ -1,5 +1,6 @@
-/* The command line's own declarations, shared by main.c (options) and
- * the files of its modes (cli_run.c, cli_tools.c). */
+/* The command line's own declarations: the table of modes and options
+ * (cmd.c, one cmd_*.c a mode), what the options read, and the helpers
+ * the modes share (cli.c).  main.c -> cmd.c -> cmd_*.c -> cli.c. */
 #ifndef TD_CLI_PRIVATE_H
 #define TD_CLI_PRIVATE_H
 
@@ -11,26 +12,35 @@
 #include "td_report.h"
 #include "td_units.h"
 
-enum mode {
-	MODE_EDITOR, MODE_BATCH, MODE_TABLE, MODE_SWEEP, MODE_SELFTEST,
-	MODE_SENS, MODE_SOLVE, MODE_COMPARE, MODE_LOCUS, MODE_PLOT
+/* Every option, declared once in cmd.c; its bit goes in a mode's .takes. */
+enum cli_opt {
+	CLI_O_SET, CLI_O_FORMAT, CLI_O_WRITE, CLI_O_STEP, CLI_O_UNITS,
+	CLI_O_TARGET, CLI_O_PLOT_INPUT, CLI_O_PLOT_OUTPUT, CLI_O_NO_COLOR,
+	CLI_O_NO_MOUSE, CLI_O_HELP, CLI_O_VERSION, CLI_NOPT
 };
+#define CLI_OPT(o) (1u << (o))
+/* The options of every mode that starts from a design. */
+#define CLI_DESIGN CLI_OPT(CLI_O_SET)
+/* The --format values, as a mode's .formats. */
+#define CLI_FMT(f) (1u << (f))
+#define CLI_FMT_TEXT_CSV_JSON (CLI_FMT(TD_FMT_TEXT) | CLI_FMT(TD_FMT_CSV) | \
+	CLI_FMT(TD_FMT_JSON))
 
 #define MAX_SETS 256
 
+struct cli_mode;
+
+/* What the command line asked for. */
 struct options {
-	enum mode mode;
+	const struct cli_mode *mode;
 	int mode_set;
+	const char *arg;       /* the mode's own argument: --table FILE... */
+	unsigned given;        /* CLI_OPT() of each option given */
 	enum td_format format;
 	int format_set;
 	const char *write;
-	const char *table;
-	const char *sweep;
 	const char *preset;
 	const char *preset2;   /* --compare B */
-	const char *solve_key;
-	const char *locus;
-	const char *plot_dir;
 	const char *plot_input;
 	const char *plot_output;
 	const char *target;
@@ -41,6 +51,60 @@ struct options {
 	enum td_units units;  /* of output, and of bare numbers on the line */
 	int units_set;
 };
+
+/* An option: its names, its argument, its line in --help, and how it is
+ * read.  Which modes take it: every mode (any_mode), else those whose
+ * .takes has its bit (cli_option_modes() names them). */
+struct cli_option {
+	const char *name;      /* --NAME */
+	const char *alias;     /* another --NAME for it, or NULL */
+	int letter;            /* -L, or 0 */
+	const char *arg;       /* its argument as --help names it; NULL: none */
+	const char *help;      /* its --help line; NULL: in a mode's usage */
+	int any_mode;
+	void (*read)(struct options *o, const char *arg);
+};
+extern const struct cli_option cli_options[CLI_NOPT];
+
+/* A mode, as tmux keeps a command: each cmd_*.c defines one, and cmd.c
+ * lists them in cli_modes[].  getopt_long's table, --help, the check
+ * that a mode takes an option and the mode-conflict message all come
+ * from these entries and cli_options. */
+struct cli_mode {
+	const char *name;      /* --NAME; NULL: the mode of no option */
+	int letter;            /* -L, or 0 */
+	const char *arg;       /* its argument (options.arg); NULL: none */
+	unsigned takes;        /* CLI_OPT() of the options it takes */
+	unsigned formats;      /* CLI_FMT() of the --format values it writes */
+	const char *writes;    /* what it writes, when only one kind */
+	int presets;           /* PRESET arguments, at most */
+	int terminal;          /* leaves standard output to the terminal */
+	const char *usage;     /* the usage line, after "truckdyn " */
+	const char *help;      /* what it does, lines split by '\n' */
+	/* Rules of its own, after the options are read; NULL: none. */
+	void (*check)(const struct options *o);
+	/* Returns the exit code. */
+	int (*run)(const struct options *o);
+};
+extern const struct cli_mode *const cli_modes[];
+extern const size_t cli_nmodes;
+
+/* ---- cmd.c ---- */
+
+/* Reads the command line into o, or exits: 0 after --help and
+ * --version, 64 on a usage error. */
+void cli_parse(int argc, char **argv, struct options *o);
+/* Whether mode m takes option opt. */
+int cli_mode_takes(const struct cli_mode *m, enum cli_opt opt);
+/* For each mode in table order: fn(m, NULL, arg), then fn(m, opt, arg)
+ * for each option it takes (a shell completion script is one walk). */
+void cli_walk(void (*fn)(const struct cli_mode *m,
+    const struct cli_option *opt, void *arg), void *arg);
+/* "--batch or --solve": the modes that take opt (with formats: that
+ * write the format f, f >= 0), in table order. */
+void cli_option_modes(enum cli_opt opt, int f, char *buf, size_t size);
+
+/* ---- cli.c: what the modes share ---- */
 
 extern const char *cli_progname;
 
@@ -53,7 +117,7 @@ void cli_load_design(const struct options *o, struct td_design *d,
     char *source, size_t size);
 /* Flushes standard output: 0, or 74 (quietly on a closed pipe). */
 int cli_finish_output(void);
-/* Sets the units results are shown in (see main.c). */
+/* Sets the units results are shown in (see cli.c). */
 void cli_show_units(const struct options *o, struct td_design *d);
 /* --write, in --units or else the preset's own units. */
 int cli_write_design(const struct options *o, const struct td_design *shown,
@@ -63,15 +127,5 @@ int cli_write_row(const struct td_design *d, const struct td_results *r,
     const unsigned char *have);
 int cli_write_row_fixed(const struct td_design *d, const struct td_results *r,
     const unsigned char *have, char (*fixed)[TD_NUM_BUF]);
-
-/* The modes; each returns the exit code. */
-int run_batch(const struct options *o);
-int run_table(const struct options *o);
-int run_sweep(const struct options *o);
-int run_compare(const struct options *o);
-int run_sensitivity(const struct options *o);
-int run_solve(const struct options *o);
-int run_locus(const struct options *o);
-int run_plot(const struct options *o);
 
 #endif

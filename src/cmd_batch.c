@@ -1,0 +1,53 @@
+/* --batch: the report of one design, as text, CSV, JSON or Markdown, and
+ * --write. */
+#include <stdio.h>
+
+#include "td_paths.h"
+
+#include "cli.h"
+
+static int
+run_batch(const struct options *o)
+{
+	struct td_design d;
+	struct td_results r;
+	char source[TD_PATH_MAX];
+	enum td_units file_units;
+	int rc;
+
+	cli_load_design(o, &d, source, sizeof(source));
+	file_units = d.units;
+	td_compute(&d, &r);
+	cli_show_units(o, &d);
+	switch (o->format) {
+	case TD_FMT_JSON:
+		td_report_json(stdout, &d, &r, NULL);
+		break;
+	case TD_FMT_CSV: {
+		char row[TD_CSV_ROW_MAX];
+		size_t len = td_csv_row(row, &d, &r, NULL);
+		td_csv_header(stdout, d.units);
+		fwrite(row, 1, len, stdout);
+		break;
+	}
+	case TD_FMT_MARKDOWN:
+		td_report_markdown(stdout, &d, &r, source);
+		break;
+	default:
+		td_report_text(stdout, &d, &r, source);
+		break;
+	}
+	rc = cli_finish_output();
+	return rc ? rc : cli_write_design(o, &d, file_units);
+}
+
+const struct cli_mode cmd_batch = {
+	.name = "batch",
+	.letter = 'b',
+	.takes = CLI_DESIGN | CLI_OPT(CLI_O_FORMAT) | CLI_OPT(CLI_O_WRITE),
+	.formats = CLI_FMT_TEXT_CSV_JSON | CLI_FMT(TD_FMT_MARKDOWN),
+	.presets = 1,
+	.usage = "--batch [PRESET]",
+	.help = "print the report and exit",
+	.run = run_batch,
+};

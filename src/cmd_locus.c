@@ -1,0 +1,63 @@
+/* --locus FROM:TO:N: the eigenvalues at N speeds, as CSV. */
+#include <stdio.h>
+
+#include "td_args.h"
+#include "td_error.h"
+#include "td_paths.h"
+
+#include "cli.h"
+
+/* --locus FROM:TO:N: the eigenvalues over speed, one row each. */
+static int
+run_locus(const struct options *o)
+{
+	struct td_design d;
+	struct td_sweep sw;
+	char source[TD_PATH_MAX], msg[512];
+	int errors = 0;
+
+	if (td_arg_locus(o->arg, &sw, msg, sizeof(msg)) != 0)
+		cli_usage_error("%s", msg);
+	cli_load_design(o, &d, source, sizeof(source));
+	fputs("speed_mph,mode,real,imag,frequency_hz,damping_ratio\n", stdout);
+	for (unsigned long long i = 0; i < sw.n && !ferror(stdout); i++) {
+		double mph = td_sweep_value(&sw, i);
+		struct td_mode m[4];
+		char sp[TD_NUM_BUF];
+		int n = td_modes(&d, mph / TD_MPH_PER_INS, m);
+		td_num_format(mph, sp);
+		if (n < 0) {
+			fprintf(stderr, "%s: --locus: the eigenvalues at %s mph could "
+			    "not be computed\n", cli_progname, sp);
+			errors++;
+			continue;
+		}
+		for (int k = 0; k < n; k++)
+			for (int sign = 1; sign >= (m[k].oscillatory ? -1 : 1); sign -= 2) {
+				char re[TD_NUM_BUF], im[TD_NUM_BUF], f[TD_NUM_BUF];
+				char z[TD_NUM_BUF];
+				td_num_format(m[k].re, re);
+				td_num_format(sign * m[k].im, im);
+				td_num_format(m[k].frequency_hz, f);
+				td_num_format(m[k].damping_ratio, z);
+				printf("%s,%s,%s,%s,%s,%s\n", sp, td_mode_name(m[k].kind),
+				    re, im, f, z);
+			}
+	}
+	{
+		int rc = cli_finish_output();
+		return rc ? rc : errors ? TD_EX_SOFTWARE : 0;
+	}
+}
+
+const struct cli_mode cmd_locus = {
+	.name = "locus",
+	.arg = "FROM:TO:N",
+	.takes = CLI_DESIGN | CLI_OPT(CLI_O_FORMAT),
+	.formats = CLI_FMT(TD_FMT_CSV),
+	.writes = "CSV",
+	.presets = 1,
+	.usage = "--locus FROM:TO:N [PRESET]",
+	.help = "eigenvalues at N speeds (mph), as CSV",
+	.run = run_locus,
+};

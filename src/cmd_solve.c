@@ -1,0 +1,102 @@
+/* --solve KEY --target OUTPUT=VALUE: the value of one input that meets a
+ * target, and --write. */
+#include <stdio.h>
+#include <string.h>
+
+#include "td_args.h"
+#include "td_error.h"
+#include "td_paths.h"
+#include "td_solve.h"
+
+#include "cli.h"
+
+static int
+run_solve(const struct options *o)
+{
+	struct td_design d;
+	struct td_results r;
+	struct td_target t;
+	struct td_solution sol;
+	char source[TD_PATH_MAX], msg[512], tt[128], from[TD_NUM_BUF], to[TD_NUM_BUF];
+	int id = td_param_find(o->arg), rc;
+	enum td_units file_units;
+	double old;
+
+	if (id < 0) {
+		td_unknown_key_msg("--solve: ", o->arg, strlen(o->arg),
+		    msg, sizeof(msg));
+		cli_usage_error("%s", msg);
+	}
+	if (td_arg_target(o->target, &t, msg, sizeof(msg)) != 0)
+		cli_usage_error("%s", msg);
+	cli_load_design(o, &d, source, sizeof(source));
+	file_units = d.units;
+	td_target_text(&t, tt, sizeof(tt));
+	switch (td_solve(&d, id, &t, &sol)) {
+	case TD_SOLVE_UNREACHABLE:
+	case TD_SOLVE_NO_EFFECT:
+		fprintf(stderr, "%s: %s\n", cli_progname, sol.msg);
+		return TD_EX_FAIL;
+	default:
+		break;
+	}
+	old = d.v[id];
+	d.v[id] = sol.value;
+	td_compute(&d, &r);
+	cli_show_units(o, &d);
+	/* in the units shown */
+	snprintf(from, sizeof(from), "%.10g", td_to_units(old, td_params[id].dim, d.units));
+	snprintf(to, sizeof(to), "%.10g", td_to_units(sol.value, td_params[id].dim,
+	    d.units));
+	if (d.units == TD_UNITS_SI) {
+		snprintf(tt, sizeof(tt), "%s %s %.10g", td_rfield_name(t.field, d.units),
+		    t.op == TD_TGT_EQ ? "=" : t.op == TD_TGT_GE ? ">=" : "<=",
+		    td_to_units(t.value, td_rfields[t.field].dim, d.units));
+	}
+	if (o->format == TD_FMT_JSON) {
+		char extra[512], num[TD_NUM_BUF];
+		td_num_format(sol.value, num);
+		snprintf(extra, sizeof(extra), "\"solve\": {\"key\": \"%s\", "
+		    "\"value\": %s, \"target\": \"%s\", \"status\": \"%s\"}",
+		    td_params[id].key, num, tt,
+		    sol.status == TD_SOLVE_ALREADY ? "already met" : "solved");
+		td_report_json(stdout, &d, &r, extra);
+	} else if (o->format == TD_FMT_CSV) {
+		char row[TD_CSV_ROW_MAX];
+		size_t len = td_csv_row(row, &d, &r, NULL);
+		td_csv_header(stdout, d.units);
+		fwrite(row, 1, len, stdout);
+	} else {
+		if (sol.status == TD_SOLVE_ALREADY)
+			printf("Target %s is already met: %s stays %s %s.\n\n", tt,
+			    td_params[id].key, from, td_param_unit(id, d.units));
+		else
+			printf("Target %s: %s %s -> %s %s (%+.2f%%)\n\n", tt,
+			    td_params[id].key, from, to, td_param_unit(id, d.units),
+			    old != 0 ? 100 * (sol.value - old) / old : 0.0);
+		td_report_text(stdout, &d, &r, source);
+	}
+	rc = cli_finish_output();
+	return rc ? rc : cli_write_design(o, &d, file_units);
+}
+
+static void
+check_solve(const struct options *o)
+{
+	if (!o->target)
+		cli_usage_error("--solve %s needs --target OUTPUT=VALUE, >=VALUE "
+		    "or <=VALUE", o->arg);
+}
+
+const struct cli_mode cmd_solve = {
+	.name = "solve",
+	.arg = "KEY",
+	.takes = CLI_DESIGN | CLI_OPT(CLI_O_FORMAT) | CLI_OPT(CLI_O_WRITE) |
+	    CLI_OPT(CLI_O_TARGET),
+	.formats = CLI_FMT_TEXT_CSV_JSON,
+	.presets = 1,
+	.usage = "--solve KEY --target OUTPUT=VALUE|>=VALUE|<=VALUE [PRESET]",
+	.help = "the KEY value that meets the target",
+	.check = check_solve,
+	.run = run_solve,
+};
