@@ -192,9 +192,15 @@ $(FAULT_SHIM): tests/faults/shim.c
 	$(CC) -std=c11 $(WARN) -O2 -g -fPIC -shared -o $@ tests/faults/shim.c -ldl
 
 # Static checks: cppcheck and clang-tidy (.clang-tidy) on src/ and
-# include/; any finding fails.
+# include/; any finding fails.  Then .ci/cycles: no cycle between files
+# (their #include graph and their uses of each other's functions and
+# variables), and no use of a layer above: the library, the editor
+# without a terminal, the screen, the command line.
 LINT_SRC = $(LIB_SRC) $(TUI_SRC) $(CLI_SRC)
+LIB_CORE_SRC = $(filter-out $(EDITOR_SRC),$(LIB_SRC))
 lint:
+	sh .ci/cycles -Iinclude -Isrc -L "$(LIB_CORE_SRC)" -L "$(EDITOR_SRC)" \
+		-L "$(TUI_SRC)" -L "$(CLI_SRC)" $(LINT_SRC)
 	cppcheck --std=c11 --enable=warning,style,performance,portability \
 		--inline-suppr --quiet --error-exitcode=1 -Iinclude \
 		-D_XOPEN_SOURCE=700 $(LINT_SRC)

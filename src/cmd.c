@@ -298,13 +298,13 @@ set_mode(struct options *o, const struct cli_mode *m)
 /* The table of getopt_long and its short options, from the modes and the
  * options: a long option's value is its letter, or 256 + its mode's
  * index, or 512 + its option's. */
-#define MAX_LONG (2 * CLI_NOPT + 32)
+#define MAX_LONG ((size_t)2 * CLI_NOPT + 32)
 static void
 getopt_tables(struct option *lo, char *so, size_t sosize)
 {
 	size_t n = 0, k = 0;
 
-	if (cli_nmodes + 2 * CLI_NOPT >= MAX_LONG) {
+	if (cli_nmodes + (size_t)2 * CLI_NOPT >= MAX_LONG) {
 		fprintf(stderr, "%s: too many modes for the option table\n",
 		    cli_progname);
 		exit(TD_EX_SOFTWARE);

@@ -188,8 +188,7 @@ td_tui_wrap(int y, int y1, int x, int w, const char *s, enum td_role role)
 		}
 		if (cut >= sizeof(line))
 			cut = sizeof(line) - 1;
-		memcpy(line, s, cut);
-		line[cut] = '\0';
+		snprintf(line, sizeof(line), "%.*s", (int)cut, s);
 		td_tui_put(y++, x, w, line, role, 0);
 		s += cut;
 		while (*s == ' ')
