@@ -113,9 +113,10 @@ enum td_tui_place {
 };
 
 /* An editor panel, its half on the screen (its other half, keys and
- * state, is its struct td_panel).  The layout walks td_tui_panels: the
- * panel whose mode the editor is in takes the table's place; else the
- * side panel open is drawn beside the results or where .narrow says. */
+ * state, is its struct td_panel): each tui_<panel>.c defines one, and
+ * tui_panels.c lists them.  The layout walks td_tui_panels: the panel
+ * whose mode the editor is in takes the table's place; else the side
+ * panel open is drawn beside the results or where .narrow says. */
 struct td_tui_panel {
 	const struct td_panel *panel;
 	enum td_tui_place narrow;
@@ -126,14 +127,9 @@ struct td_tui_panel {
 	 * the results of the design shown, as without it. */
 	void (*results)(struct td_editor *ed, const struct td_rect *r);
 };
-extern const struct td_tui_panel td_tui_panels[]; /* tui_panels.c */
+extern const struct td_tui_panel *const td_tui_panels[]; /* tui_panels.c */
 extern const size_t td_tui_npanels;
 
-/* The panels' draw functions (tui_sens.c, tui_plot.c, tui_goal.c). */
-void td_tui_draw_sens(struct td_editor *ed, const struct td_rect *r);
-void td_tui_draw_plot(struct td_editor *ed, const struct td_rect *r);
-void td_tui_draw_goal(struct td_editor *ed, const struct td_rect *r);
-void td_tui_goal_results(struct td_editor *ed, const struct td_rect *r);
 /* Where the last td_tui_draw() put the plot panel's td_plot_text lines:
  * first line, column, width and height; y and x -1 when no plot was
  * drawn (closed, the modes view, or too small). */

@@ -132,7 +132,9 @@ const size_t td_nkeytable = sizeof(td_keytable) / sizeof(td_keytable[0]);
  * dispatcher offers them an action; the screen's table of panels
  * (tui_panels.c) says where each is drawn. */
 const struct td_panel *const td_panels[] = {
-	&td_panel_sens, &td_panel_plot, &td_panel_goal,
+	&td_panel_sens,
+	&td_panel_plot,
+	&td_panel_goal,
 };
 
 const size_t td_npanels = sizeof(td_panels) / sizeof(td_panels[0]);

@@ -61,7 +61,7 @@ shown_panel(struct td_editor *ed)
 	const struct td_panel *m = td_editor_mode_panel(ed);
 
 	for (size_t i = 0; i < td_tui_npanels; i++) {
-		const struct td_tui_panel *tp = &td_tui_panels[i];
+		const struct td_tui_panel *tp = td_tui_panels[i];
 		if (m ? tp->panel == m : tp->panel->mode == TD_ED_TABLE &&
 		    *tp->panel->open(ed))
 			return tp;

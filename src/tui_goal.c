@@ -25,8 +25,8 @@ goal_choice(int y, int x, int w, const char *label, const char *value,
 }
 
 /* The dialog in r: its four fields, then what the solver found. */
-void
-td_tui_draw_goal(struct td_editor *ed, const struct td_rect *r)
+static void
+draw_goal(struct td_editor *ed, const struct td_rect *r)
 {
 	static const char *const opw[] = { "= (exactly)", ">= (at least)",
 		"<= (at most)" };
@@ -99,8 +99,8 @@ td_tui_draw_goal(struct td_editor *ed, const struct td_rect *r)
 
 /* The results column while the dialog is open: the design it would make,
  * with its change from the design as it is. */
-void
-td_tui_goal_results(struct td_editor *ed, const struct td_rect *r)
+static void
+goal_results(struct td_editor *ed, const struct td_rect *r)
 {
 	struct td_goal *g = &ed->goal;
 	struct td_tui_pane p;
@@ -124,3 +124,12 @@ td_tui_goal_results(struct td_editor *ed, const struct td_rect *r)
 		td_tui_results(&p, "Results (as they are)", TD_R_HEADER, 0);
 	}
 }
+
+/* In the table's place while it is open. */
+const struct td_tui_panel td_tui_panel_goal = {
+	.panel = &td_panel_goal,
+	.min_w = 12,
+	.min_h = 1,
+	.draw = draw_goal,
+	.results = goal_results,
+};

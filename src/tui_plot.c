@@ -101,8 +101,8 @@ draw_modes(struct td_editor *ed, int x, int y, int y1, int w)
 
 /* The plot panel in lines y0..y1-1 from column x, w wide: a title (the
  * y axis label), then the plot as text, or the modes. */
-void
-td_tui_draw_plot(struct td_editor *ed, const struct td_rect *r)
+static void
+draw_plot(struct td_editor *ed, const struct td_rect *r)
 {
 	int x = r->x, y0 = r->y, y1 = r->y + r->h, w = r->w;
 	int h = y1 - y0 - 1;
@@ -163,3 +163,14 @@ td_tui_draw_plot(struct td_editor *ed, const struct td_rect *r)
 	plot_geo[2] = w;
 	plot_geo[3] = h;
 }
+
+/* Beside the results when wide, else under a shorter table; it wants a
+ * title and the smallest plot td_plot_text draws. */
+const struct td_tui_panel td_tui_panel_plot = {
+	.panel = &td_panel_plot,
+	.narrow = TD_TUI_UNDER_TABLE,
+	.min_w = 1,
+	.min_h = 1,
+	.want_h = 1 + TD_PLOT_TEXT_MIN_H,
+	.draw = draw_plot,
+};

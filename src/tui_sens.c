@@ -70,8 +70,8 @@ panel_columns(const struct td_sens_panel *sp, int n, int *cols)
 
 /* Table 2 in r: a heading, a row of column names, the rows (the selected
  * input's kept in view) and a footer. */
-void
-td_tui_draw_sens(struct td_editor *ed, const struct td_rect *r)
+static void
+draw_sens(struct td_editor *ed, const struct td_rect *r)
 {
 	static const char *const heads[TD_NOUT] = { "Vert", "Roll", "Hunt" };
 	static const char *const sorts[] = { "thesis order", "vertical",
@@ -162,3 +162,14 @@ td_tui_draw_sens(struct td_editor *ed, const struct td_rect *r)
 		    sp->nlevers);
 	td_tui_put(y1 - 1, x, w, buf, TD_R_NORMAL, 1);
 }
+
+/* Beside the results when wide, else under one-line results; it wants a
+ * heading of two lines, six rows and a footer. */
+const struct td_tui_panel td_tui_panel_sens = {
+	.panel = &td_panel_sens,
+	.narrow = TD_TUI_UNDER_RESULTS,
+	.min_w = 12,
+	.min_h = 2,
+	.want_h = 3 + 6,
+	.draw = draw_sens,
+};
