@@ -53,8 +53,10 @@ struct options {
 };
 
 /* An option: its names, its argument, its line in --help, and how it is
- * read.  Which modes take it: every mode (any_mode), else those whose
- * .takes has its bit (cli_option_modes() names them). */
+ * read: by read(), or else stored at offset at of struct options (the
+ * argument in a const char *, or 1 in an int when it takes none).  Which
+ * modes take it: every mode (any_mode), else those whose .takes has its
+ * bit (cli_option_modes() names them). */
 struct cli_option {
 	const char *name;      /* --NAME */
 	const char *alias;     /* another --NAME for it, or NULL */
@@ -63,6 +65,7 @@ struct cli_option {
 	const char *help;      /* its --help line; NULL: in a mode's usage */
 	int any_mode;
 	void (*read)(struct options *o, const char *arg);
+	size_t at;
 };
 extern const struct cli_option cli_options[CLI_NOPT];
 

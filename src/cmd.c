@@ -4,6 +4,7 @@
  * message, and cli_walk() for a completion script.  A new mode is a new
  * cmd_*.c and a line in MODES below. */
 #include <getopt.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -61,12 +62,6 @@ read_format(struct options *o, const char *arg)
 }
 
 static void
-read_write(struct options *o, const char *arg)
-{
-	o->write = arg;
-}
-
-static void
 read_step(struct options *o, const char *arg)
 {
 	if (td_num_parse(arg, strlen(arg), &o->step_pct) != TD_NUM_OK ||
@@ -81,38 +76,6 @@ read_units(struct options *o, const char *arg)
 	if (td_units_parse(arg, strlen(arg), &o->units) != 0)
 		cli_usage_error("--units takes si or us, got '%s'", arg);
 	o->units_set = 1;
-}
-
-static void
-read_target(struct options *o, const char *arg)
-{
-	o->target = arg;
-}
-
-static void
-read_plot_input(struct options *o, const char *arg)
-{
-	o->plot_input = arg;
-}
-
-static void
-read_plot_output(struct options *o, const char *arg)
-{
-	o->plot_output = arg;
-}
-
-static void
-read_no_color(struct options *o, const char *arg)
-{
-	(void)arg;
-	o->no_color = 1;
-}
-
-static void
-read_no_mouse(struct options *o, const char *arg)
-{
-	(void)arg;
-	o->no_mouse = 1;
 }
 
 static void print_help(void);
@@ -135,33 +98,49 @@ read_version(struct options *o, const char *arg)
 	exit(fflush(stdout) == 0 ? 0 : TD_EX_IOERR);
 }
 
+#define AT(field) offsetof(struct options, field)
 const struct cli_option cli_options[CLI_NOPT] = {
 	[CLI_O_SET] = { "set", NULL, 's', "KEY=VALUE",
-	  "override one input (repeatable)", 0, read_set },
+	  "override one input (repeatable)", 0, read_set, 0 },
 	[CLI_O_FORMAT] = { "format", NULL, 'f', "FMT",
-	  "text (default), csv, json; markdown for --batch", 0, read_format },
+	  "text (default), csv, json; markdown for --batch", 0, read_format,
+	  0 },
 	[CLI_O_WRITE] = { "write", NULL, 'w', "FILE",
-	  "also save the design as a preset (--batch, --solve)", 0,
-	  read_write },
+	  "also save the design as a preset (--batch, --solve)", 0, NULL,
+	  AT(write) },
 	[CLI_O_STEP] = { "step", NULL, 0, "PCT",
-	  "--sensitivity step, percent (default 10)", 0, read_step },
+	  "--sensitivity step, percent (default 10)", 0, read_step, 0 },
 	[CLI_O_UNITS] = { "units", NULL, 0, "si|us",
-	  "show (and take bare numbers) in SI or US units", 1, read_units },
+	  "show (and take bare numbers) in SI or US units", 1, read_units,
+	  0 },
 	[CLI_O_TARGET] = { "target", NULL, 0, "OUTPUT=VALUE|>=VALUE|<=VALUE",
-	  NULL, 0, read_target },
-	[CLI_O_PLOT_INPUT] = { "plot-input", NULL, 0, "KEY", NULL, 0,
-	  read_plot_input },
-	[CLI_O_PLOT_OUTPUT] = { "plot-output", NULL, 0, "RESULT", NULL, 0,
-	  read_plot_output },
+	  NULL, 0, NULL, AT(target) },
+	[CLI_O_PLOT_INPUT] = { "plot-input", NULL, 0, "KEY", NULL, 0, NULL,
+	  AT(plot_input) },
+	[CLI_O_PLOT_OUTPUT] = { "plot-output", NULL, 0, "RESULT", NULL, 0, NULL,
+	  AT(plot_output) },
 	[CLI_O_NO_COLOR] = { "no-color", "no-colour", 0, NULL,
-	  "editor: no colours (also NO_COLOR)", 1, read_no_color },
+	  "editor: no colours (also NO_COLOR)", 1, NULL, AT(no_color) },
 	[CLI_O_NO_MOUSE] = { "no-mouse", NULL, 'M', NULL,
-	  "editor: do not use the mouse", 1, read_no_mouse },
+	  "editor: do not use the mouse", 1, NULL, AT(no_mouse) },
 	[CLI_O_HELP] = { "help", NULL, 'h', NULL, "show this help", 1,
-	  read_help },
+	  read_help, 0 },
 	[CLI_O_VERSION] = { "version", NULL, 'V', NULL, "show the version", 1,
-	  read_version },
+	  read_version, 0 },
 };
+
+/* An option read with no function of its own: its argument stored in a
+ * const char *, or, without one, 1 in an int. */
+static void
+store(struct options *o, const struct cli_option *opt, const char *arg)
+{
+	static const int one = 1;
+
+	if (opt->arg)
+		memcpy((char *)o + opt->at, &arg, sizeof(arg));
+	else
+		memcpy((char *)o + opt->at, &one, sizeof(one));
+}
 
 int
 cli_mode_takes(const struct cli_mode *m, enum cli_opt opt)
@@ -407,7 +386,10 @@ cli_parse(int argc, char **argv, struct options *o)
 			o->arg = optarg;
 		} else if (opt >= 0) {
 			o->given |= CLI_OPT(opt);
-			cli_options[opt].read(o, optarg);
+			if (cli_options[opt].read)
+				cli_options[opt].read(o, optarg);
+			else
+				store(o, &cli_options[opt], optarg);
 		} else {
 			cli_usage_error("unknown option '%s'", argv[optind - 1]);
 		}
