@@ -46,7 +46,7 @@ LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
 	  src/units.c src/unitparse.c src/human.c src/typical.c src/table.c \
-	  src/save.c src/builtin.c $(OPT_SRC) \
+	  src/save.c src/builtin.c src/design.c src/fileformat.c $(OPT_SRC) \
 	  src/optional.c src/cases.c src/cases_run.c \
 	  src/spread.c src/tolerance.c src/tolerance_report.c \
 	  $(EDITOR_SRC)
@@ -54,20 +54,25 @@ LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 OPT_SRC = src/round.c src/optimize.c src/optimize_args.c src/optimize_solve.c \
 	  src/optimize_result.c src/map.c src/map_lines.c src/map_svg.c \
 	  src/map_text.c
-# The editor's state, keys, line editor and undo: no curses either.
-EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
-	  src/editor_plot.c src/editor_recover.c src/lineedit.c src/undo.c
-# The editor's screen: every curses call lives in these files.
-TUI_SRC = src/tui.c src/tui_draw.c src/tui_screens.c src/tui_term.c
-CLI_SRC = src/main.c src/cli_run.c src/cli_tools.c src/selftest.c
+# The editor's state, keys, line editor and undo: no curses either.  A new
+# mode or panel of the editor is a new src/editor_*.c.
+EDITOR_SRC = $(sort $(wildcard src/editor*.c)) src/lineedit.c src/undo.c
+# The editor's screen: every curses call lives in these files (src/tui*.c).
+TUI_SRC = $(sort $(wildcard src/tui*.c))
+# The command line: options and the table of modes (cmd.c), one
+# src/cmd_*.c a mode, the helpers they share (cli.c).
+CLI_SRC = src/main.c src/cli.c $(sort $(wildcard src/cmd*.c)) src/selftest.c
 
 LIB_OBJ = $(LIB_SRC:src/%.c=$(BUILD)/%.o) $(BUILD)/presets.o
 TUI_OBJ = $(TUI_SRC:src/%.c=$(BUILD)/%.o)
 CLI_OBJ = $(CLI_SRC:src/%.c=$(BUILD)/%.o)
 LIB_A   = $(BUILD)/libtruckdyn.a
 
-UNIT_SRC = tests/unit/test_main.c
+# The unit tests: one program for the library, one for the editor, each
+# the topic files of its folder (any *.c there) and the runner.
+UNIT_SRC = tests/unit/run.c $(sort $(wildcard tests/unit/lib/*.c))
 UNIT_BIN = $(BUILD)/unit-tests
+EDITOR_TEST_SRC = tests/unit/run.c $(sort $(wildcard tests/unit/editor/*.c))
 BENCH_BIN = $(BUILD)/bench
 
 .PHONY: all deps test-deps run check unit e2e sanitize bench install uninstall clean lint
@@ -117,9 +122,15 @@ $(BIN): $(CLI_OBJ) $(TUI_OBJ) $(LIB_A)
 run: all
 	./$(BIN)
 
-$(UNIT_BIN): $(UNIT_SRC) $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -DSRCDIR='"$(CURDIR)"' -o $@ $(UNIT_SRC) $(LIB_A) \
+$(UNIT_BIN): $(UNIT_SRC) tests/unit/unit.h $(wildcard tests/unit/lib/*.h) $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -Itests/unit -DUNIT_NAME='"truckdyn library"' \
+		-DSRCDIR='"$(CURDIR)"' -o $@ $(UNIT_SRC) $(LIB_A) \
 		$(CMOCKA_LIBS) $(JANSSON_LIBS) $(LIB_LIBS)
+
+EDITOR_TESTS = $(BUILD)/editor-tests
+$(EDITOR_TESTS): $(EDITOR_TEST_SRC) tests/unit/unit.h $(wildcard tests/unit/editor/*.h) $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -Itests/unit -DUNIT_NAME='"truckdyn editor"' -o $@ \
+		$(EDITOR_TEST_SRC) $(LIB_A) $(CMOCKA_LIBS) $(LIB_LIBS)
 
 # Units, numbers for people and plausibility, checked against exact
 # rational arithmetic (GMP).
@@ -131,11 +142,6 @@ $(UNITS_TESTS): tests/unit/test_units.c $(LIB_A) | $(BUILD)
 MANTYPICAL = $(BUILD)/mantypical
 $(MANTYPICAL): tests/mantypical.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mantypical.c $(LIB_A) $(LIB_LIBS)
-
-EDITOR_TESTS = $(BUILD)/editor-tests
-$(EDITOR_TESTS): tests/unit/test_editor.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_editor.c $(LIB_A) \
-		$(CMOCKA_LIBS) $(LIB_LIBS)
 
 # Every result finite over the whole allowed range of the inputs.
 FINITE_TESTS = $(BUILD)/finite-tests
@@ -281,17 +287,23 @@ $(FAULT_SHIM): tests/faults/shim.c
 	$(CC) -std=c11 $(WARN) -O2 -g -fPIC -shared -o $@ tests/faults/shim.c -ldl
 
 # Static checks: cppcheck and clang-tidy (.clang-tidy) on src/ and
-# include/; any finding fails.
+# include/; any finding fails.  Then .ci/cycles: no cycle between files
+# (their #include graph and their uses of each other's functions and
+# variables), and no use of a layer above: the library, the editor
+# without a terminal, the screen, the command line.
 LINT_SRC = $(LIB_SRC) $(TUI_SRC) $(CLI_SRC)
-lint:
+LIB_CORE_SRC = $(filter-out $(EDITOR_SRC),$(LIB_SRC))
+lint: $(BUILD)/config.h
+	sh .ci/cycles -Iinclude -Isrc -L "$(LIB_CORE_SRC)" -L "$(EDITOR_SRC)" \
+		-L "$(TUI_SRC)" -L "$(CLI_SRC)" $(LINT_SRC)
 	cppcheck --std=c11 --enable=warning,style,performance,portability \
-		--inline-suppr --quiet --error-exitcode=1 -Iinclude \
+		--inline-suppr --quiet --error-exitcode=1 -Iinclude -I$(BUILD) \
 		-D_XOPEN_SOURCE=700 $(LINT_SRC)
 	@# one file at a time: clang-tidy 14's analyzer carries state from one
 	@# file to the next and reports va_lists it has not seen started
 	@for f in $(LINT_SRC); do \
-		clang-tidy --quiet $$f -- -std=c11 -Iinclude -D_XOPEN_SOURCE=700 \
-			$(CURSES_CFLAGS) $(GSL_CFLAGS) $(UDUNITS_CFLAGS) || exit 1; \
+		clang-tidy --quiet $$f -- -std=c11 -Iinclude -I$(BUILD) -D_XOPEN_SOURCE=700 \
+			$(CURSES_CFLAGS) $(GSL_CFLAGS) $(UDUNITS_CFLAGS) $(NLOPT_CFLAGS) || exit 1; \
 	done
 
 # The man pages name the configured preset folder.

@@ -242,6 +242,10 @@ int td_limit_parse_in(int id, const char *text, size_t len,
  * "1e-5 to 1e9 in", "0, or 1e-8 to 1e5 in/in", "2, 3 or 4"; in units u. */
 void td_param_range(int id, char *buf, size_t size);
 void td_param_range_in(int id, enum td_units u, char *buf, size_t size);
+/* A value for a message, at most 6 significant digits, unless that
+ * makes it look like the bound a or b it is compared with: then in full.
+ * buf holds TD_NUM_BUF bytes. */
+void td_msg_value(double v, double a, double b, char *buf);
 /* Checks every input and limit, and the rules that join them (the
  * unsprung weight less than the truck weight, each band's lower limit
  * below its upper one).  Same contract as td_param_check. */

@@ -69,11 +69,9 @@ td_limits_default(const struct td_design *d)
 	return 1;
 }
 
-/* A value for a message, at most 6 significant digits, unless that
- * makes it look like the bound a or b it is compared with: then in full
- * ("1000000000000.5", not "1e12", above a limit of 1e12). */
-static void
-msg_value(double v, double a, double b, char *buf)
+/* "1000000000000.5", not "1e12", above a limit of 1e12. */
+void
+td_msg_value(double v, double a, double b, char *buf)
 {
 	char t[TD_NUM_BUF];
 
@@ -91,7 +89,7 @@ td_limit_check(int id, double value, char *msg, size_t size)
 
 	if (isfinite(value) && value > l->min && value <= l->max)
 		return 0;
-	msg_value(value, l->min, l->max, given);
+	td_msg_value(value, l->min, l->max, given);
 	td_num_short(l->max, hi);
 	snprintf(msg, size, "%s = %s is out of range; allowed: greater than 0, "
 	    "up to %s %s", l->key, given, hi, l->unit);
@@ -196,53 +194,12 @@ td_param_check(int id, double value, char *msg, size_t size)
 	}
 	if (ok)
 		return 0;
-	msg_value(value, p->min, p->max, given);
+	td_msg_value(value, p->min, p->max, given);
 	td_param_range(id, range, sizeof(range));
 	snprintf(msg, size, "%s = %s is out of range; allowed: %s",
 	    p->key, given, range);
 	return -1;
 }
-
-int
-td_design_check(const struct td_design *d, char *msg, size_t size)
-{
-	static const int bands[][2] = {
-		{ TD_L_VERTICAL_HZ_MIN, TD_L_VERTICAL_HZ_MAX },
-		{ TD_L_ROLL_HZ_MIN, TD_L_ROLL_HZ_MAX },
-	};
-
-	if (td_optional_check(d, msg, size, NULL) != 0)
-		return -1;
-	for (int i = 0; i < TD_NPARAM; i++)
-		if (td_param_check(i, d->v[i], msg, size) != 0)
-			return -1;
-	for (int i = 0; i < TD_NLIMIT; i++)
-		if (td_limit_check(i, d->lim[i], msg, size) != 0)
-			return -1;
-	for (size_t b = 0; b < sizeof(bands) / sizeof(bands[0]); b++) {
-		int lo = bands[b][0], hi = bands[b][1];
-		if (!(d->lim[lo] < d->lim[hi])) {
-			char a[TD_NUM_BUF], c[TD_NUM_BUF];
-			msg_value(d->lim[lo], d->lim[hi], d->lim[hi], a);
-			msg_value(d->lim[hi], d->lim[lo], d->lim[lo], c);
-			snprintf(msg, size, "%s = %s must be less than %s = %s",
-			    td_limits[lo].key, a, td_limits[hi].key, c);
-			return -1;
-		}
-	}
-	if (!(d->v[TD_P_UNSPRUNG_WEIGHT] < d->v[TD_P_TRUCK_WEIGHT])) {
-		char u[TD_NUM_BUF], t[TD_NUM_BUF];
-		double uw = d->v[TD_P_UNSPRUNG_WEIGHT], tw = d->v[TD_P_TRUCK_WEIGHT];
-		msg_value(uw, tw, tw, u);
-		msg_value(tw, uw, uw, t);
-		snprintf(msg, size,
-		    "unsprung_weight = %s must be less than truck_weight = %s",
-		    u, t);
-		return -1;
-	}
-	return 0;
-}
-
 
 const char *
 td_param_unit(int id, enum td_units u)
