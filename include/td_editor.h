@@ -243,8 +243,10 @@ struct td_editor {
 	struct td_results ref_r;
 
 	/* A recovery file offered at start (TD_ASK_RESTORE). */
-	char rec_path[TD_PATH_MAX];
-	struct td_design rec_design;
+	char (*rec_list)[TD_PATH_MAX]; /* every one found, newest first */
+	int rec_n, rec_i;            /* how many; the one asked about */
+	int rec_restored;            /* one of them was restored */
+	struct td_design rec_design; /* the one asked about */
 
 	char msg[TD_MSG_MAX];
 	int msg_error;
@@ -371,20 +373,27 @@ int td_file_id_changed(const char *path, const struct td_file_id *id);
 
 /* ---- recovery files (editor_recover.c) ---- */
 
-/* The file for a preset path (NULL: the built-in design) in
- * td_user_state_dir()/recovery.  Returns 0 or -1 when no state folder is
- * known or the path is too long. */
+/* The recovery file this process writes for a preset path (NULL: the
+ * built-in design) in td_user_state_dir():
+ * NAME-HASH.PID-TIME.recover, or built-in.PID-TIME.recover.  Returns 0
+ * or -1 when no state folder is known or the path is too long. */
 int td_recovery_path(const char *preset, char *buf, size_t size);
-/* Writes the committed design to its recovery file when it has unsaved
- * changes.  Returns 1 when written (where holds the path), 0 when there
- * was nothing to save, -1 on failure (err says why). */
+/* Writes the committed design to a recovery file, mode 0600, when it has
+ * unsaved changes: in the state folder (created 0700), else in
+ * $TMPDIR/truckdyn-UID, else beside the preset as a hidden file.
+ * Returns 1 when written (where holds the path; err lists why the places
+ * before it could not be used), 0 when there was nothing to save, -1 on
+ * failure (err says why for each place). */
 int td_editor_write_recovery(const struct td_editor *ed, char *where,
     size_t size, struct td_error *err);
-/* At start: when a recovery file exists for the editor's file, asks
- * "Restore unsaved changes from DATE? (y)es (n)o".  Returns 1 when it
- * asks. */
+/* At start: for each recovery file of the editor's file (newest first,
+ * at most TD_REC_MAX), asks "Restore unsaved changes from DATE (KEYS)?
+ * (y)es (n)o", naming the keys it would change.  Returns 1 when it asks. */
+#define TD_REC_MAX 16
 int td_editor_offer_recovery(struct td_editor *ed);
-/* The answer to that question. */
+/* The answer to that question: y restores, n discards (each removes the
+ * file and goes on to the next); Esc keeps the rest.  Any other key keeps
+ * them too, and returns 0 so that the dispatcher acts on the key. */
 int td_editor_key_restore(struct td_editor *ed, enum td_action a);
 
 /* ---- the sensitivity panel (editor_sens.c) ---- */

@@ -28,6 +28,9 @@
 
 /* Replace a read-only target, and one with other hard links. */
 #define TD_SAVE_FORCE 0x01
+/* A new file is readable by its owner only (0600), whatever the umask:
+ * for recovery files, which may hold a private design. */
+#define TD_SAVE_PRIVATE 0x02
 
 /* What a save would meet at the target; td_save_check() fills it. */
 enum td_save_state {

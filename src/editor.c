@@ -7,6 +7,7 @@
  * editor_sens.c, editor_plot.c and editor_goal.c.  They all use the
  * services of editor_services.c; none of them calls back here. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "td_editor.h"
@@ -38,6 +39,8 @@ td_editor_free(struct td_editor *ed)
 {
 	td_undo_free(&ed->undo);
 	td_editor_close_picker(ed);
+	free(ed->rec_list);
+	ed->rec_list = NULL;
 }
 
 static void
@@ -290,8 +293,15 @@ td_editor_key(struct td_editor *ed, int key)
 		    td_editor_key_prompt(ed, a, key);
 		break;
 	case TD_ED_ASK:
-		f = ed->ask == TD_ASK_RESTORE ? td_editor_key_restore(ed, a) :
-		    td_editor_key_ask(ed, a);
+		if (ed->ask != TD_ASK_RESTORE) {
+			f = td_editor_key_ask(ed, a);
+			break;
+		}
+		/* A key that answers nothing keeps the recovery files and is
+		 * not lost: it acts on the table. */
+		f = td_editor_key_restore(ed, a);
+		if (!f)
+			f = key_table(ed, a, key) | TD_F_REDRAW;
 		break;
 	case TD_ED_PICKER:
 		f = td_editor_key_picker(ed, a, key);

@@ -377,7 +377,8 @@ td_save_file(const char *path, const char *data, size_t len, int flags,
 	mask = umask(0);
 	umask(mask);
 	/* Permission bits only: a set-ID bit never passes to a saved file. */
-	mode = state == TD_SAVE_NEW ? (0666 & ~mask) : (st.st_mode & 0777);
+	mode = state != TD_SAVE_NEW ? (st.st_mode & 0777) :
+	    (flags & TD_SAVE_PRIVATE) ? 0600 : (0666 & ~mask);
 
 	fd = mkstemp(tmp);
 	if (fd < 0) {

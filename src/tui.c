@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <termios.h>
 #include <unistd.h>
 #include <wchar.h>
 
@@ -24,6 +25,64 @@
 /* Set by the signal handlers; the loop acts on them (never the handler). */
 static volatile sig_atomic_t got_signal;
 static int wake_fd[2] = { -1, -1 };
+
+/* The signals that end the editor in order: the loop restores the
+ * terminal, keeps unsaved changes in a recovery file and exits with
+ * 128 + the signal.  Under raw() the terminal sends none of them for a
+ * key (Ctrl-C and Ctrl-\ arrive as keys); they come from outside. */
+static const int orderly[] = {
+	SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE,
+	SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF, SIGPWR
+};
+#define NORDERLY (sizeof(orderly) / sizeof(orderly[0]))
+/* The signals of a crash: the handler can only put the terminal back
+ * (with async-signal-safe calls) before the default action. */
+static const int crash[] = { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP, SIGSYS };
+#define NCRASH (sizeof(crash) / sizeof(crash[0]))
+
+/* What the crash handler writes: the terminal's modes as they were, and
+ * the strings that leave the alternate screen and show the cursor. */
+static struct termios saved_tio;
+static int saved_tio_ok;
+static char reset_seq[256];
+static size_t reset_len;
+
+static void
+on_crash(int sig)
+{
+	struct sigaction sa;
+
+	if (reset_len && write(STDOUT_FILENO, reset_seq, reset_len) < 0) {
+		/* nothing more can be done from here */
+	}
+	if (saved_tio_ok)
+		(void)tcsetattr(STDIN_FILENO, TCSAFLUSH, &saved_tio);
+	memset(&sa, 0, sizeof(sa));
+	sa.sa_handler = SIG_DFL;
+	sigemptyset(&sa.sa_mask);
+	sigaction(sig, &sa, NULL);
+	raise(sig);
+}
+
+/* Precomputes the reset strings from terminfo, once the screen is open. */
+static void
+prepare_crash_reset(void)
+{
+	const char *caps[] = { "sgr0", "cnorm", "rmcup", "rmkx" };
+
+	reset_len = 0;
+	for (size_t i = 0; i < sizeof(caps) / sizeof(caps[0]); i++) {
+		const char *v = tigetstr(caps[i]);
+		size_t l;
+		if (!v || v == (char *)-1)
+			continue;
+		l = strlen(v);
+		if (reset_len + l < sizeof(reset_seq)) {
+			memcpy(reset_seq + reset_len, v, l);
+			reset_len += l;
+		}
+	}
+}
 
 static void
 on_signal(int sig)
@@ -237,21 +296,27 @@ keep_changes(const struct td_editor *ed)
 	char where[TD_PATH_MAX];
 	struct td_error err;
 	int r = td_editor_write_recovery(ed, where, sizeof(where), &err);
+	const char *p = err.msg;
 
 	if (r > 0)
 		fprintf(stderr, "truckdyn: unsaved changes kept in %s; the next "
 		    "start on %s offers to restore them.\n", where,
 		    td_editor_filename(ed));
 	else if (r < 0)
-		fprintf(stderr, "truckdyn: unsaved changes lost: %.*s\n",
-		    (int)strcspn(err.msg, "\n"), err.msg);
+		fprintf(stderr, "truckdyn: unsaved changes lost: no recovery file "
+		    "could be written:\n");
+	/* why each place before (or every place) could not be used */
+	while (r != 0 && *p) {
+		size_t n = strcspn(p, "\n");
+		fprintf(stderr, "truckdyn:   %.*s\n", (int)n, p);
+		p += n + (p[n] == '\n');
+	}
 }
 
 int
 td_tui_run(struct td_design *d, const struct td_tui_options *o)
 {
-	static const int sigs[] = { SIGTERM, SIGHUP };
-	struct sigaction sa, old[2];
+	struct sigaction sa, old[NORDERLY], oldc[NCRASH];
 	struct td_tui_look lk;
 	struct td_editor *ed;
 	const char *nc = getenv("NO_COLOR");
@@ -278,8 +343,12 @@ td_tui_run(struct td_design *d, const struct td_tui_options *o)
 	memset(&sa, 0, sizeof(sa));
 	sa.sa_handler = on_signal;
 	sigemptyset(&sa.sa_mask);
-	for (int i = 0; i < 2; i++)
-		sigaction(sigs[i], &sa, &old[i]);
+	for (size_t i = 0; i < NORDERLY; i++)
+		sigaction(orderly[i], &sa, &old[i]);
+	saved_tio_ok = tcgetattr(STDIN_FILENO, &saved_tio) == 0;
+	sa.sa_handler = on_crash;
+	for (size_t i = 0; i < NCRASH; i++)
+		sigaction(crash[i], &sa, &oldc[i]);
 
 	if (!(scr = open_terminal())) {
 		rc = TD_EX_USAGE;
@@ -297,6 +366,7 @@ td_tui_run(struct td_design *d, const struct td_tui_options *o)
 	lk.color = !o->no_color && !(nc && nc[0]);
 	lk.mouse = !o->no_mouse;
 	td_tui_theme(&lk);
+	prepare_crash_reset();
 	if (lk.mouse) {
 		mousemask(BUTTON1_PRESSED | BUTTON1_CLICKED, NULL);
 		mouseinterval(0);
@@ -312,8 +382,11 @@ td_tui_run(struct td_design *d, const struct td_tui_options *o)
 	if (rc != 0)
 		keep_changes(ed);
 out:
-	for (int i = 0; i < 2; i++)
-		sigaction(sigs[i], &old[i], NULL);
+	for (size_t i = 0; i < NORDERLY; i++)
+		sigaction(orderly[i], &old[i], NULL);
+	for (size_t i = 0; i < NCRASH; i++)
+		sigaction(crash[i], &oldc[i], NULL);
+	reset_len = 0;
 	close(wake_fd[0]);
 	close(wake_fd[1]);
 	wake_fd[0] = wake_fd[1] = -1;
