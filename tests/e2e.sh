@@ -237,6 +237,24 @@ cp "$T/out" "$T/s.csv"
 run --table "$T/s.csv"
 check "--table reads --sweep output" 0
 cmp -s "$T/out" "$T/s.csv" && ok || bad "--table of --sweep output differs"
+# The held-in designs (tests/data/gen-designs.sh): today's output, byte for
+# byte, messages included, in both units; and the same for --sweep.
+same_as() { # same_as NAME FILE EXPECTED
+	cmp -s "$2" "$3" && ok || bad "$1 differs from $3: $(cmp "$2" "$3" 2>&1 | head -c 200)"
+}
+run --table tests/data/designs.csv
+check "--table on the held-in designs" 65
+same_as "--table on the held-in designs" "$T/out" "$SRC/tests/data/designs.out"
+same_as "--table messages on the held-in designs" "$T/err" "$SRC/tests/data/designs.err"
+run --table tests/data/designs.csv --units si
+same_as "--table --units si on the held-in designs" "$T/out" "$SRC/tests/data/designs-si.out"
+run --sweep lateral_spring_rate=1000:5000:401
+same_as "--sweep held-in" "$T/out" "$SRC/tests/data/sweep.out"
+run --sweep coning_ratio=-0.01:0.2:211
+same_as "--sweep held-in with errors" "$T/out" "$SRC/tests/data/sweep-errors.out"
+same_as "--sweep held-in messages" "$T/err" "$SRC/tests/data/sweep-errors.err"
+run --sweep wheel_diameter=600:800:201 --units si
+same_as "--sweep --units si held-in" "$T/out" "$SRC/tests/data/sweep-si.out"
 # Streaming: memory stays flat with the number of rows.
 awk 'BEGIN { print "wheel_base"; for (i = 0; i < 200000; i++) print 70 + i % 30 }' >"$T/big.csv"
 /usr/bin/time -f %M -o "$T/rss1" sh -c "cd '$SRC' && '$BIN' --table '$T/big.csv' >/dev/null"
