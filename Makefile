@@ -28,7 +28,7 @@ CMOCKA_LIBS   = $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka
 JANSSON_LIBS  = $(shell $(PKG_CONFIG) --libs jansson 2>/dev/null || echo -ljansson)
 
 # The library: physics, parameters, presets, reports.  No curses here.
-LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
+LIB_SRC = src/error.c src/params.c src/num.c src/num_format.c src/poly.c src/physics.c \
 	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
 	  src/units.c src/table.c \
@@ -89,6 +89,16 @@ $(EDITOR_TESTS): tests/unit/test_editor.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_editor.c $(LIB_A) \
 		$(CMOCKA_LIBS) $(GSL_LIBS) -lm
 
+# The number reader and writer in bulk, and the table of powers of ten
+# the writer uses, made again and compared with the committed one.
+NUM_TESTS = $(BUILD)/num-tests
+$(NUM_TESTS): tests/unit/test_num.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_num.c $(LIB_A) \
+		$(CMOCKA_LIBS) -lm
+GEN_POW10 = $(BUILD)/gen-pow10
+$(GEN_POW10): tests/unit/gen_pow10.c | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/gen_pow10.c
+
 SCREEN_TESTS = $(BUILD)/screen-tests
 $(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
@@ -118,6 +128,8 @@ $(JSONCHECK): tests/jsoncheck.c | $(BUILD)
 
 check: test-deps all $(UNIT_BIN) $(JSONCHECK) $(MANKEYS)
 	$(UNIT_BIN)
+	$(GEN_POW10) | cmp - src/num_pow10.h
+	$(NUM_TESTS)
 	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
 		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
 	$(EDITOR_TESTS)
@@ -126,7 +138,7 @@ check: test-deps all $(UNIT_BIN) $(JSONCHECK) $(MANKEYS)
 	$(MAKE) --no-print-directory fuzz-regress
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/faults.sh
 # The editor's tests, built before the recipe above runs.
-check: $(EDITOR_TESTS) $(SCREEN_TESTS)
+check: $(EDITOR_TESTS) $(SCREEN_TESTS) $(NUM_TESTS) $(GEN_POW10)
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
 SAN_FLAGS = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
@@ -148,7 +160,7 @@ bench: all $(BENCH_BIN) $(BENCH_KEYS)
 # FUZZ_SECONDS; a crash, leak or sanitizer report fails.  The library is
 # built apart with the fuzzer's coverage; its preset folder is relative,
 # so that the editor target stays in its temporary folder.
-FUZZ_TARGETS = preset csv_row args roundtrip lineedit editor
+FUZZ_TARGETS = preset csv_row args roundtrip lineedit editor num
 FUZZ_SECONDS ?= 60
 FUZZ_CC   ?= clang
 FUZZ_SAN   = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer

@@ -25,7 +25,7 @@ for t in "$@"; do
 	case $t in
 	preset|roundtrip) max=12288 ;;
 	csv_row) max=4096 ;;
-	args|target) max=512 ;;
+	args|target|num) max=512 ;;
 	lineedit) max=4096 ;;
 	editor) max=1024 ;;
 	*) max=4096 ;;

@@ -11,7 +11,7 @@ C=$SRC/tests/fuzz/corpus
 LW=$SRC/presets/lightweight.truck
 tab=$(printf '\t')
 [ -x "$BIN" ] || { echo "seed.sh: no truckdyn binary at $BIN (make first)" >&2; exit 1; }
-for t in preset roundtrip csv_row args lineedit editor; do
+for t in preset roundtrip csv_row args lineedit editor num; do
 	rm -rf "${C:?}/$t"
 	mkdir -p "$C/$t"
 done
@@ -92,6 +92,20 @@ for a in car_weight=70000 coning_ratio=0 level_valves=4 yaw_damping=1e18 \
     'truck_weight=-1e300:1e300:3' 'wheel_base=1e308:-1e308:4' 'a=b:c:d:e'; do
 	printf '%s' "$a" >"$C/args/hand-$(printf '%s' "$a" | tr -c 'a-z0-9=.:-' _)"
 done
+
+# Numbers: the fast path's edges, the notations a cell may hold, texts
+# that strtod takes but the reader does not; each is also a double by
+# its first 8 bytes.
+for a in 0 2066 1693.9 -0 +.5 5. 1e22 1e23 9007199254740992 9007199254740993 \
+    4503599627370497.5 0.1e-22 1.7976931348623159e308 4.9406564584124654e-324 \
+    2.2250738585072011e-308 0x1p3 ' 12 ' '1e' nan Infinity 1,5 \
+    000000000000000000000000000012.5e-1 123456789012345678901234567890e-10; do
+	printf '%s' "$a" >"$C/num/hand-$(printf '%s' "$a" | tr -c 'a-zA-Z0-9.+-' _)"
+done
+printf '\000\000\000\000\000\000\360\077' >"$C/num/hand-double-one"
+printf '\000\000\000\000\000\000\220\103' >"$C/num/hand-double-2p58"
+printf '\001\000\000\000\000\000\000\000' >"$C/num/hand-double-subnormal"
+printf '\377\377\377\377\377\377\357\177' >"$C/num/hand-double-max"
 
 # The line editor: op bytes (op % 12) and three argument bytes each.
 # 7 types printable ASCII, 8 any code point, 9 sets text, 10 writes it out.

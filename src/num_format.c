@@ -1,0 +1,248 @@
+/* Writing doubles: the shortest decimal that reads back exactly.
+ *
+ * The digits come from R. Giulietti's Schubfach method ("The Schubfach
+ * way to render doubles", 2020).  For v = c 2^q, with k = floor(log10 of
+ * the spacing of doubles around v), the rounding interval of v (the reals
+ * that read back as v) is narrower than 10^(k+1) and wider than 10^k.  So
+ * it holds at most one multiple of 10^(k+1), and if none, one or two of
+ * 10^k: v / 10^k, and the interval's ends, are all that is needed.  They
+ * are computed to enough bits by one 126-bit over-approximation of
+ * 10^-k (src/num_pow10.h) and rounding to odd, which the paper proves
+ * decides each comparison exactly.  Among two candidates of the same
+ * length the closer to v is taken (the even one on a tie). */
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "td_num.h"
+
+#include "num_pow10.h"
+
+#define P 53                        /* precision of a double */
+#define Q_MIN (-1074)               /* exponent of the smallest subnormal */
+#define C_MIN (UINT64_C(1) << (P - 1))
+#define MASK_63 ((UINT64_C(1) << 63) - 1)
+
+/* floor(x / 2^n), for negative x too (no implementation-defined shift) */
+static inline int
+floor_shift(int64_t x, int n)
+{
+	return (int)(x >= 0 ? x >> n : -((-x - 1) >> n) - 1);
+}
+
+/* floor(log10(2^q)), floor(log10(3/4 2^q)), floor(log2(10^e)) over the
+ * exponents met here (tests/unit/gen_pow10.c checks each one). */
+static inline int
+flog10pow2(int q)
+{
+	return floor_shift(q * INT64_C(661971961083), 41);
+}
+
+static inline int
+flog10_three_quarters_pow2(int q)
+{
+	return floor_shift(q * INT64_C(661971961083) - INT64_C(274743187321), 41);
+}
+
+static inline int
+flog2pow10(int e)
+{
+	return floor_shift(e * INT64_C(913124641741), 38);
+}
+
+/* The high 64 bits of a 128-bit product. */
+static inline uint64_t
+mul_high(uint64_t a, uint64_t b)
+{
+#ifdef __SIZEOF_INT128__
+	return (uint64_t)(((unsigned __int128)a * b) >> 64);
+#else
+	uint64_t al = a & 0xffffffff, ah = a >> 32, bl = b & 0xffffffff, bh = b >> 32;
+	uint64_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
+	uint64_t mid = (ll >> 32) + (lh & 0xffffffff) + (hl & 0xffffffff);
+	return hh + (lh >> 32) + (hl >> 32) + (mid >> 32);
+#endif
+}
+
+/* cp g / 2^127 rounded to odd, where g = g1 2^63 + g0. */
+static inline uint64_t
+rop(uint64_t g1, uint64_t g0, uint64_t cp)
+{
+	uint64_t x1 = mul_high(g0, cp);
+	uint64_t y0 = g1 * cp;
+	uint64_t y1 = mul_high(g1, cp);
+	uint64_t z = (y0 >> 1) + x1;
+	uint64_t vbp = y1 + (z >> 63);
+	return vbp | (((z & MASK_63) + MASK_63) >> 63);
+}
+
+/* The shortest decimal f 10^e in the rounding interval of c 2^q. */
+static void
+shortest(int q, uint64_t c, uint64_t *f, int *e)
+{
+	int out = (int)(c & 1), k, h;
+	uint64_t cb = c << 2, cbr = cb + 2, cbl;
+	uint64_t g1, g0, vb, vbl, vbr, s, t, sp10, tp10;
+
+	if (c != C_MIN || q == Q_MIN) {
+		cbl = cb - 2;
+		k = flog10pow2(q);
+	} else {
+		/* a power of two: the double below is closer than the one above */
+		cbl = cb - 1;
+		k = flog10_three_quarters_pow2(q);
+	}
+	h = q + flog2pow10(-k) + 2;
+	g1 = td_pow10_g[k - TD_POW10_KMIN][0];
+	g0 = td_pow10_g[k - TD_POW10_KMIN][1];
+	vb = rop(g1, g0, cb << h);
+	vbl = rop(g1, g0, cbl << h);
+	vbr = rop(g1, g0, cbr << h);
+
+	/* one digit fewer: the one multiple of 10^(k+1) in the interval */
+	s = vb >> 2;
+	sp10 = s / 10 * 10;
+	tp10 = sp10 + 10;
+	{
+		int upin = vbl + (uint64_t)out <= sp10 << 2;
+		int wpin = (tp10 << 2) + (uint64_t)out <= vbr;
+		if (upin != wpin) {
+			*f = upin ? sp10 : tp10;
+			*e = k;
+			return;
+		}
+	}
+	/* else s or s + 1, the closer when both are in */
+	t = s + 1;
+	{
+		int uin = vbl + (uint64_t)out <= s << 2;
+		int win = (t << 2) + (uint64_t)out <= vbr;
+		if (uin != win) {
+			*f = uin ? s : t;
+		} else {
+			int64_t cmp = (int64_t)(vb - ((s + t) << 1));
+			*f = cmp < 0 || (cmp == 0 && (s & 1) == 0) ? s : t;
+		}
+		*e = k;
+	}
+}
+
+static const char pairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+/* Writes f 10^e (f < 10^18), sign first when neg, in the notation of
+ * td_num_format.  Returns the length; buf is NUL-terminated. */
+static size_t
+write_decimal(char *buf, int neg, uint64_t f, int e)
+{
+	char dig[24], *end = dig + sizeof(dig), *p = end;
+	size_t n = 0;
+	int nd, point;
+
+	if (f == 0) {
+		memcpy(buf, "0", 2);
+		return 1;
+	}
+	while (f >= 100) {
+		uint64_t q = f / 100;
+		p -= 2;
+		memcpy(p, pairs + 2 * (f - q * 100), 2);
+		f = q;
+	}
+	if (f >= 10) {
+		p -= 2;
+		memcpy(p, pairs + 2 * f, 2);
+	} else {
+		*--p = (char)('0' + f);
+	}
+	while (end[-1] == '0') {
+		end--;
+		e++;
+	}
+	nd = (int)(end - p);
+	point = nd + e; /* digits before the point: the value is in [10^(point-1), 10^point) */
+	if (neg)
+		buf[n++] = '-';
+	if (point >= -3 && point <= 17) {
+		if (e >= 0) {
+			memcpy(buf + n, p, (size_t)nd);
+			n += (size_t)nd;
+			memset(buf + n, '0', (size_t)e);
+			n += (size_t)e;
+		} else if (point > 0) {
+			memcpy(buf + n, p, (size_t)point);
+			n += (size_t)point;
+			buf[n++] = '.';
+			memcpy(buf + n, p + point, (size_t)(nd - point));
+			n += (size_t)(nd - point);
+		} else {
+			buf[n++] = '0';
+			buf[n++] = '.';
+			memset(buf + n, '0', (size_t)-point);
+			n += (size_t)-point;
+			memcpy(buf + n, p, (size_t)nd);
+			n += (size_t)nd;
+		}
+	} else {
+		/* d.ddde+XX, two exponent digits at least, as %g */
+		int x = point - 1;
+		buf[n++] = p[0];
+		if (nd > 1) {
+			buf[n++] = '.';
+			memcpy(buf + n, p + 1, (size_t)(nd - 1));
+			n += (size_t)(nd - 1);
+		}
+		buf[n++] = 'e';
+		buf[n++] = x < 0 ? '-' : '+';
+		if (x < 0)
+			x = -x;
+		if (x >= 100) {
+			buf[n++] = (char)('0' + x / 100);
+			x %= 100;
+		}
+		memcpy(buf + n, pairs + 2 * x, 2);
+		n += 2;
+	}
+	buf[n] = '\0';
+	return n;
+}
+
+size_t
+td_num_format(double x, char *buf)
+{
+	uint64_t bits, t, c, f;
+	int bq, e;
+
+	if (x == 0.0) {
+		memcpy(buf, "0", 2);
+		return 1;
+	}
+	if (!isfinite(x)) {
+		const char *s = isnan(x) ? "nan" : x < 0 ? "-inf" : "inf";
+		size_t n = strlen(s);
+		memcpy(buf, s, n + 1);
+		return n;
+	}
+	memcpy(&bits, &x, sizeof(bits));
+	t = bits & (C_MIN - 1);
+	bq = (int)(bits >> (P - 1)) & 0x7ff;
+	if (bq != 0) {
+		int mq = -Q_MIN + 1 - bq; /* v = c 2^-mq */
+		c = C_MIN | t;
+		/* an integer below 2^53 is its own shortest decimal */
+		if (mq > 0 && mq < P && (c & ((UINT64_C(1) << mq) - 1)) == 0)
+			return write_decimal(buf, x < 0, c >> mq, 0);
+		shortest(-mq, c, &f, &e);
+	} else {
+		shortest(Q_MIN, t, &f, &e);
+	}
+	return write_decimal(buf, x < 0, f, e);
+}
+
+size_t
+td_num_format_dec(const struct td_num_dec *dec, char *buf)
+{
+	return write_decimal(buf, dec->neg, dec->w, dec->e);
+}
