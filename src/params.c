@@ -382,6 +382,10 @@ td_param_parse_in(int id, const char *text, size_t len, enum td_units bare,
 	char why[200], range[128], txt[48];
 	enum td_units given;
 
+	/* A bare number in the thesis's units (most cells of a table): no
+	 * unit to look for, and the same result as below. */
+	if (bare == TD_UNITS_US && td_num_parse(text, len, out) == TD_NUM_OK)
+		return td_param_check(id, *out, msg, size);
 	shown(txt, text, len);
 	if (value_parse(p->key, p->dim, text, len, bare, out, &given, why,
 	    sizeof(why)) != 0) {
