@@ -32,18 +32,24 @@ const char *td_num_strerror(enum td_num_status st);
 /* A number as it was written, when it has at most 15 significant digits
  * and a power of ten of at most 22: (neg ? -1 : 1) * w * 10^e.  Its text
  * by td_num_format_dec is td_num_format of its value, without the work
- * of finding the digits: --table echoes its inputs this way. */
+ * of finding the digits: --table echoes its inputs this way.  When canon
+ * is set, the text read, text[0..len), was that text already ("0.5", not
+ * ".5", "+0.5", "0.50" or "5e-1"), and is copied while it lasts. */
 struct td_num_dec {
 	uint64_t w;
 	int e;
 	int neg;
-	int ok;   /* 0: not kept (too many digits, or not read) */
+	int ok;    /* 0: not kept (too many digits, or not read) */
+	int canon;
+	const char *text;
+	size_t len;
 };
 /* td_num_parse, also keeping the decimal in *dec when it is short. */
 enum td_num_status td_num_parse_dec(const char *s, size_t len, double *out,
     struct td_num_dec *dec);
 /* The text of a kept decimal (dec->ok), as td_num_format writes its
- * value; buf holds TD_NUM_BUF bytes.  Returns the length. */
+ * value; buf holds TD_NUM_BUF bytes.  Returns the length.  With canon,
+ * the text it was read from must still be there. */
 size_t td_num_format_dec(const struct td_num_dec *dec, char *buf);
 
 /* Writes the shortest decimal that reads back as exactly the same double

@@ -50,6 +50,14 @@ int td_result_field(const struct td_results *r, int f, double *v,
 /* The same in units u (hunting_kmh in km/h, ...). */
 int td_result_field_in(const struct td_results *r, int f, enum td_units u,
     double *v, const char **s);
+/* Every field at once, in units u: for rows of CSV. */
+struct td_field_value {
+	double v;
+	const char *s;
+	int kind;   /* as td_result_field returns */
+};
+void td_result_fields(const struct td_results *r, enum td_units u,
+    struct td_field_value out[TD_NRFIELD]);
 /* The field's name and unit in units u. */
 const char *td_rfield_name(int f, enum td_units u);
 const char *td_rfield_unit(int f, enum td_units u);

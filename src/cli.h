@@ -58,12 +58,6 @@ void cli_show_units(const struct options *o, struct td_design *d);
 /* --write, in --units or else the preset's own units. */
 int cli_write_design(const struct options *o, const struct td_design *shown,
     enum td_units file_units);
-/* One CSV row on standard output; fixed as td_csv_row_fixed. */
-int cli_write_row(const struct td_design *d, const struct td_results *r,
-    const unsigned char *have);
-int cli_write_row_fixed(const struct td_design *d, const struct td_results *r,
-    const unsigned char *have, char (*fixed)[TD_NUM_BUF]);
-
 /* The modes; each returns the exit code. */
 int run_batch(const struct options *o);
 int run_table(const struct options *o);

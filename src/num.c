@@ -1,7 +1,6 @@
 /* Reading decimal numbers: an exact fast path, strtod in the C locale
  * for the rest. */
 #include <errno.h>
-#include <float.h>
 #include <locale.h>
 #include <math.h>
 #include <pthread.h>
@@ -12,16 +11,9 @@
 
 #include "td_num.h"
 
-#define NUM_TEXT_MAX 400
+#include "num_fast.h"
 
-/* The fast path needs each operation rounded once, to double. */
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0
-#define FAST_PATH 1
-#else
-#define FAST_PATH 0
-#endif
-
-static const double pow10tab[] = {
+const double td_num_pow10[23] = {
 	1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
 	1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22
 };
@@ -80,23 +72,27 @@ is_digit(int c)
 enum td_num_status
 td_num_parse_dec(const char *s, size_t len, double *out, struct td_num_dec *dec)
 {
-	char buf[NUM_TEXT_MAX + 1];
+	char buf[TD_NUM_TEXT_MAX + 1];
 	size_t b = 0, e = len, i, digits = 0;
-	uint64_t w = 0;
-	int nd = 0, e10 = 0, exact = 1, neg = 0;
 	double v;
 
-	dec->ok = 0;
+	dec->ok = dec->canon = 0;
 	while (b < e && is_blank((unsigned char)s[b]))
 		b++;
 	while (e > b && is_blank((unsigned char)s[e - 1]))
 		e--;
 	if (b == e)
 		return TD_NUM_EMPTY;
+	if (td_num_scan(s + b, e - b, &v, dec) == e - b) {
+		*out = v;
+		return TD_NUM_OK;
+	}
+	dec->ok = dec->canon = 0;
 
+	/* Not on the fast path: check the grammar, then strtod. */
 	i = b;
 	if (s[i] == '+' || s[i] == '-')
-		neg = s[i++] == '-';
+		i++;
 	if (i < e && (s[i] == 'n' || s[i] == 'N' || s[i] == 'i' || s[i] == 'I')) {
 		/* Name the case plainly instead of "not a number". */
 		char t[4] = { 0 };
@@ -106,62 +102,27 @@ td_num_parse_dec(const char *s, size_t len, double *out, struct td_num_dec *dec)
 			return TD_NUM_NONFINITE;
 		return TD_NUM_BAD;
 	}
-	/* The significant digits go into w while it has room (19 digits);
-	 * leading zeros are not counted, those of the fraction only move
-	 * the point. */
-	for (; i < e && is_digit(s[i]); i++, digits++) {
-		if (nd < 19) {
-			w = w * 10 + (uint64_t)(s[i] - '0');
-			nd += w != 0;
-		} else {
-			exact = 0;
-		}
-	}
-	if (i < e && s[i] == '.') {
-		for (i++; i < e && is_digit(s[i]); i++, digits++) {
-			if (nd < 19) {
-				w = w * 10 + (uint64_t)(s[i] - '0');
-				nd += w != 0;
-				e10--;
-			} else {
-				exact = 0;
-			}
-		}
-	}
+	for (; i < e && is_digit(s[i]); i++)
+		digits++;
+	if (i < e && s[i] == '.')
+		for (i++; i < e && is_digit(s[i]); i++)
+			digits++;
 	if (digits == 0)
 		return TD_NUM_BAD;
 	if (i < e && (s[i] == 'e' || s[i] == 'E')) {
-		int x = 0, xneg = 0;
 		size_t x0;
 		i++;
 		if (i < e && (s[i] == '+' || s[i] == '-'))
-			xneg = s[i++] == '-';
+			i++;
 		for (x0 = i; i < e && is_digit(s[i]); i++)
-			if (x < 100000)
-				x = x * 10 + (s[i] - '0');
+			;
 		if (i == x0)
 			return TD_NUM_BAD;
-		e10 += xneg ? -x : x;
 	}
 	if (i != e)
 		return TD_NUM_BAD;
-	if (e - b > NUM_TEXT_MAX)
+	if (e - b > TD_NUM_TEXT_MAX)
 		return TD_NUM_TOOLONG;
-
-	if (FAST_PATH && exact && w <= (UINT64_C(1) << 53) &&
-	    e10 >= -22 && e10 <= 22) {
-		/* w and 10^|e10| are exact doubles: one correctly rounded
-		 * operation gives the correctly rounded value, as strtod. */
-		v = e10 >= 0 ? (double)w * pow10tab[e10] : (double)w / pow10tab[-e10];
-		*out = neg && w ? -v : v;
-		if (nd <= 15) {
-			dec->w = w;
-			dec->e = e10;
-			dec->neg = neg && w;
-			dec->ok = 1;
-		}
-		return TD_NUM_OK;
-	}
 
 	memcpy(buf, s + b, e - b);
 	buf[e - b] = '\0';

@@ -76,8 +76,14 @@ rop(uint64_t g1, uint64_t g0, uint64_t cp)
 	return vbp | (((z & MASK_63) + MASK_63) >> 63);
 }
 
+#if defined(__GNUC__)
+#define HOT_INLINE static inline __attribute__((always_inline))
+#else
+#define HOT_INLINE static inline
+#endif
+
 /* The shortest decimal f 10^e in the rounding interval of c 2^q. */
-static void
+HOT_INLINE void
 shortest(int q, uint64_t c, uint64_t *f, int *e)
 {
 	int out = (int)(c & 1), k, h;
@@ -132,68 +138,108 @@ static const char pairs[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-/* Writes f 10^e (f < 10^18), sign first when neg, in the notation of
- * td_num_format.  Returns the length; buf is NUL-terminated. */
-static size_t
+/* Eight decimal digits of v < 10^8 at p, two at a time: t is v / 10^6
+ * in 32.32 fixed point, over by less than 2.5 units of the last place,
+ * and each multiplication of its fraction by 100 gives the next two
+ * digits (the error, times 10^6 at the end, stays below one unit of the
+ * digit; every v is checked in tests/unit/test_num.c). */
+static inline void
+put8(char *p, uint32_t v)
+{
+	uint64_t t = ((uint64_t)v * UINT64_C(72057594038) >> 24) + 1;
+
+	memcpy(p, pairs + 2 * (t >> 32), 2);
+	t = (t & 0xffffffff) * 100;
+	memcpy(p + 2, pairs + 2 * (t >> 32), 2);
+	t = (t & 0xffffffff) * 100;
+	memcpy(p + 4, pairs + 2 * (t >> 32), 2);
+	t = (t & 0xffffffff) * 100;
+	memcpy(p + 6, pairs + 2 * (t >> 32), 2);
+}
+
+static inline int
+digits32(uint32_t v)
+{
+	return v < 10000 ? (v < 100 ? 1 + (v >= 10) : 3 + (v >= 1000)) :
+	    v < 1000000 ? 5 + (v >= 100000) : 7 + (v >= 10000000);
+}
+
+/* Writes f 10^e (0 < f < 10^20), sign first when neg, in the notation
+ * of td_num_format.  Returns the length; buf (TD_NUM_BUF bytes) is
+ * NUL-terminated.  Digits are copied in fixed-size blocks: the digit
+ * buffer has '0's after the digits, which are the zeros of an integer,
+ * and every block stays inside buf. */
+HOT_INLINE size_t
 write_decimal(char *buf, int neg, uint64_t f, int e)
 {
-	char dig[24], *end = dig + sizeof(dig), *p = end;
-	size_t n = 0;
+	char dig[56];
+	char *end = dig + 32, *p;
+	size_t n = (size_t)neg;
 	int nd, point;
 
-	if (f == 0) {
-		memcpy(buf, "0", 2);
-		return 1;
-	}
-	while (f >= 100) {
-		uint64_t q = f / 100;
-		p -= 2;
-		memcpy(p, pairs + 2 * (f - q * 100), 2);
-		f = q;
-	}
-	if (f >= 10) {
-		p -= 2;
-		memcpy(p, pairs + 2 * f, 2);
+	memcpy(dig + 32, "000000000000000000000000", 24);
+	if (f < 100000000) {
+		put8(dig + 24, (uint32_t)f);
+		p = end - digits32((uint32_t)f);
 	} else {
-		*--p = (char)('0' + f);
+		uint64_t q = f / 100000000;
+		put8(dig + 24, (uint32_t)(f - q * 100000000));
+		if (q < 100000000) {
+			put8(dig + 16, (uint32_t)q);
+			p = end - 8 - digits32((uint32_t)q);
+		} else {
+			/* 17 digits or more: the top one or two by themselves */
+			uint64_t r = q / 100000000;
+			put8(dig + 16, (uint32_t)(q - r * 100000000));
+			if (r < 10) {
+				dig[15] = (char)('0' + r);
+				p = end - 17;
+			} else if (r < 100) {
+				memcpy(dig + 14, pairs + 2 * r, 2);
+				p = end - 18;
+			} else {
+				put8(dig + 8, (uint32_t)r);
+				p = end - 16 - digits32((uint32_t)r);
+			}
+		}
+	}
+	/* trailing zeros go to the exponent, eight at a time first */
+	while (end - p > 8 && memcmp(end - 8, "00000000", 8) == 0) {
+		end -= 8;
+		e += 8;
 	}
 	while (end[-1] == '0') {
 		end--;
 		e++;
 	}
 	nd = (int)(end - p);
-	point = nd + e; /* digits before the point: the value is in [10^(point-1), 10^point) */
-	if (neg)
-		buf[n++] = '-';
+	point = nd + e; /* the value is in [10^(point-1), 10^point) */
+	buf[0] = '-';
 	if (point >= -3 && point <= 17) {
 		if (e >= 0) {
-			memcpy(buf + n, p, (size_t)nd);
-			n += (size_t)nd;
-			memset(buf + n, '0', (size_t)e);
-			n += (size_t)e;
-		} else if (point > 0) {
-			memcpy(buf + n, p, (size_t)point);
+			/* digits, then the zeros that follow them in dig */
+			memcpy(buf + n, p, 17);
 			n += (size_t)point;
-			buf[n++] = '.';
-			memcpy(buf + n, p + point, (size_t)(nd - point));
-			n += (size_t)(nd - point);
+		} else if (point > 0) {
+			memcpy(buf + n, p, 16);
+			buf[n + (size_t)point] = '.';
+			if (nd - point <= 8)
+				memcpy(buf + n + (size_t)point + 1, p + point, 8);
+			else
+				memcpy(buf + n + (size_t)point + 1, p + point, 16);
+			n += (size_t)nd + 1;
 		} else {
-			buf[n++] = '0';
-			buf[n++] = '.';
-			memset(buf + n, '0', (size_t)-point);
-			n += (size_t)-point;
-			memcpy(buf + n, p, (size_t)nd);
-			n += (size_t)nd;
+			memcpy(buf + n, "0.000", 5);
+			memcpy(buf + n + 2 + (size_t)-point, p, 17);
+			n += (size_t)(2 - point + nd);
 		}
 	} else {
 		/* d.ddde+XX, two exponent digits at least, as %g */
 		int x = point - 1;
-		buf[n++] = p[0];
-		if (nd > 1) {
-			buf[n++] = '.';
-			memcpy(buf + n, p + 1, (size_t)(nd - 1));
-			n += (size_t)(nd - 1);
-		}
+		buf[n] = p[0];
+		buf[n + 1] = '.';
+		memcpy(buf + n + 2, p + 1, 16);
+		n += nd > 1 ? (size_t)nd + 1 : 1;
 		buf[n++] = 'e';
 		buf[n++] = x < 0 ? '-' : '+';
 		if (x < 0)
@@ -215,19 +261,19 @@ td_num_format(double x, char *buf)
 	uint64_t bits, t, c, f;
 	int bq, e;
 
-	if (x == 0.0) {
-		memcpy(buf, "0", 2);
-		return 1;
-	}
-	if (!isfinite(x)) {
+	memcpy(&bits, &x, sizeof(bits));
+	t = bits & (C_MIN - 1);
+	bq = (int)(bits >> (P - 1)) & 0x7ff;
+	if (bq == 0x7ff) {
 		const char *s = isnan(x) ? "nan" : x < 0 ? "-inf" : "inf";
 		size_t n = strlen(s);
 		memcpy(buf, s, n + 1);
 		return n;
 	}
-	memcpy(&bits, &x, sizeof(bits));
-	t = bits & (C_MIN - 1);
-	bq = (int)(bits >> (P - 1)) & 0x7ff;
+	if (x == 0.0) {
+		memcpy(buf, "0", 2);
+		return 1;
+	}
 	if (bq != 0) {
 		int mq = -Q_MIN + 1 - bq; /* v = c 2^-mq */
 		c = C_MIN | t;
@@ -244,5 +290,14 @@ td_num_format(double x, char *buf)
 size_t
 td_num_format_dec(const struct td_num_dec *dec, char *buf)
 {
+	if (dec->canon) {
+		memcpy(buf, dec->text, dec->len);
+		buf[dec->len] = '\0';
+		return dec->len;
+	}
+	if (dec->w == 0) {
+		memcpy(buf, "0", 2);
+		return 1;
+	}
 	return write_decimal(buf, dec->neg, dec->w, dec->e);
 }

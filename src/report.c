@@ -13,8 +13,10 @@ const struct td_rfield_info td_rfields[TD_NRFIELD] = {
 #undef TD_X_ROW
 };
 
-int
-td_result_field(const struct td_results *r, int f, double *v, const char **s)
+/* The one place that says what each field is; inlined with a constant f
+ * into td_result_fields. */
+static inline int
+field_value(const struct td_results *r, int f, double *v, const char **s)
 {
 	int crit = r->hunting_status == TD_HUNT_CRITICAL;
 
@@ -68,11 +70,32 @@ td_result_field(const struct td_results *r, int f, double *v, const char **s)
 }
 
 int
+td_result_field(const struct td_results *r, int f, double *v, const char **s)
+{
+	return field_value(r, f, v, s);
+}
+
+void
+td_result_fields(const struct td_results *r, enum td_units u,
+    struct td_field_value out[TD_NRFIELD])
+{
+#define TD_X_FIELD(id, name_, si_, kind_, unit_, dim_) \
+	out[TD_RF_##id].kind = field_value(r, TD_RF_##id, &out[TD_RF_##id].v, \
+	    &out[TD_RF_##id].s);
+	TD_RESULT_FIELDS(TD_X_FIELD)
+#undef TD_X_FIELD
+	if (u != TD_UNITS_US)
+		for (int f = 0; f < TD_NRFIELD; f++)
+			if (out[f].kind == 1)
+				out[f].v = td_to_units(out[f].v, td_rfields[f].dim, u);
+}
+
+int
 td_result_field_in(const struct td_results *r, int f, enum td_units u,
     double *v, const char **s)
 {
 	int k = td_result_field(r, f, v, s);
-	if (k == 1)
+	if (k == 1 && u != TD_UNITS_US)
 		*v = td_to_units(*v, td_rfields[f].dim, u);
 	return k;
 }
@@ -297,87 +320,4 @@ td_report_json(FILE *f, const struct td_design *d, const struct td_results *r,
 	if (extra)
 		fprintf(f, ",\n %s", extra);
 	fputs("}\n", f);
-}
-
-void
-td_csv_header(FILE *f, enum td_units u)
-{
-	char line[2048];
-	size_t n = 0;
-
-	/* In SI every input column names its unit, as --table reads it. */
-	for (int i = 0; i < TD_NPARAM; i++)
-		if (u == TD_UNITS_SI && td_dim_factor(td_params[i].dim) != 1)
-			n += (size_t)snprintf(line + n, sizeof(line) - n, "%s (%s),",
-			    td_params[i].key, td_dim_unit(td_params[i].dim, u));
-		else
-			n += (size_t)snprintf(line + n, sizeof(line) - n, "%s,",
-			    td_params[i].key);
-	for (int i = 0; i < TD_NRFIELD; i++)
-		n += (size_t)snprintf(line + n, sizeof(line) - n, "%s%c",
-		    td_rfield_name(i, u), i + 1 < TD_NRFIELD ? ',' : '\n');
-	fwrite(line, 1, n, f);
-}
-
-static size_t
-put_str(char *buf, size_t n, const char *s)
-{
-	size_t l = strlen(s);
-	memcpy(buf + n, s, l + 1); /* with its NUL; the caller goes on after it */
-	return n + l;
-}
-
-static size_t
-put_num(char *buf, size_t n, double v)
-{
-	return n + td_num_format(v, buf + n);
-}
-
-size_t
-td_csv_input(char *buf, const struct td_design *d, int i)
-{
-	if (d->units == TD_UNITS_US)
-		return td_num_format(d->v[i], buf);
-	/* an SI decimal that reads back as this value */
-	td_format_in(d->v[i], td_params[i].dim, d->units, buf);
-	return strlen(buf);
-}
-
-size_t
-td_csv_row(char *buf, const struct td_design *d, const struct td_results *r,
-    const unsigned char *have_input)
-{
-	return td_csv_row_fixed(buf, d, r, have_input, NULL);
-}
-
-size_t
-td_csv_row_fixed(char *buf, const struct td_design *d,
-    const struct td_results *r, const unsigned char *have_input,
-    char (*fixed)[32])
-{
-	size_t n = 0;
-
-	for (int i = 0; i < TD_NPARAM; i++) {
-		if (r || !have_input || have_input[i]) {
-			if (fixed && fixed[i][0])
-				n = put_str(buf, n, fixed[i]);
-			else
-				n += td_csv_input(buf + n, d, i);
-		}
-		buf[n++] = ',';
-	}
-	for (int i = 0; i < TD_NRFIELD; i++) {
-		const char *text;
-		double v;
-		int k = r ? td_result_field_in(r, i, d->units, &v, &text) : 0;
-		if (!r && td_rfields[i].is_text)
-			n = put_str(buf, n, "error");
-		else if (k == 2)
-			n = put_str(buf, n, text);
-		else if (k == 1)
-			n = put_num(buf, n, v);
-		buf[n++] = i + 1 < TD_NRFIELD ? ',' : '\n';
-	}
-	buf[n] = '\0';
-	return n;
 }

@@ -4,6 +4,27 @@
 #include "td_report.h"
 #include "td_table.h"
 
+/* At most 60 bytes of a header cell for a message, control characters
+ * (C0, DEL, and C1 as UTF-8 writes them) shown as '?': a quoted cell may
+ * hold a line break. */
+static void
+shown_cell(char *out, const char *p, size_t l)
+{
+	size_t n = 0;
+
+	for (size_t i = 0; i < l && n < 60; i++) {
+		unsigned char c = (unsigned char)p[i];
+		if (c == 0xc2 && i + 1 < l && (unsigned char)p[i + 1] >= 0x80 &&
+		    (unsigned char)p[i + 1] <= 0x9f) {
+			out[n++] = '?';
+			i++;
+		} else {
+			out[n++] = c < 0x20 || c == 0x7f ? '?' : (char)c;
+		}
+	}
+	out[n] = '\0';
+}
+
 static void
 trim(const char **p, size_t *l)
 {
@@ -46,8 +67,10 @@ td_table_header(struct td_table *t, char *line, size_t len,
 			if (id >= 0) {
 				if (td_unit_lookup(par + 1, (size_t)(p + l - 2 - par), &dim,
 				    &t->col_units[c]) != 0 || dim != td_params[id].dim) {
-					snprintf(msg, size, "column '%.*s': %s takes %s or %s",
-					    (int)(l < 60 ? l : 60), p, td_params[id].key,
+					char cell[64];
+					shown_cell(cell, p, l);
+					snprintf(msg, size, "column '%s': %s takes %s or %s",
+					    cell, td_params[id].key,
 					    td_dim_unit(td_params[id].dim, TD_UNITS_US),
 					    td_dim_unit(td_params[id].dim, TD_UNITS_SI));
 					return -1;
@@ -66,7 +89,7 @@ td_table_header(struct td_table *t, char *line, size_t len,
 		{
 			char key[64];
 			const char *hint;
-			snprintf(key, sizeof(key), "%.*s", (int)(l < 60 ? l : 60), p);
+			shown_cell(key, p, l);
 			hint = id >= 0 ? NULL : td_param_suggest(key);
 			snprintf(msg, size, "%s column '%s'%s%s%s",
 			    id >= 0 ? "duplicate" : "unknown", key,

@@ -1,0 +1,231 @@
+/* CSV columns: choosing them by name, the header, and the row writer
+ * that --table, --sweep and --format csv share. */
+#include <stdio.h>
+#include <string.h>
+
+#include "td_columns.h"
+
+void
+td_columns_all(struct td_columns *c)
+{
+	c->n = TD_NCOLUMN;
+	for (int i = 0; i < TD_NCOLUMN; i++)
+		c->col[i] = (unsigned char)i;
+}
+
+/* The column of a name, or -1. */
+static int
+column_of(const char *name, size_t len)
+{
+	int id = td_param_findn(name, len);
+
+	if (id >= 0)
+		return id;
+	for (int f = 0; f < TD_NRFIELD; f++)
+		for (int u = 0; u < 2; u++) {
+			const char *s = td_rfield_name(f, u ? TD_UNITS_SI : TD_UNITS_US);
+			if (strlen(s) == len && memcmp(s, name, len) == 0)
+				return TD_NPARAM + f;
+		}
+	return -1;
+}
+
+/* A printable copy of at most 40 bytes of a name, for messages. */
+static void
+safe_name(char *out, const char *s, size_t len)
+{
+	size_t n = 0;
+
+	for (; n < len && n < 40; n++) {
+		unsigned char ch = (unsigned char)s[n];
+		out[n] = ch >= 0x20 && ch < 0x7f ? (char)ch : '?';
+	}
+	strcpy(out + n, n < len ? "..." : "");
+}
+
+int
+td_columns_parse(struct td_columns *c, const char *list, char *msg,
+    size_t size)
+{
+	unsigned char seen[TD_NCOLUMN] = { 0 };
+	const char *p = list;
+
+	c->n = 0;
+	for (;;) {
+		const char *q = strchr(p, ','), *b = p;
+		const char *e = q ? q : p + strlen(p);
+		char name[48];
+		int col;
+
+		while (b < e && (*b == ' ' || *b == '\t'))
+			b++;
+		while (e > b && (e[-1] == ' ' || e[-1] == '\t'))
+			e--;
+		safe_name(name, b, (size_t)(e - b));
+		if (b == e) {
+			snprintf(msg, size, "--columns: an empty name in '%s'; give input "
+			    "keys and result names separated by commas", list);
+			return -1;
+		}
+		col = column_of(b, (size_t)(e - b));
+		if (col < 0) {
+			const char *hint = td_param_suggest(name);
+			snprintf(msg, size, "--columns: unknown column '%s'%s%s%s; columns "
+			    "are the input keys and the results vertical_hz, roll_hz, "
+			    "roll_center_in, hunting_mph, roll_status, hunting_status, "
+			    "vertical_band, roll_band, hunting_margin, margin_status, "
+			    "onset_hz, wavelength_ft, restabilize_mph, "
+			    "kinematic_wavelength_ft (or their SI names)", name,
+			    hint ? " (did you mean '" : "", hint ? hint : "", hint ? "'?)" : "");
+			return -1;
+		}
+		if (seen[col]) {
+			snprintf(msg, size, "--columns: column '%s' is named twice", name);
+			return -1;
+		}
+		seen[col] = 1;
+		c->col[c->n++] = (unsigned char)col;
+		if (!q)
+			return 0;
+		p = q + 1;
+	}
+}
+
+size_t
+td_columns_header(const struct td_columns *c, enum td_units u, char *buf,
+    size_t size)
+{
+	size_t n = 0;
+
+	for (int k = 0; k < c->n; k++) {
+		int col = c->col[k], w;
+		char sep = k + 1 < c->n ? ',' : '\n';
+		if (col < TD_NPARAM && u == TD_UNITS_SI &&
+		    td_dim_factor(td_params[col].dim) != 1)
+			w = snprintf(buf + n, size - n, "%s (%s)%c", td_params[col].key,
+			    td_dim_unit(td_params[col].dim, u), sep);
+		else
+			w = snprintf(buf + n, size - n, "%s%c", col < TD_NPARAM ?
+			    td_params[col].key : td_rfield_name(col - TD_NPARAM, u), sep);
+		if (w < 0 || (size_t)w >= size - n)
+			return 0;
+		n += (size_t)w;
+	}
+	return n;
+}
+
+/* A short text (a name, a status): copied byte by byte, cheaper than a
+ * call for a few bytes. */
+static size_t
+put_str(char *buf, const char *s)
+{
+	size_t l = 0;
+	for (; s[l]; l++)
+		buf[l] = s[l];
+	return l;
+}
+
+/* The text of input i: given, kept from reading, or formatted. */
+static size_t
+put_input(char *buf, const struct td_design *d, int i,
+    const struct td_row_text *known)
+{
+	if (known) {
+		if (known->text[i])
+			return put_str(buf, known->text[i]);
+		/* a number as read is its own shortest text in the thesis's
+		 * units, and in SI where the unit is the same */
+		if (known->dec[i].ok && (d->units == TD_UNITS_US ||
+		    td_dim_factor(td_params[i].dim) == 1))
+			return td_num_format_dec(&known->dec[i], buf);
+	}
+	return td_csv_input(buf, d, i);
+}
+
+size_t
+td_columns_row(const struct td_columns *c, char *buf,
+    const struct td_design *d, const struct td_results *r,
+    const unsigned char *have_input, const struct td_row_text *known)
+{
+	return td_columns_row_from(c, 0, buf, d, r, have_input, known);
+}
+
+size_t
+td_columns_row_from(const struct td_columns *c, int k0, char *buf,
+    const struct td_design *d, const struct td_results *r,
+    const unsigned char *have_input, const struct td_row_text *known)
+{
+	struct td_field_value fv[TD_NRFIELD];
+	size_t n = 0;
+
+	if (r)
+		td_result_fields(r, d->units, fv);
+	for (int k = k0; k < c->n; k++) {
+		int col = c->col[k];
+		if (col < TD_NPARAM) {
+			if (r || !have_input || have_input[col])
+				n += put_input(buf + n, d, col, known);
+		} else {
+			const struct td_field_value *f = &fv[col - TD_NPARAM];
+			if (!r) {
+				if (td_rfields[col - TD_NPARAM].is_text)
+					n += put_str(buf + n, "error");
+			} else if (f->kind == 2) {
+				n += put_str(buf + n, f->s);
+			} else if (f->kind == 1) {
+				n += td_num_format(f->v, buf + n);
+			}
+		}
+		buf[n++] = ',';
+	}
+	if (n == 0)
+		buf[n++] = ',';
+	buf[n - 1] = '\n';
+	buf[n] = '\0';
+	return n;
+}
+
+/* ---- the whole row: --format csv, and the tests ---- */
+
+void
+td_csv_header(FILE *f, enum td_units u)
+{
+	struct td_columns c;
+	char line[2048];
+
+	td_columns_all(&c);
+	fwrite(line, 1, td_columns_header(&c, u, line, sizeof(line)), f);
+}
+
+size_t
+td_csv_input(char *buf, const struct td_design *d, int i)
+{
+	if (d->units == TD_UNITS_US)
+		return td_num_format(d->v[i], buf);
+	/* an SI decimal that reads back as this value */
+	td_format_in(d->v[i], td_params[i].dim, d->units, buf);
+	return strlen(buf);
+}
+
+size_t
+td_csv_row(char *buf, const struct td_design *d, const struct td_results *r,
+    const unsigned char *have_input)
+{
+	return td_csv_row_fixed(buf, d, r, have_input, NULL);
+}
+
+size_t
+td_csv_row_fixed(char *buf, const struct td_design *d,
+    const struct td_results *r, const unsigned char *have_input,
+    char (*fixed)[32])
+{
+	struct td_columns c;
+	struct td_row_text known;
+
+	td_columns_all(&c);
+	for (int i = 0; i < TD_NPARAM; i++) {
+		known.text[i] = fixed && fixed[i][0] ? fixed[i] : NULL;
+		known.dec[i].ok = 0;
+	}
+	return td_columns_row(&c, buf, d, r, have_input, &known);
+}
