@@ -17,7 +17,9 @@ CFLAGS    ?= -O2 -g
 WARN       = -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wformat=2
 CPPFLAGS_TD = -Iinclude -D_XOPEN_SOURCE=700 -DTD_VERSION='"$(VERSION)"' \
 	      -DTD_PRESET_DIR='"$(PRESETDIR)"'
-ALL_CFLAGS = -std=c11 $(WARN) $(CPPFLAGS_TD) $(CPPFLAGS) $(CFLAGS)
+# --table and --sweep compute on threads.
+PTHREAD    = -pthread
+ALL_CFLAGS = -std=c11 $(WARN) $(CPPFLAGS_TD) $(CPPFLAGS) $(CFLAGS) $(PTHREAD)
 
 # ncursesw (the wide-character build); its own _XOPEN_SOURCE is ours already.
 CURSES_CFLAGS = $(filter-out -D_XOPEN_SOURCE=% -D_DEFAULT_SOURCE,$(shell $(PKG_CONFIG) --cflags ncursesw 2>/dev/null))
@@ -74,7 +76,7 @@ $(LIB_A): $(LIB_OBJ)
 	$(AR) rcs $@ $(LIB_OBJ)
 
 $(BIN): $(CLI_OBJ) $(TUI_OBJ) $(LIB_A)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJ) $(TUI_OBJ) $(LIB_A) \
+	$(CC) $(CFLAGS) $(PTHREAD) $(LDFLAGS) -o $@ $(CLI_OBJ) $(TUI_OBJ) $(LIB_A) \
 		$(CURSES_LIBS) $(GSL_LIBS) -lm
 
 run: all
@@ -95,6 +97,11 @@ NUM_TESTS = $(BUILD)/num-tests
 $(NUM_TESTS): tests/unit/test_num.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_num.c $(LIB_A) \
 		$(CMOCKA_LIBS) -lm
+# The streamed --table and --sweep: threads, records, columns.
+STREAM_TESTS = $(BUILD)/stream-tests
+$(STREAM_TESTS): tests/unit/test_stream.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) -DSRCDIR='"$(CURDIR)"' $(LDFLAGS) -o $@ \
+		tests/unit/test_stream.c $(LIB_A) $(CMOCKA_LIBS) $(GSL_LIBS) -lm
 GEN_POW10 = $(BUILD)/gen-pow10
 $(GEN_POW10): tests/unit/gen_pow10.c | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/gen_pow10.c
@@ -130,6 +137,7 @@ check: test-deps all $(UNIT_BIN) $(JSONCHECK) $(MANKEYS)
 	$(UNIT_BIN)
 	$(GEN_POW10) | cmp - src/num_pow10.h
 	$(NUM_TESTS)
+	$(STREAM_TESTS)
 	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
 		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
 	$(EDITOR_TESTS)
@@ -138,7 +146,7 @@ check: test-deps all $(UNIT_BIN) $(JSONCHECK) $(MANKEYS)
 	$(MAKE) --no-print-directory fuzz-regress
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/faults.sh
 # The editor's tests, built before the recipe above runs.
-check: $(EDITOR_TESTS) $(SCREEN_TESTS) $(NUM_TESTS) $(GEN_POW10)
+check: $(EDITOR_TESTS) $(SCREEN_TESTS) $(NUM_TESTS) $(STREAM_TESTS) $(GEN_POW10)
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
 SAN_FLAGS = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all

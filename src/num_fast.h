@@ -116,9 +116,10 @@ td_num_scan_in(const char *s, const char *end, int bounded, double *out,
 
 /* The commonest cell of a table, digits with an optional fraction and 15
  * digits at most ("2066", "1693.9", "0.05"), followed by a byte that is
- * not a digit or a point: the same value and decimal as td_num_scan_in
- * in fewer steps.  Returns the end of the number, or NULL for anything
- * else (a sign, an exponent, ".5", "5.", more digits). */
+ * not a digit, a point or an exponent: the same value and decimal as
+ * td_num_scan_in in fewer steps.  Returns the end of the number, or NULL
+ * for anything else (a sign, an exponent, ".5", "5.", more digits); what
+ * follows is the caller's to check. */
 static inline const char *
 td_num_scan_plain(const char *s, double *out, struct td_num_dec *dec)
 {
@@ -149,7 +150,7 @@ td_num_scan_plain(const char *s, double *out, struct td_num_dec *dec)
 	} else {
 		canon = s[0] != '0' || ni == 1;
 	}
-	if (ni == 0 || ni + nf > 15 || !TD_NUM_FAST)
+	if (ni == 0 || ni + nf > 15 || *p == 'e' || *p == 'E' || !TD_NUM_FAST)
 		return NULL;
 	*out = nf ? (double)w / td_num_pow10[nf] : (double)w;
 	dec->w = w;

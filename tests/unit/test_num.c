@@ -19,6 +19,8 @@
 
 #include "td_num.h"
 
+#include "../../src/num_fast.h"
+
 static uint64_t rng = 0x2545f4914f6cdd1dULL;
 /* TD_NUM_TEST_SCALE=N runs N times as many random cases, and checks
  * every exhaustive case in full. */
@@ -176,6 +178,82 @@ test_parse_dec(void **state)
 	assert_true(kept > 200000);
 }
 
+/* The fast paths of a table's cells (src/num_fast.h) read what
+ * td_num_parse_dec reads, value, decimal and all, and say canonical only
+ * of text that td_num_format writes. */
+static void
+test_scan_fast_paths(void **state)
+{
+	char s[160], a[TD_NUM_BUF], b[TD_NUM_BUF];
+	long plain = 0, canon = 0;
+	(void)state;
+	for (long i = 0; i < 1000000 * scale; i++) {
+		struct td_num_dec d1, d2, d3;
+		double v1 = 0, v2 = 0, v3 = 0;
+		size_t n = random_decimal(s);
+		const char *end;
+		size_t m;
+		enum td_num_status st = td_num_parse_dec(s, n, &v1, &d1);
+
+		s[n] = i % 2 ? ',' : '\0'; /* what ends a cell */
+		s[n + 1] = '\0';
+		m = td_num_scan_in(s, NULL, 0, &v2, &d2);
+		if (m == n) {
+			if (st != TD_NUM_OK || memcmp(&v1, &v2, sizeof(v1)) != 0 ||
+			    d1.ok != d2.ok || d1.canon != d2.canon)
+				fail_msg("'%.*s': the scan differs from td_num_parse_dec", (int)n, s);
+		} else if (m != 0) {
+			fail_msg("'%.*s': the scan stopped at %zu", (int)n, s, m);
+		}
+		end = td_num_scan_plain(s, &v3, &d3);
+		if (end && (size_t)(end - s) < n && *end != ',' && *end != '\0')
+			end = NULL; /* a prefix, which the caller refuses */
+		if (end) {
+			plain++;
+			if ((size_t)(end - s) != n || st != TD_NUM_OK ||
+			    memcmp(&v1, &v3, sizeof(v1)) != 0 || !d1.ok ||
+			    d1.canon != d3.canon || d1.w != d3.w || d1.e != d3.e)
+				fail_msg("'%.*s': the plain scan differs", (int)n, s);
+		}
+		if (d2.ok && m == n && d2.canon) {
+			canon++;
+			td_num_format(v1, a);
+			if (strlen(a) != n || memcmp(a, s, n) != 0)
+				fail_msg("'%.*s' said canonical, written %s", (int)n, s, a);
+		}
+		if (m == n && d2.ok) {
+			td_num_format_dec(&d2, b);
+			td_num_format(v1, a);
+			if (strcmp(a, b) != 0)
+				fail_msg("'%.*s': decimal written %s, value %s", (int)n, s, b, a);
+		}
+	}
+	assert_true(plain > 150000);
+	assert_true(canon > 50000);
+}
+
+/* Integers are written as printf writes them (every eight-digit group
+ * the digit writer can meet, in steps). */
+static void
+test_format_integers(void **state)
+{
+	char a[TD_NUM_BUF], b[32];
+	(void)state;
+	for (uint64_t v = 0; v < 100000000; v += 61) {
+		td_num_format((double)v, a);
+		snprintf(b, sizeof(b), "%llu", (unsigned long long)v);
+		if (strcmp(a, b) != 0)
+			fail_msg("%s written as %s", b, a);
+		/* and as the low eight digits of a 17-digit number */
+		if (v % 61 == 0 && v % 7 == 0) {
+			double x = 1e16 + (double)v * 4;
+			td_num_format(x, a);
+			snprintf(b, sizeof(b), "%.17g", x);
+			assert_true(strtod(a, NULL) == x);
+		}
+	}
+}
+
 /* The digits of a decimal text and the power of ten of its last one. */
 static int
 digits_of(const char *s, char *dig, int *exp10)
@@ -308,6 +386,8 @@ main(void)
 		cmocka_unit_test(test_parse_edges),
 		cmocka_unit_test(test_parse_locale),
 		cmocka_unit_test(test_parse_dec),
+		cmocka_unit_test(test_scan_fast_paths),
+		cmocka_unit_test(test_format_integers),
 		cmocka_unit_test(test_format_random),
 		cmocka_unit_test(test_format_exhaustive),
 	};
