@@ -157,10 +157,18 @@ sanitize:
 $(BENCH_BIN): tests/bench/bench.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -o $@ tests/bench/bench.c $(LIB_A) $(GSL_LIBS) -lm
 
-bench: all $(BENCH_BIN) $(BENCH_KEYS)
+BENCH_COLUMNS = $(BUILD)/bench-columns
+$(BENCH_COLUMNS): tests/bench/columns.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/bench/columns.c $(LIB_A) $(GSL_LIBS) -lm
+
+# Figures of the issues' targets: each line says the target and whether
+# it is met.  Needs gfortran (the thesis's program) and valgrind.
+bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_COLUMNS)
 	@sh .ci/deps bench
 	$(BENCH_BIN)
-	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/sweep.sh
+	TRUCKDYN=$(CURDIR)/$(BIN) BENCH_COLUMNS=$(CURDIR)/$(BENCH_COLUMNS) \
+		sh tests/bench/throughput.sh
+	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/instructions.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/load.sh
 	BENCH_KEYS=$(CURDIR)/$(BENCH_KEYS) sh tests/bench/editor.sh
 
