@@ -192,9 +192,11 @@ td_csv_header(FILE *f, enum td_units u)
 {
 	struct td_columns c;
 	char line[2048];
+	size_t n;
 
 	td_columns_all(&c);
-	fwrite(line, 1, td_columns_header(&c, u, line, sizeof(line)), f);
+	n = td_columns_header(&c, u, line, sizeof(line));
+	fwrite(line, 1, n, f);
 }
 
 size_t

@@ -143,15 +143,16 @@ td_num_scan_plain(const char *s, double *out, struct td_num_dec *dec)
 		nf = (size_t)(p - f);
 		if (nf == 0)
 			return NULL;
+	}
+	if (ni == 0 || ni + nf > 15 || *p == 'e' || *p == 'E' || !TD_NUM_FAST)
+		return NULL;
+	if (nf)
 		/* "0.ddd": canonical when the last digit is not 0 and the
 		 * value is at least 1e-4 (no exponent then) */
 		canon = p[-1] != '0' && (s[0] != '0' || (ni == 1 &&
 		    (nf <= 4 || w >= td_num_pow10_u64[nf - 4])));
-	} else {
+	else
 		canon = s[0] != '0' || ni == 1;
-	}
-	if (ni == 0 || ni + nf > 15 || *p == 'e' || *p == 'E' || !TD_NUM_FAST)
-		return NULL;
 	*out = nf ? (double)w / td_num_pow10[nf] : (double)w;
 	dec->w = w;
 	dec->e = -(int)nf;

@@ -166,9 +166,10 @@ digits32(uint32_t v)
 
 /* Writes f 10^e (0 < f < 10^20), sign first when neg, in the notation
  * of td_num_format.  Returns the length; buf (TD_NUM_BUF bytes) is
- * NUL-terminated.  Digits are copied in fixed-size blocks: the digit
- * buffer has '0's after the digits, which are the zeros of an integer,
- * and every block stays inside buf. */
+ * NUL-terminated.  Digits are copied in fixed-size blocks that stay
+ * inside buf (what they copy past the digits is written over or lies
+ * past the end); for an integer the digit buffer has '0's after the
+ * digits, its zeros. */
 HOT_INLINE size_t
 write_decimal(char *buf, int neg, uint64_t f, int e)
 {
@@ -177,7 +178,6 @@ write_decimal(char *buf, int neg, uint64_t f, int e)
 	size_t n = (size_t)neg;
 	int nd, point;
 
-	memcpy(dig + 32, "000000000000000000000000", 24);
 	if (f < 100000000) {
 		put8(dig + 24, (uint32_t)f);
 		p = end - digits32((uint32_t)f);
@@ -218,6 +218,7 @@ write_decimal(char *buf, int neg, uint64_t f, int e)
 	if (point >= -3 && point <= 17) {
 		if (e >= 0) {
 			/* digits, then the zeros that follow them in dig */
+			memset(dig + 32, '0', 16);
 			memcpy(buf + n, p, 17);
 			n += (size_t)point;
 		} else if (point > 0) {
@@ -248,7 +249,7 @@ write_decimal(char *buf, int neg, uint64_t f, int e)
 			buf[n++] = (char)('0' + x / 100);
 			x %= 100;
 		}
-		memcpy(buf + n, pairs + 2 * x, 2);
+		memcpy(buf + n, pairs + 2 * (size_t)x, 2);
 		n += 2;
 	}
 	buf[n] = '\0';
@@ -258,7 +259,7 @@ write_decimal(char *buf, int neg, uint64_t f, int e)
 size_t
 td_num_format(double x, char *buf)
 {
-	uint64_t bits, t, c, f;
+	uint64_t bits, t, f;
 	int bq, e;
 
 	memcpy(&bits, &x, sizeof(bits));
@@ -276,7 +277,7 @@ td_num_format(double x, char *buf)
 	}
 	if (bq != 0) {
 		int mq = -Q_MIN + 1 - bq; /* v = c 2^-mq */
-		c = C_MIN | t;
+		uint64_t c = C_MIN | t;
 		/* an integer below 2^53 is its own shortest decimal */
 		if (mq > 0 && mq < P && (c & ((UINT64_C(1) << mq) - 1)) == 0)
 			return write_decimal(buf, x < 0, c >> mq, 0);

@@ -132,6 +132,25 @@ worker(void *arg)
 	return NULL;
 }
 
+/* Waits for the oldest batch not written and writes it, the lock held
+ * but let go while writing.  Returns emit's answer. */
+static int
+write_oldest(struct pipe *p, unsigned long *written, void *ctx,
+    int (*emit)(void *, struct batch *))
+{
+	struct batch *w = &p->slot[*written % p->nslot];
+	int stop;
+
+	while (w->state != DONE)
+		pthread_cond_wait(&p->done, &p->mu);
+	pthread_mutex_unlock(&p->mu);
+	stop = emit(ctx, w);
+	pthread_mutex_lock(&p->mu);
+	w->state = FREE;
+	(*written)++;
+	return stop;
+}
+
 /* Fills batches with fill (0: no more), computes them with compute and
  * writes them in order with emit (non-zero: stop). */
 static void
@@ -141,7 +160,6 @@ run_pipe(int jobs, void *ctx, int (*fill)(void *, struct batch *),
 	struct pipe p;
 	pthread_t tid[MAX_JOBS];
 	int started = 0, stop = 0;
-	unsigned long written = 0;
 
 	memset(&p, 0, sizeof(p));
 	p.ctx = ctx;
@@ -173,47 +191,30 @@ run_pipe(int jobs, void *ctx, int (*fill)(void *, struct batch *),
 			stop = emit(ctx, &p.slot[0]);
 		}
 	} else {
+		unsigned long written = 0;
 		pthread_mutex_lock(&p.mu);
-		while (!stop) {
+		for (;;) {
 			struct batch *b = &p.slot[p.filled % p.nslot];
-			/* the slot is free once the batch it held is written: that
-			 * is always the oldest batch not written */
-			while (!stop && b->state != FREE) {
-				struct batch *w = &p.slot[written % p.nslot];
-				if (w->state != DONE) {
-					pthread_cond_wait(&p.done, &p.mu);
-					continue;
-				}
-				pthread_mutex_unlock(&p.mu);
-				stop = emit(ctx, w);
-				pthread_mutex_lock(&p.mu);
-				w->state = FREE;
-				written++;
-			}
+			int more;
+			/* a slot is free once the batch it held is written, and
+			 * that is always the oldest batch not written */
+			while (!stop && b->state != FREE)
+				stop = write_oldest(&p, &written, ctx, emit);
 			if (stop)
 				break;
 			pthread_mutex_unlock(&p.mu);
-			if (!fill(ctx, b)) {
-				pthread_mutex_lock(&p.mu);
+			more = fill(ctx, b);
+			pthread_mutex_lock(&p.mu);
+			if (!more) {
+				/* the batches still out, in order */
+				while (written < p.filled)
+					if (write_oldest(&p, &written, ctx, emit))
+						break;
 				break;
 			}
-			pthread_mutex_lock(&p.mu);
 			b->state = FILLED;
 			p.filled++;
 			pthread_cond_signal(&p.work);
-		}
-		/* the batches still out, in order */
-		while (!stop && written < p.filled) {
-			struct batch *w = &p.slot[written % p.nslot];
-			if (w->state != DONE) {
-				pthread_cond_wait(&p.done, &p.mu);
-				continue;
-			}
-			pthread_mutex_unlock(&p.mu);
-			stop = emit(ctx, w);
-			pthread_mutex_lock(&p.mu);
-			w->state = FREE;
-			written++;
 		}
 		p.quit = 1;
 		pthread_cond_broadcast(&p.work);
