@@ -15,8 +15,9 @@ BIN       ?= truckdyn
 
 CFLAGS    ?= -O2 -g
 WARN       = -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wformat=2
-CPPFLAGS_TD = -Iinclude -D_XOPEN_SOURCE=700 -DTD_VERSION='"$(VERSION)"' \
-	      -DTD_PRESET_DIR='"$(PRESETDIR)"'
+# The configured paths and the version live in $(BUILD)/config.h, which
+# is rewritten only when one of them changes: what uses them rebuilds.
+CPPFLAGS_TD = -Iinclude -I$(BUILD) -D_XOPEN_SOURCE=700
 # --table and --sweep compute on threads.
 PTHREAD    = -pthread
 ALL_CFLAGS = -std=c11 $(WARN) $(CPPFLAGS_TD) $(CPPFLAGS) $(CFLAGS) $(PTHREAD)
@@ -26,15 +27,29 @@ CURSES_CFLAGS = $(filter-out -D_XOPEN_SOURCE=% -D_DEFAULT_SOURCE,$(shell $(PKG_C
 CURSES_LIBS  := $(shell $(PKG_CONFIG) --libs ncursesw 2>/dev/null || echo -lncursesw)
 GSL_CFLAGS   := $(shell $(PKG_CONFIG) --cflags gsl 2>/dev/null)
 GSL_LIBS     := $(shell $(PKG_CONFIG) --libs gsl 2>/dev/null || echo -lgsl -lgslcblas)
+NLOPT_CFLAGS := $(shell $(PKG_CONFIG) --cflags nlopt 2>/dev/null)
+NLOPT_LIBS   := $(shell $(PKG_CONFIG) --libs nlopt 2>/dev/null || echo -lnlopt)
 CMOCKA_LIBS   = $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
 JANSSON_LIBS  = $(shell $(PKG_CONFIG) --libs jansson 2>/dev/null || echo -ljansson)
+# UDUNITS-2 parses typed units; Debian's package names it "udunits" to
+# pkg-config, and its header is in the default include path.
+UDUNITS_CFLAGS := $(shell $(PKG_CONFIG) --cflags udunits2 2>/dev/null || $(PKG_CONFIG) --cflags udunits 2>/dev/null)
+UDUNITS_LIBS  := $(shell $(PKG_CONFIG) --libs udunits2 2>/dev/null || $(PKG_CONFIG) --libs udunits 2>/dev/null || echo -ludunits2)
+GMP_LIBS      = $(shell $(PKG_CONFIG) --libs gmp 2>/dev/null || echo -lgmp)
+# What every program linked with the library needs.
+LIB_LIBS = $(UDUNITS_LIBS) $(NLOPT_LIBS) $(GSL_LIBS) -lm
 
 # The library: physics, parameters, presets, reports.  No curses here.
 LIB_SRC = src/error.c src/params.c src/num.c src/num_format.c src/poly.c src/physics.c \
 	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
-	  src/units.c src/table.c src/columns.c src/stream.c \
+	  src/units.c src/unitparse.c src/human.c src/typical.c src/table.c \
+	  src/columns.c src/stream.c src/save.c src/builtin.c $(OPT_SRC) \
 	  $(EDITOR_SRC)
+# The optimiser and the design map.
+OPT_SRC = src/round.c src/optimize.c src/optimize_args.c src/optimize_solve.c \
+	  src/optimize_result.c src/map.c src/map_lines.c src/map_svg.c \
+	  src/map_text.c
 # The editor's state, keys, line editor and undo: no curses either.
 EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
 	  src/editor_plot.c src/editor_recover.c src/lineedit.c src/undo.c
@@ -42,7 +57,7 @@ EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c
 TUI_SRC = src/tui.c src/tui_draw.c src/tui_screens.c src/tui_term.c
 CLI_SRC = src/main.c src/cli_run.c src/cli_tools.c src/selftest.c
 
-LIB_OBJ = $(LIB_SRC:src/%.c=$(BUILD)/%.o)
+LIB_OBJ = $(LIB_SRC:src/%.c=$(BUILD)/%.o) $(BUILD)/presets.o
 TUI_OBJ = $(TUI_SRC:src/%.c=$(BUILD)/%.o)
 CLI_OBJ = $(CLI_SRC:src/%.c=$(BUILD)/%.o)
 LIB_A   = $(BUILD)/libtruckdyn.a
@@ -62,10 +77,26 @@ deps:
 test-deps:
 	@sh .ci/deps check
 
-$(BUILD)/%.o: src/%.c | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -MMD -MP -c $< -o $@
+$(BUILD)/%.o: src/%.c | $(BUILD)/config.h
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) $(NLOPT_CFLAGS) -MMD -MP -c $< -o $@
 
-$(TUI_OBJ): $(BUILD)/%.o: src/%.c | $(BUILD)
+.PHONY: FORCE
+$(BUILD)/config.h: FORCE | $(BUILD)
+	@{ printf '#define TD_VERSION "%s"\n' '$(VERSION)'; \
+	   printf '#define TD_PRESET_DIR "%s"\n' '$(PRESETDIR)'; } >$@.new
+	@if cmp -s $@.new $@; then rm -f $@.new; else mv $@.new $@; fi
+
+# The shipped presets, built into the binary.
+PRESETS = $(wildcard presets/*.truck)
+$(BUILD)/presets.c: $(PRESETS) src/embed.sh | $(BUILD)
+	sh src/embed.sh $(PRESETS) >$@.new && mv $@.new $@
+$(BUILD)/presets.o: $(BUILD)/presets.c
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+$(BUILD)/unitparse.o: src/unitparse.c | $(BUILD)/config.h
+	$(CC) $(ALL_CFLAGS) $(UDUNITS_CFLAGS) -MMD -MP -c $< -o $@
+
+$(TUI_OBJ): $(BUILD)/%.o: src/%.c | $(BUILD)/config.h
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) -MMD -MP -c $< -o $@
 
 $(BUILD):
@@ -77,31 +108,58 @@ $(LIB_A): $(LIB_OBJ)
 
 $(BIN): $(CLI_OBJ) $(TUI_OBJ) $(LIB_A)
 	$(CC) $(CFLAGS) $(PTHREAD) $(LDFLAGS) -o $@ $(CLI_OBJ) $(TUI_OBJ) $(LIB_A) \
-		$(CURSES_LIBS) $(GSL_LIBS) -lm
+		$(CURSES_LIBS) $(LIB_LIBS)
 
 run: all
 	./$(BIN)
 
 $(UNIT_BIN): $(UNIT_SRC) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -DSRCDIR='"$(CURDIR)"' -o $@ $(UNIT_SRC) $(LIB_A) \
-		$(CMOCKA_LIBS) $(JANSSON_LIBS) $(GSL_LIBS) -lm
+		$(CMOCKA_LIBS) $(JANSSON_LIBS) $(LIB_LIBS)
+
+# Units, numbers for people and plausibility, checked against exact
+# rational arithmetic (GMP).
+UNITS_TESTS = $(BUILD)/units-tests
+$(UNITS_TESTS): tests/unit/test_units.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_units.c $(LIB_A) \
+		$(CMOCKA_LIBS) $(GMP_LIBS) $(LIB_LIBS)
+
+MANTYPICAL = $(BUILD)/mantypical
+$(MANTYPICAL): tests/mantypical.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mantypical.c $(LIB_A) $(LIB_LIBS)
 
 EDITOR_TESTS = $(BUILD)/editor-tests
 $(EDITOR_TESTS): tests/unit/test_editor.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_editor.c $(LIB_A) \
-		$(CMOCKA_LIBS) $(GSL_LIBS) -lm
+		$(CMOCKA_LIBS) $(LIB_LIBS)
+
+# Every result finite over the whole allowed range of the inputs.
+FINITE_TESTS = $(BUILD)/finite-tests
+$(FINITE_TESTS): tests/unit/test_finite.c tests/unit/finite_check.h $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_finite.c $(LIB_A) \
+		$(CMOCKA_LIBS) $(LIB_LIBS)
+
+OPT_TESTS = $(BUILD)/optimize-tests
+$(OPT_TESTS): tests/unit/test_optimize.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_optimize.c $(LIB_A) \
+		$(CMOCKA_LIBS) $(LIB_LIBS)
+
+MAP_TESTS = $(BUILD)/map-tests
+$(MAP_TESTS): tests/unit/test_map.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_map.c $(LIB_A) \
+		$(CMOCKA_LIBS) $(LIB_LIBS)
 
 # The number reader and writer in bulk, and the table of powers of ten
 # the writer uses, made again and compared with the committed one.
 NUM_TESTS = $(BUILD)/num-tests
 $(NUM_TESTS): tests/unit/test_num.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_num.c $(LIB_A) \
-		$(CMOCKA_LIBS) -lm
+		$(CMOCKA_LIBS) $(LIB_LIBS)
 # The streamed --table and --sweep: threads, records, columns.
 STREAM_TESTS = $(BUILD)/stream-tests
 $(STREAM_TESTS): tests/unit/test_stream.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) -DSRCDIR='"$(CURDIR)"' $(LDFLAGS) -o $@ \
-		tests/unit/test_stream.c $(LIB_A) $(CMOCKA_LIBS) $(GSL_LIBS) -lm
+		tests/unit/test_stream.c $(LIB_A) $(CMOCKA_LIBS) $(LIB_LIBS)
 GEN_POW10 = $(BUILD)/gen-pow10
 $(GEN_POW10): tests/unit/gen_pow10.c | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/gen_pow10.c
@@ -110,13 +168,13 @@ SCREEN_TESTS = $(BUILD)/screen-tests
 $(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
 		tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) \
-		$(CMOCKA_LIBS) $(CURSES_LIBS) $(GSL_LIBS) -lm
+		$(CMOCKA_LIBS) $(CURSES_LIBS) $(LIB_LIBS)
 
 BENCH_KEYS = $(BUILD)/bench-keys
 $(BENCH_KEYS): tests/bench/keystroke.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
 		tests/bench/keystroke.c $(TUI_OBJ) $(LIB_A) \
-		$(CURSES_LIBS) $(GSL_LIBS) -lm
+		$(CURSES_LIBS) $(LIB_LIBS)
 
 unit: test-deps $(UNIT_BIN)
 	$(UNIT_BIN)
@@ -127,26 +185,34 @@ e2e: test-deps all $(JSONCHECK) $(MANKEYS)
 
 MANKEYS = $(BUILD)/mankeys
 $(MANKEYS): tests/mankeys.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mankeys.c $(LIB_A) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mankeys.c $(LIB_A) $(LIB_LIBS)
 
 JSONCHECK = $(BUILD)/jsoncheck
 $(JSONCHECK): tests/jsoncheck.c | $(BUILD)
 	$(CC) $(ALL_CFLAGS) -o $@ tests/jsoncheck.c $(JANSSON_LIBS)
 
-check: test-deps all $(UNIT_BIN) $(JSONCHECK) $(MANKEYS)
+check: test-deps all $(UNIT_BIN) $(UNITS_TESTS) $(JSONCHECK) $(MANKEYS) $(MANTYPICAL)
 	$(UNIT_BIN)
 	$(GEN_POW10) | cmp - src/num_pow10.h
 	$(NUM_TESTS)
 	$(STREAM_TESTS)
+	$(UNITS_TESTS)
+	TRUCKDYN=$(CURDIR)/$(BIN) MANTYPICAL=$(CURDIR)/$(MANTYPICAL) sh tests/e2e_units.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
 		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
 	$(EDITOR_TESTS)
+	$(FINITE_TESTS)
+	$(OPT_TESTS)
+	$(MAP_TESTS)
 	$(SCREEN_TESTS)
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/tmux.sh
 	$(MAKE) --no-print-directory fuzz-regress
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/faults.sh
+	MAKE="$(MAKE) --no-print-directory" BUILD=$(BUILD) BIN=$(BIN) \
+		CC="$(CC)" CFLAGS="$(CFLAGS)" LDFLAGS="$(LDFLAGS)" sh tests/install.sh
 # The editor's tests, built before the recipe above runs.
-check: $(EDITOR_TESTS) $(SCREEN_TESTS) $(NUM_TESTS) $(STREAM_TESTS) $(GEN_POW10)
+check: $(EDITOR_TESTS) $(FINITE_TESTS) $(SCREEN_TESTS) $(OPT_TESTS) $(MAP_TESTS)
+check: $(NUM_TESTS) $(STREAM_TESTS) $(GEN_POW10)
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
 SAN_FLAGS = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
@@ -155,17 +221,27 @@ sanitize:
 		CFLAGS="$(SAN_FLAGS)" LDFLAGS="$(SAN_FLAGS)"
 
 $(BENCH_BIN): tests/bench/bench.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -o $@ tests/bench/bench.c $(LIB_A) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -o $@ tests/bench/bench.c $(LIB_A) $(LIB_LIBS)
+
+BENCH_UNITS = $(BUILD)/bench-units
+$(BENCH_UNITS): tests/bench/units.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) -O2 -o $@ tests/bench/units.c $(LIB_A) $(LIB_LIBS)
+
+BENCH_OPT = $(BUILD)/bench-optimize
+$(BENCH_OPT): tests/bench/optimize.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) -O2 -o $@ tests/bench/optimize.c $(LIB_A) $(LIB_LIBS)
 
 BENCH_COLUMNS = $(BUILD)/bench-columns
 $(BENCH_COLUMNS): tests/bench/columns.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/bench/columns.c $(LIB_A) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/bench/columns.c $(LIB_A) $(LIB_LIBS)
 
 # Figures of the issues' targets: each line says the target and whether
 # it is met.  Needs gfortran (the thesis's program) and valgrind.
-bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_COLUMNS)
+bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_UNITS) $(BENCH_OPT) $(BENCH_COLUMNS)
 	@sh .ci/deps bench
 	$(BENCH_BIN)
+	$(BENCH_UNITS)
+	$(BENCH_OPT)
 	TRUCKDYN=$(CURDIR)/$(BIN) BENCH_COLUMNS=$(CURDIR)/$(BENCH_COLUMNS) \
 		sh tests/bench/throughput.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/instructions.sh
@@ -176,7 +252,7 @@ bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_COLUMNS)
 # FUZZ_SECONDS; a crash, leak or sanitizer report fails.  The library is
 # built apart with the fuzzer's coverage; its preset folder is relative,
 # so that the editor target stays in its temporary folder.
-FUZZ_TARGETS = preset csv_row args roundtrip lineedit editor num
+FUZZ_TARGETS = preset csv_row args roundtrip lineedit editor design num
 FUZZ_SECONDS ?= 60
 FUZZ_CC   ?= clang
 FUZZ_SAN   = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
@@ -188,15 +264,15 @@ fuzz-lib:
 		CFLAGS="-O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link" $(FUZZ_LIB)
 $(FUZZ_BINS): build/fuzz/fuzz_%: tests/fuzz/fuzz_%.c fuzz-lib
 	$(FUZZ_CC) $(ALL_CFLAGS) -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $< \
-		$(FUZZ_LIB) $(GSL_LIBS) -lm
+		$(FUZZ_LIB) $(LIB_LIBS)
 fuzz: $(FUZZ_BINS)
 	sh tests/fuzz/run.sh $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # The regression inputs and the seeds, replayed through each target by
 # a plain driver built with $(CC): no clang needed.
 REPLAY_BINS = $(FUZZ_TARGETS:%=$(BUILD)/replay_%)
-$(REPLAY_BINS): $(BUILD)/replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< tests/fuzz/replay.c $(LIB_A) $(GSL_LIBS) -lm
+$(REPLAY_BINS): $(BUILD)/replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c tests/unit/finite_check.h $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< tests/fuzz/replay.c $(LIB_A) $(LIB_LIBS)
 fuzz-regress: $(REPLAY_BINS)
 	@for t in $(FUZZ_TARGETS); do \
 		set -- tests/fuzz/corpus/$$t; \
@@ -224,15 +300,19 @@ lint:
 	@# file to the next and reports va_lists it has not seen started
 	@for f in $(LINT_SRC); do \
 		clang-tidy --quiet $$f -- -std=c11 -Iinclude -D_XOPEN_SOURCE=700 \
-			$(CURSES_CFLAGS) $(GSL_CFLAGS) || exit 1; \
+			$(CURSES_CFLAGS) $(GSL_CFLAGS) $(UDUNITS_CFLAGS) || exit 1; \
 	done
 
+# The man pages name the configured preset folder.
+MAN_SUBST = sed -e 's|/usr/local/share/truckdyn/presets|$(PRESETDIR)|g'
 install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANPREFIX)/man1 \
 		$(DESTDIR)$(MANPREFIX)/man5 $(DESTDIR)$(PRESETDIR)
 	install -m 755 $(BIN) $(DESTDIR)$(BINDIR)/truckdyn
-	install -m 644 man/truckdyn.1 $(DESTDIR)$(MANPREFIX)/man1/truckdyn.1
-	install -m 644 man/truckdyn-preset.5 $(DESTDIR)$(MANPREFIX)/man5/truckdyn-preset.5
+	$(MAN_SUBST) man/truckdyn.1 >$(BUILD)/truckdyn.1
+	$(MAN_SUBST) man/truckdyn-preset.5 >$(BUILD)/truckdyn-preset.5
+	install -m 644 $(BUILD)/truckdyn.1 $(DESTDIR)$(MANPREFIX)/man1/truckdyn.1
+	install -m 644 $(BUILD)/truckdyn-preset.5 $(DESTDIR)$(MANPREFIX)/man5/truckdyn-preset.5
 	install -m 644 presets/*.truck $(DESTDIR)$(PRESETDIR)/
 
 uninstall:

@@ -1,5 +1,6 @@
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "td_error.h"
@@ -11,6 +12,30 @@ td_error_clear(struct td_error *err)
 	err->count = 0;
 	err->len = 0;
 	err->msg[0] = '\0';
+}
+
+/* Moves back from i to the start of a UTF-8 character. */
+static size_t
+char_start(const char *s, size_t i)
+{
+	while (i > 0 && ((unsigned char)s[i] & 0xc0) == 0x80)
+		i--;
+	return i;
+}
+
+/* Copies a line too long for the room left, keeping its start and its
+ * end (where a message says what went wrong) around "...". */
+static size_t
+elide(char *dst, size_t room, const char *line, size_t len)
+{
+	size_t half = (room - 4) / 2;
+	size_t head = char_start(line, half);
+	size_t tail = char_start(line, len - half + 3);
+
+	memcpy(dst, line, head);
+	memcpy(dst + head, "...", 3);
+	memcpy(dst + head + 3, line + tail, len - tail);
+	return head + 3 + (len - tail);
 }
 
 void
@@ -33,13 +58,104 @@ td_error_add(struct td_error *err, int code, const char *fmt, ...)
 	if (n < 0)
 		n = 0;
 	if ((size_t)n >= room - 1) {
-		/* Cut: the note replaces the line that does not fit, and
-		 * further lines are refused. */
-		memcpy(err->msg + err->len, more, sizeof(more));
-		err->len = sizeof(err->msg) - 1;
-		return;
+		char *line = err->count == 1 ? malloc((size_t)n + 1) : NULL;
+		if (!line) {
+			/* Cut: the note replaces the line that does not fit, and
+			 * further lines are refused. */
+			memcpy(err->msg + err->len, more, sizeof(more));
+			err->len = sizeof(err->msg) - 1;
+			return;
+		}
+		/* The first message always shows, its middle elided (a path of
+		 * thousands of bytes), so that the reason is never lost. */
+		va_start(ap, fmt);
+		vsnprintf(line, (size_t)n + 1, fmt, ap);
+		va_end(ap);
+		n = (int)elide(err->msg + err->len, room - 1, line, (size_t)n);
+		free(line);
 	}
 	err->len += (size_t)n;
 	err->msg[err->len++] = '\n';
 	err->msg[err->len] = '\0';
+}
+
+/* Levenshtein distance, capped: keys are short. */
+size_t
+td_edit_distance(const char *a, const char *b)
+{
+	size_t la = strlen(a), lb = strlen(b);
+	size_t row[64];
+
+	if (la > 63 || lb > 63)
+		return (size_t)-1;
+	for (size_t j = 0; j <= lb; j++)
+		row[j] = j;
+	for (size_t i = 1; i <= la; i++) {
+		size_t diag = row[0];
+		row[0] = i;
+		for (size_t j = 1; j <= lb; j++) {
+			size_t up = row[j];
+			size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+			size_t best = diag + cost;
+			if (row[j] + 1 < best)
+				best = row[j] + 1;
+			if (row[j - 1] + 1 < best)
+				best = row[j - 1] + 1;
+			row[j] = best;
+			diag = up;
+		}
+	}
+	return row[lb];
+}
+
+size_t
+td_safe_text(char *out, size_t size, const char *in, size_t len, size_t max)
+{
+	static const char hex[] = "0123456789abcdef";
+	const unsigned char *u = (const unsigned char *)in;
+	size_t n = 0, i = 0;
+
+	if (size == 0)
+		return 0;
+	while (i < len && i < max) {
+		size_t cl = 1;
+		int ok;
+		if (u[i] >= 0x20 && u[i] < 0x7f) {
+			ok = 1;
+		} else if (u[i] >= 0xc2 && u[i] <= 0xf4) {
+			/* a whole UTF-8 sequence, not a C1 control (U+0080-9F) */
+			cl = u[i] < 0xe0 ? 2 : u[i] < 0xf0 ? 3 : 4;
+			ok = i + cl <= len && !(u[i] == 0xc2 && u[i + 1] < 0xa0);
+			for (size_t k = 1; ok && k < cl; k++)
+				ok = (u[i + k] & 0xc0) == 0x80;
+			if (ok && cl == 3)
+				ok = !(u[i] == 0xe0 && u[i + 1] < 0xa0) &&
+				    !(u[i] == 0xed && u[i + 1] >= 0xa0);
+			if (ok && cl == 4)
+				ok = !(u[i] == 0xf0 && u[i + 1] < 0x90) &&
+				    !(u[i] == 0xf4 && u[i + 1] >= 0x90);
+		} else {
+			ok = 0;
+		}
+		if (!ok)
+			cl = 1;
+		if (n + (ok ? cl : 4) + 4 > size)
+			break;
+		if (ok) {
+			memcpy(out + n, in + i, cl);
+			n += cl;
+		} else {
+			out[n++] = '\\';
+			out[n++] = 'x';
+			out[n++] = hex[u[i] >> 4];
+			out[n++] = hex[u[i] & 15];
+		}
+		i += cl;
+	}
+	if (i < len) {
+		memcpy(out + n, "...", 3);
+		n += 3;
+	}
+	out[n] = '\0';
+	return n;
 }

@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "td_error.h"
+#include "td_human.h"
 #include "td_num.h"
 #include "td_physics.h"
 #include "td_report.h"
@@ -16,6 +17,13 @@
 int
 td_arg_target(const char *arg, struct td_target *t, char *msg, size_t size)
 {
+	return td_arg_target_opt("--target", arg, t, msg, size);
+}
+
+int
+td_arg_target_opt(const char *opt, const char *arg, struct td_target *t,
+    char *msg, size_t size)
+{
 	const char *op = strpbrk(arg, "<>=");
 	const char *num;
 	size_t klen;
@@ -23,8 +31,8 @@ td_arg_target(const char *arg, struct td_target *t, char *msg, size_t size)
 	int si;
 
 	if (!op || op == arg) {
-		snprintf(msg, size, "--target expects OUTPUT=VALUE, OUTPUT>=VALUE or "
-		    "OUTPUT<=VALUE, got '%.80s'", arg);
+		snprintf(msg, size, "%s expects OUTPUT=VALUE, OUTPUT>=VALUE or "
+		    "OUTPUT<=VALUE, got '%.80s'", opt, arg);
 		return TD_EX_USAGE;
 	}
 	klen = (size_t)(op - arg);
@@ -35,8 +43,8 @@ td_arg_target(const char *arg, struct td_target *t, char *msg, size_t size)
 		t->op = op[0] == '>' ? TD_TGT_GE : TD_TGT_LE;
 		num = op + 2;
 	} else {
-		snprintf(msg, size, "--target: use >= or <=, not '%c', in '%.80s'",
-		    op[0], arg);
+		snprintf(msg, size, "%s: use >= or <=, not '%c', in '%.80s'",
+		    opt, op[0], arg);
 		return TD_EX_USAGE;
 	}
 	t->field = td_result_findn(arg, klen);
@@ -55,12 +63,12 @@ td_arg_target(const char *arg, struct td_target *t, char *msg, size_t size)
 			if (!td_rfields[i].is_text)
 				n += (size_t)snprintf(names + n, sizeof(names) - n,
 				    "%s%s", n ? ", " : "", td_rfields[i].name);
-		snprintf(msg, size, "--target: unknown output '%.*s' (use %s)",
+		snprintf(msg, size, "%s: unknown output '%.*s' (use %s)", opt,
 		    (int)(klen < 60 ? klen : 60), arg, names);
 		return TD_EX_USAGE;
 	}
 	if (td_num_parse(num, strlen(num), &v) != TD_NUM_OK) {
-		snprintf(msg, size, "--target: '%.40s' is not a number in '%.80s'",
+		snprintf(msg, size, "%s: '%.40s' is not a number in '%.80s'", opt,
 		    num, arg);
 		return TD_EX_USAGE;
 	}
@@ -201,14 +209,17 @@ describe_unreachable(const struct td_design *d, int id,
 	const struct td_param *p = &td_params[id];
 	const char *unit = td_rfields[t->field].unit;
 	char tt[128], lo[TD_NUM_BUF], hi[TD_NUM_BUF], range[200];
+	char rlo[TD_NUM_BUF], rhi[TD_NUM_BUF];
 
 	(void)d;
 	td_target_text(t, tt, sizeof(tt));
-	td_num_format(s->search_lo, lo);
-	td_num_format(s->search_hi, hi);
+	td_num_short(s->search_lo, lo);
+	td_num_short(s->search_hi, hi);
+	td_num_short(s->reach_lo, rlo);
+	td_num_short(s->reach_hi, rhi);
 	if (s->have_reach)
-		snprintf(range, sizeof(range), "%s ranges from %.6g to %.6g%s%s%s",
-		    td_rfields[t->field].name, s->reach_lo, s->reach_hi,
+		snprintf(range, sizeof(range), "%s ranges from %s to %s%s%s%s",
+		    td_rfields[t->field].name, rlo, rhi,
 		    unit[0] ? " " : "", unit,
 		    s->reach_unbounded ? " and is unbounded (stable at all "
 		    "speeds) for some values" : "");
@@ -248,6 +259,8 @@ td_solve(const struct td_design *d, int id, const struct td_target *t,
 		double lo = scale / 1e6, hi = scale * 1e6;
 		if (hi > p->max)
 			hi = p->max;
+		if (lo < p->min)
+			lo = p->min;
 		if (p->kind == TD_GE0)
 			xs[n++] = 0;
 		for (int i = 0; i <= GRID_PER_DECADE * GRID_DECADES; i++) {
@@ -281,11 +294,12 @@ td_solve(const struct td_design *d, int id, const struct td_target *t,
 
 	if (!s->reach_unbounded && s->have_reach &&
 	    s->reach_hi - s->reach_lo <= 1e-12 * fabs(s->reach_hi)) {
-		char tt[128];
+		char tt[128], stays[TD_NUM_BUF];
 		td_target_text(t, tt, sizeof(tt));
+		td_num_short(s->reach_lo, stays);
 		snprintf(s->msg, sizeof(s->msg), "%s does not depend on %s: it stays "
-		    "%.6g %s whatever its value, so %s cannot be met by changing it",
-		    td_rfields[t->field].name, p->key, s->reach_lo,
+		    "%s %s whatever its value, so %s cannot be met by changing it",
+		    td_rfields[t->field].name, p->key, stays,
 		    td_rfields[t->field].unit, tt);
 		s->status = TD_SOLVE_NO_EFFECT;
 		return s->status;

@@ -92,6 +92,12 @@ if [ -n "${MANKEYS:-}" ]; then
 		grep -qxF -- "$row" "$SRC/man/truckdyn.1" && ok || bad "truckdyn.1 lacks the key row: $row"
 	done <"$T/keys"
 	[ "$(lines "$T/keys")" -gt 15 ] && ok || bad "key table too short"
+	# each input's allowed range, in the paragraph of its key
+	"$MANKEYS" ranges | while IFS="$tab" read -r k allowed; do
+		sed -n "/^\.BR $k \"/,/^\.TP/p" "$SRC/man/truckdyn-preset.5" |
+		    grep -qxF -- "$allowed" || echo "$k: $allowed"
+	done >"$T/ranges"
+	[ ! -s "$T/ranges" ] && ok || bad "truckdyn-preset.5 lacks the ranges: $(cat "$T/ranges")"
 else
 	bad "MANKEYS not set: the man page key table is not checked"
 fi
@@ -458,7 +464,7 @@ run --sweep wheel_diameter=700:720:3 --units si
 check "--sweep in SI" 0 "wheel_diameter (mm)"
 cut -d, -f8 "$T/out" | tr '\n' ' ' | grep -qx 'wheel_diameter (mm) 700 710 720 ' && ok || bad "SI sweep values"
 run --batch --set 'wheel_diameter=711.2 mm'
-check "--set with a unit" 0 "28.000000000000004"
+check "--set with a unit" 0 " 8. Wheel diameter (in)                                      28  wheel_diameter"
 run --batch --units si --set wheel_diameter=711.2
 check "--set bare number in --units si" 0 " 8. Wheel diameter (mm)                                   711.2"
 run --solve lateral_spring_rate --target 'hunting_kmh>=145' --units si
