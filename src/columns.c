@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "td_columns.h"
+#include "td_error.h"
 
 void
 td_columns_all(struct td_columns *c)
@@ -30,19 +31,6 @@ column_of(const char *name, size_t len)
 	return -1;
 }
 
-/* A printable copy of at most 40 bytes of a name, for messages. */
-static void
-safe_name(char *out, const char *s, size_t len)
-{
-	size_t n = 0;
-
-	for (; n < len && n < 40; n++) {
-		unsigned char ch = (unsigned char)s[n];
-		out[n] = ch >= 0x20 && ch < 0x7f ? (char)ch : '?';
-	}
-	strcpy(out + n, n < len ? "..." : "");
-}
-
 int
 td_columns_parse(struct td_columns *c, const char *list, char *msg,
     size_t size)
@@ -54,14 +42,14 @@ td_columns_parse(struct td_columns *c, const char *list, char *msg,
 	for (;;) {
 		const char *q = strchr(p, ','), *b = p;
 		const char *e = q ? q : p + strlen(p);
-		char name[48];
+		char name[200];
 		int col;
 
 		while (b < e && (*b == ' ' || *b == '\t'))
 			b++;
 		while (e > b && (e[-1] == ' ' || e[-1] == '\t'))
 			e--;
-		safe_name(name, b, (size_t)(e - b));
+		td_safe_text(name, sizeof(name), b, (size_t)(e - b), 40);
 		if (b == e) {
 			snprintf(msg, size, "--columns: an empty name in '%s'; give input "
 			    "keys and result names separated by commas", list);

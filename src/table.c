@@ -1,29 +1,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "td_error.h"
 #include "td_report.h"
 #include "td_table.h"
-
-/* At most 60 bytes of a header cell for a message, control characters
- * (C0, DEL, and C1 as UTF-8 writes them) shown as '?': a quoted cell may
- * hold a line break. */
-static void
-shown_cell(char *out, const char *p, size_t l)
-{
-	size_t n = 0;
-
-	for (size_t i = 0; i < l && n < 60; i++) {
-		unsigned char c = (unsigned char)p[i];
-		if (c == 0xc2 && i + 1 < l && (unsigned char)p[i + 1] >= 0x80 &&
-		    (unsigned char)p[i + 1] <= 0x9f) {
-			out[n++] = '?';
-			i++;
-		} else {
-			out[n++] = c < 0x20 || c == 0x7f ? '?' : (char)c;
-		}
-	}
-	out[n] = '\0';
-}
 
 static void
 trim(const char **p, size_t *l)
@@ -67,8 +47,9 @@ td_table_header(struct td_table *t, char *line, size_t len,
 			if (id >= 0) {
 				if (td_unit_lookup(par + 1, (size_t)(p + l - 2 - par), &dim,
 				    &t->col_units[c]) != 0 || dim != td_params[id].dim) {
-					char cell[64];
-					shown_cell(cell, p, l);
+					char cell[256];
+					/* a quoted cell may hold a line break */
+					td_safe_text(cell, sizeof(cell), p, l, 60);
 					snprintf(msg, size, "column '%s': %s takes %s or %s",
 					    cell, td_params[id].key,
 					    td_dim_unit(td_params[id].dim, TD_UNITS_US),
@@ -87,9 +68,9 @@ td_table_header(struct td_table *t, char *line, size_t len,
 		if (id < 0 && td_is_result_column(p, l))
 			continue;
 		{
-			char key[64];
+			char key[256];
 			const char *hint;
-			shown_cell(key, p, l);
+			td_safe_text(key, sizeof(key), p, l, 60);
 			hint = id >= 0 ? NULL : td_param_suggest(key);
 			snprintf(msg, size, "%s column '%s'%s%s%s",
 			    id >= 0 ? "duplicate" : "unknown", key,

@@ -148,7 +148,7 @@ test_quoted_line_breaks(void **state)
 	 * shown without the break */
 	table(&r, "car_weight,\"truck\nweight\"\n1,2\n", NULL, 1, NULL);
 	assert_int_equal(r.rc, TD_EX_DATAERR);
-	assert_non_null(strstr(r.err, "t.csv:1: unknown column 'truck?weight'"));
+	assert_non_null(strstr(r.err, "t.csv:1: unknown column 'truck\\x0aweight'"));
 	run_free(&r);
 	/* a quote never closed: the rest of the file is that record */
 	table(&r, "car_weight\n70000\n\"75000\n80000\n", NULL, 1, NULL);
