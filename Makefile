@@ -44,7 +44,7 @@ LIB_SRC = src/error.c src/params.c src/num.c src/num_format.c src/poly.c src/phy
 	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
 	  src/units.c src/unitparse.c src/human.c src/typical.c src/table.c \
-	  src/columns.c src/stream.c src/save.c src/builtin.c $(OPT_SRC) \
+	  src/columns.c src/stream.c src/batch.c src/save.c src/builtin.c $(OPT_SRC) \
 	  $(EDITOR_SRC)
 # The optimiser and the design map.
 OPT_SRC = src/round.c src/optimize.c src/optimize_args.c src/optimize_solve.c \

@@ -1,12 +1,8 @@
-/* --table and --sweep: rows in batches through an ordered pipeline.
- *
- * The calling thread reads (or, for a sweep, numbers) the rows into
- * batches and writes the batches out in their order; workers compute
- * them.  There are 2 jobs + 2 batches, so memory is bounded; with one
- * job the calling thread does everything. */
+/* --table and --sweep: rows in batches through the ordered pipeline of
+ * batch.c.  The calling thread reads (or, for a sweep, numbers) the rows
+ * into batches and writes the batches out in their order; workers
+ * compute them. */
 #include <errno.h>
-#include <pthread.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,220 +13,17 @@
 #include "td_stream.h"
 #include "td_table.h"
 
+#include "batch.h"
 #include "num_fast.h"
 
-#define TABLE_ROWS 128      /* table rows a batch */
 #define TABLE_BYTES 16384   /* input bytes a batch, beyond one record */
 #define SWEEP_ROWS 512      /* sweep rows a batch */
-#define MAX_JOBS 64
-
-struct buf {
-	char *p;
-	size_t len, cap;
-};
-
-struct rec {
-	size_t off, len;
-	long line;
-};
-
-enum { FREE, FILLED, BUSY, DONE };
-
-struct batch {
-	int state;
-	struct buf in;                /* table: the records, NUL-terminated */
-	struct rec rec[TABLE_ROWS];
-	int nrec;
-	long too_long;                /* table: a record too long at this line */
-	int open_quote;
-	unsigned long long first;     /* sweep: rows first .. first + count */
-	unsigned count;
-	struct buf out, err;
-	int errors;
-	int oom;
-};
-
-struct pipe {
-	pthread_mutex_t mu;
-	pthread_cond_t work, done;
-	struct batch *slot;
-	unsigned nslot;
-	unsigned long filled, next_work;
-	int quit;
-	void *ctx;
-	void (*compute)(void *ctx, struct batch *b);
-};
-
-static int
-reserve(struct buf *b, size_t more)
-{
-	size_t cap = b->cap ? b->cap : 8192;
-	char *p;
-
-	if (b->cap - b->len >= more)
-		return 0;
-	while (cap - b->len < more)
-		cap *= 2;
-	p = realloc(b->p, cap);
-	if (!p)
-		return -1;
-	b->p = p;
-	b->cap = cap;
-	return 0;
-}
-
-/* Appends a message to the batch's messages. */
-static void add_msg(struct batch *b, const char *fmt, ...)
-	__attribute__((format(printf, 2, 3)));
-static void
-add_msg(struct batch *b, const char *fmt, ...)
-{
-	va_list ap;
-	int n;
-
-	va_start(ap, fmt);
-	n = vsnprintf(NULL, 0, fmt, ap);
-	va_end(ap);
-	if (n < 0 || reserve(&b->err, (size_t)n + 1) != 0) {
-		b->oom = 1;
-		return;
-	}
-	va_start(ap, fmt);
-	vsnprintf(b->err.p + b->err.len, (size_t)n + 1, fmt, ap);
-	va_end(ap);
-	b->err.len += (size_t)n;
-}
 
 int
 td_stream_cores(void)
 {
 	long n = sysconf(_SC_NPROCESSORS_ONLN);
 	return n < 1 ? 1 : n > MAX_JOBS ? MAX_JOBS : (int)n;
-}
-
-static void *
-worker(void *arg)
-{
-	struct pipe *p = arg;
-
-	pthread_mutex_lock(&p->mu);
-	for (;;) {
-		struct batch *b;
-		while (!p->quit && p->next_work == p->filled)
-			pthread_cond_wait(&p->work, &p->mu);
-		if (p->quit)
-			break;
-		b = &p->slot[p->next_work++ % p->nslot];
-		b->state = BUSY;
-		pthread_mutex_unlock(&p->mu);
-		p->compute(p->ctx, b);
-		pthread_mutex_lock(&p->mu);
-		b->state = DONE;
-		pthread_cond_broadcast(&p->done);
-	}
-	pthread_mutex_unlock(&p->mu);
-	return NULL;
-}
-
-/* Waits for the oldest batch not written and writes it, the lock held
- * but let go while writing.  Returns emit's answer. */
-static int
-write_oldest(struct pipe *p, unsigned long *written, void *ctx,
-    int (*emit)(void *, struct batch *))
-{
-	struct batch *w = &p->slot[*written % p->nslot];
-	int stop;
-
-	while (w->state != DONE)
-		pthread_cond_wait(&p->done, &p->mu);
-	pthread_mutex_unlock(&p->mu);
-	stop = emit(ctx, w);
-	pthread_mutex_lock(&p->mu);
-	w->state = FREE;
-	(*written)++;
-	return stop;
-}
-
-/* Fills batches with fill (0: no more), computes them with compute and
- * writes them in order with emit (non-zero: stop). */
-static void
-run_pipe(int jobs, void *ctx, int (*fill)(void *, struct batch *),
-    void (*compute)(void *, struct batch *), int (*emit)(void *, struct batch *))
-{
-	struct pipe p;
-	pthread_t tid[MAX_JOBS];
-	int started = 0, stop = 0;
-
-	memset(&p, 0, sizeof(p));
-	p.ctx = ctx;
-	p.compute = compute;
-	if (jobs <= 0)
-		jobs = td_stream_cores();
-	if (jobs > MAX_JOBS)
-		jobs = MAX_JOBS;
-	p.nslot = jobs > 1 ? 2 * (unsigned)jobs + 2 : 1;
-	p.slot = calloc(p.nslot, sizeof(*p.slot));
-	if (!p.slot) {
-		p.nslot = 1;
-		p.slot = calloc(1, sizeof(*p.slot));
-		if (!p.slot)
-			return;
-		jobs = 1;
-	}
-	pthread_mutex_init(&p.mu, NULL);
-	pthread_cond_init(&p.work, NULL);
-	pthread_cond_init(&p.done, NULL);
-	for (; jobs > 1 && started < jobs; started++)
-		if (pthread_create(&tid[started], NULL, worker, &p) != 0)
-			break;
-
-	if (started == 0) {
-		/* one job: no threads, no locks */
-		while (!stop && fill(ctx, &p.slot[0])) {
-			compute(ctx, &p.slot[0]);
-			stop = emit(ctx, &p.slot[0]);
-		}
-	} else {
-		unsigned long written = 0;
-		pthread_mutex_lock(&p.mu);
-		for (;;) {
-			struct batch *b = &p.slot[p.filled % p.nslot];
-			int more;
-			/* a slot is free once the batch it held is written, and
-			 * that is always the oldest batch not written */
-			while (!stop && b->state != FREE)
-				stop = write_oldest(&p, &written, ctx, emit);
-			if (stop)
-				break;
-			pthread_mutex_unlock(&p.mu);
-			more = fill(ctx, b);
-			pthread_mutex_lock(&p.mu);
-			if (!more) {
-				/* the batches still out, in order */
-				while (written < p.filled)
-					if (write_oldest(&p, &written, ctx, emit))
-						break;
-				break;
-			}
-			b->state = FILLED;
-			p.filled++;
-			pthread_cond_signal(&p.work);
-		}
-		p.quit = 1;
-		pthread_cond_broadcast(&p.work);
-		pthread_mutex_unlock(&p.mu);
-		for (int i = 0; i < started; i++)
-			pthread_join(tid[i], NULL);
-	}
-	for (unsigned i = 0; i < p.nslot; i++) {
-		free(p.slot[i].in.p);
-		free(p.slot[i].out.p);
-		free(p.slot[i].err.p);
-	}
-	free(p.slot);
-	pthread_cond_destroy(&p.work);
-	pthread_cond_destroy(&p.done);
-	pthread_mutex_destroy(&p.mu);
 }
 
 /* Writes a batch's rows and messages.  Returns non-zero to stop: the
@@ -249,17 +42,6 @@ emit_batch(const struct td_stream *s, struct batch *b, int *errors)
 		return 1;
 	}
 	return ferror(s->out) != 0;
-}
-
-/* Room for one more row, or the batch is marked out of memory. */
-static char *
-row_space(struct batch *b)
-{
-	if (reserve(&b->out, TD_CSV_ROW_MAX) != 0) {
-		b->oom = 1;
-		return NULL;
-	}
-	return b->out.p + b->out.len;
 }
 
 /* ---- --table ---- */
@@ -335,7 +117,7 @@ table_compute(void *arg, struct batch *b)
 		known.dec[i].ok = 0;
 	}
 	for (int k = 0; k < b->nrec && !b->oom; k++) {
-		char *line = b->in.p + b->rec[k].off, *row = row_space(b);
+		char *line = b->in.p + b->rec[k].off, *row = td_batch_row(b);
 		size_t len = b->rec[k].len;
 		struct td_results r;
 		unsigned char have[TD_NPARAM];
@@ -369,7 +151,7 @@ table_compute(void *arg, struct batch *b)
 		}
 		for (char *m = msg, *nl; m; m = nl ? nl + 1 : NULL) {
 			nl = strchr(m, '\n');
-			add_msg(b, "%s:%ld: %.*s\n", s->name, b->rec[k].line,
+			td_batch_msg(b, "%s:%ld: %.*s\n", s->name, b->rec[k].line,
 			    nl ? (int)(nl - m) : (int)strlen(m), m);
 		}
 		b->errors++;
@@ -396,7 +178,7 @@ table_fill(void *arg, struct batch *b)
 				b->too_long = line;
 			break;
 		}
-		if (reserve(&b->in, len + 1) != 0) {
+		if (td_buf_reserve(&b->in, len + 1) != 0) {
 			x->done = 1;
 			b->oom = 1;
 			break;
@@ -488,7 +270,8 @@ td_stream_table(const struct td_stream *s, FILE *in)
 	hl = td_columns_header(&x.cols, s->base->units, head, sizeof(head));
 	fwrite(head, 1, hl, s->out);
 
-	run_pipe(s->jobs, &x, table_fill, table_compute, table_emit);
+	td_batch_run(s->jobs > 0 ? s->jobs : td_stream_cores(), &x, table_fill,
+	    table_compute, table_emit);
 	if (x.rd.error && !ferror(s->out)) {
 		fprintf(s->err, "%s: %s: read error: %s\n", s->progname, s->name,
 		    strerror(x.rd.error));
@@ -547,7 +330,7 @@ sweep_compute(void *arg, struct batch *b)
 	}
 	for (unsigned k = 0; k < b->count && !b->oom; k++) {
 		unsigned long long i = b->first + k;
-		char *row = row_space(b);
+		char *row = td_batch_row(b);
 		struct td_results r;
 		int bad_value;
 
@@ -562,7 +345,7 @@ sweep_compute(void *arg, struct batch *b)
 			unsigned char have[TD_NPARAM];
 			memset(have, 1, sizeof(have));
 			have[id] = !bad_value;
-			add_msg(b, "%s: --sweep row %llu: %s\n", s->progname, i + 1, msg);
+			td_batch_msg(b, "%s: --sweep row %llu: %s\n", s->progname, i + 1, msg);
 			b->errors++;
 			b->out.len += td_columns_row(&x->cols, row, &d, NULL, have, &known);
 		} else if (x->segments) {
@@ -618,6 +401,7 @@ td_stream_sweep(const struct td_stream *s, const struct td_sweep *sw)
 	}
 	hl = td_columns_header(&x.cols, s->base->units, head, sizeof(head));
 	fwrite(head, 1, hl, s->out);
-	run_pipe(s->jobs, &x, sweep_fill, sweep_compute, sweep_emit);
+	td_batch_run(s->jobs > 0 ? s->jobs : td_stream_cores(), &x, sweep_fill,
+	    sweep_compute, sweep_emit);
 	return x.errors ? TD_EX_DATAERR : 0;
 }
