@@ -29,6 +29,10 @@ GSL_CFLAGS   := $(shell $(PKG_CONFIG) --cflags gsl 2>/dev/null)
 GSL_LIBS     := $(shell $(PKG_CONFIG) --libs gsl 2>/dev/null || echo -lgsl -lgslcblas)
 NLOPT_CFLAGS := $(shell $(PKG_CONFIG) --cflags nlopt 2>/dev/null)
 NLOPT_LIBS   := $(shell $(PKG_CONFIG) --libs nlopt 2>/dev/null || echo -lnlopt)
+# The tolerance study evaluates its samples on every core: every link of
+# the library takes GSL_LIBS, so the threads go there too.
+THREAD_LIBS   = -pthread
+GSL_LIBS     += $(THREAD_LIBS)
 CMOCKA_LIBS   = $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
 JANSSON_LIBS  = $(shell $(PKG_CONFIG) --libs jansson 2>/dev/null || echo -ljansson)
 # UDUNITS-2 parses typed units; Debian's package names it "udunits" to
@@ -44,26 +48,34 @@ LIB_SRC = src/error.c src/params.c src/num.c src/num_format.c src/poly.c src/phy
 	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
 	  src/units.c src/unitparse.c src/human.c src/typical.c src/table.c \
-	  src/columns.c src/stream.c src/batch.c src/save.c src/builtin.c $(OPT_SRC) \
+	  src/columns.c src/stream.c src/batch.c \
+	  src/save.c src/builtin.c src/design.c src/fileformat.c $(OPT_SRC) \
+	  src/optional.c src/cases.c src/cases_run.c \
+	  src/spread.c src/tolerance.c src/tolerance_report.c \
 	  $(EDITOR_SRC)
 # The optimiser and the design map.
 OPT_SRC = src/round.c src/optimize.c src/optimize_args.c src/optimize_solve.c \
 	  src/optimize_result.c src/map.c src/map_lines.c src/map_svg.c \
 	  src/map_text.c
-# The editor's state, keys, line editor and undo: no curses either.
-EDITOR_SRC = src/editor.c src/editor_keys.c src/editor_files.c src/editor_goal.c \
-	  src/editor_plot.c src/editor_recover.c src/lineedit.c src/undo.c
-# The editor's screen: every curses call lives in these files.
-TUI_SRC = src/tui.c src/tui_draw.c src/tui_screens.c src/tui_term.c
-CLI_SRC = src/main.c src/cli_run.c src/cli_tools.c src/selftest.c
+# The editor's state, keys, line editor and undo: no curses either.  A new
+# mode or panel of the editor is a new src/editor_*.c.
+EDITOR_SRC = $(sort $(wildcard src/editor*.c)) src/lineedit.c src/undo.c
+# The editor's screen: every curses call lives in these files (src/tui*.c).
+TUI_SRC = $(sort $(wildcard src/tui*.c))
+# The command line: options and the table of modes (cmd.c), one
+# src/cmd_*.c a mode, the helpers they share (cli.c).
+CLI_SRC = src/main.c src/cli.c $(sort $(wildcard src/cmd*.c)) src/selftest.c
 
 LIB_OBJ = $(LIB_SRC:src/%.c=$(BUILD)/%.o) $(BUILD)/presets.o
 TUI_OBJ = $(TUI_SRC:src/%.c=$(BUILD)/%.o)
 CLI_OBJ = $(CLI_SRC:src/%.c=$(BUILD)/%.o)
 LIB_A   = $(BUILD)/libtruckdyn.a
 
-UNIT_SRC = tests/unit/test_main.c
+# The unit tests: one program for the library, one for the editor, each
+# the topic files of its folder (any *.c there) and the runner.
+UNIT_SRC = tests/unit/run.c $(sort $(wildcard tests/unit/lib/*.c))
 UNIT_BIN = $(BUILD)/unit-tests
+EDITOR_TEST_SRC = tests/unit/run.c $(sort $(wildcard tests/unit/editor/*.c))
 BENCH_BIN = $(BUILD)/bench
 
 .PHONY: all deps test-deps run check unit e2e sanitize bench install uninstall clean lint
@@ -113,9 +125,15 @@ $(BIN): $(CLI_OBJ) $(TUI_OBJ) $(LIB_A)
 run: all
 	./$(BIN)
 
-$(UNIT_BIN): $(UNIT_SRC) $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -DSRCDIR='"$(CURDIR)"' -o $@ $(UNIT_SRC) $(LIB_A) \
+$(UNIT_BIN): $(UNIT_SRC) tests/unit/unit.h $(wildcard tests/unit/lib/*.h) $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -Itests/unit -DUNIT_NAME='"truckdyn library"' \
+		-DSRCDIR='"$(CURDIR)"' -o $@ $(UNIT_SRC) $(LIB_A) \
 		$(CMOCKA_LIBS) $(JANSSON_LIBS) $(LIB_LIBS)
+
+EDITOR_TESTS = $(BUILD)/editor-tests
+$(EDITOR_TESTS): $(EDITOR_TEST_SRC) tests/unit/unit.h $(wildcard tests/unit/editor/*.h) $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -Itests/unit -DUNIT_NAME='"truckdyn editor"' -o $@ \
+		$(EDITOR_TEST_SRC) $(LIB_A) $(CMOCKA_LIBS) $(LIB_LIBS)
 
 # Units, numbers for people and plausibility, checked against exact
 # rational arithmetic (GMP).
@@ -127,11 +145,6 @@ $(UNITS_TESTS): tests/unit/test_units.c $(LIB_A) | $(BUILD)
 MANTYPICAL = $(BUILD)/mantypical
 $(MANTYPICAL): tests/mantypical.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mantypical.c $(LIB_A) $(LIB_LIBS)
-
-EDITOR_TESTS = $(BUILD)/editor-tests
-$(EDITOR_TESTS): tests/unit/test_editor.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_editor.c $(LIB_A) \
-		$(CMOCKA_LIBS) $(LIB_LIBS)
 
 # Every result finite over the whole allowed range of the inputs.
 FINITE_TESTS = $(BUILD)/finite-tests
@@ -163,6 +176,13 @@ $(STREAM_TESTS): tests/unit/test_stream.c $(LIB_A) | $(BUILD)
 GEN_POW10 = $(BUILD)/gen-pow10
 $(GEN_POW10): tests/unit/gen_pow10.c | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/gen_pow10.c
+# The robustness suites: unstable bands and optional inputs, load cases,
+# tolerances (one binary each).
+ROBUST_NAMES = bands cases tolerance
+ROBUST_TESTS = $(ROBUST_NAMES:%=$(BUILD)/test-%)
+$(ROBUST_TESTS): $(BUILD)/test-%: tests/unit/test_%.c tests/unit/robust_test.h $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -DSRCDIR='"$(CURDIR)"' $(LDFLAGS) -o $@ $< \
+		$(LIB_A) $(CMOCKA_LIBS) $(JANSSON_LIBS) $(LIB_LIBS)
 
 SCREEN_TESTS = $(BUILD)/screen-tests
 $(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
@@ -201,6 +221,7 @@ check: test-deps all $(UNIT_BIN) $(UNITS_TESTS) $(JSONCHECK) $(MANKEYS) $(MANTYP
 	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
 		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
 	$(EDITOR_TESTS)
+	for t in $(ROBUST_TESTS); do $$t || exit 1; done
 	$(FINITE_TESTS)
 	$(OPT_TESTS)
 	$(MAP_TESTS)
@@ -211,7 +232,7 @@ check: test-deps all $(UNIT_BIN) $(UNITS_TESTS) $(JSONCHECK) $(MANKEYS) $(MANTYP
 	MAKE="$(MAKE) --no-print-directory" BUILD=$(BUILD) BIN=$(BIN) \
 		CC="$(CC)" CFLAGS="$(CFLAGS)" LDFLAGS="$(LDFLAGS)" sh tests/install.sh
 # The editor's tests, built before the recipe above runs.
-check: $(EDITOR_TESTS) $(FINITE_TESTS) $(SCREEN_TESTS) $(OPT_TESTS) $(MAP_TESTS)
+check: $(EDITOR_TESTS) $(FINITE_TESTS) $(SCREEN_TESTS) $(OPT_TESTS) $(MAP_TESTS) $(ROBUST_TESTS)
 check: $(NUM_TESTS) $(STREAM_TESTS) $(GEN_POW10)
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
@@ -231,19 +252,19 @@ BENCH_OPT = $(BUILD)/bench-optimize
 $(BENCH_OPT): tests/bench/optimize.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) -O2 -o $@ tests/bench/optimize.c $(LIB_A) $(LIB_LIBS)
 
-BENCH_COLUMNS = $(BUILD)/bench-columns
-$(BENCH_COLUMNS): tests/bench/columns.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/bench/columns.c $(LIB_A) $(LIB_LIBS)
+BENCH_ROBUST = $(BUILD)/bench-robust
+$(BENCH_ROBUST): tests/bench/robust.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -g -o $@ tests/bench/robust.c $(LIB_A) $(LIB_LIBS)
 
 # Figures of the issues' targets: each line says the target and whether
 # it is met.  Needs gfortran (the thesis's program) and valgrind.
-bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_UNITS) $(BENCH_OPT) $(BENCH_COLUMNS)
+bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_UNITS) $(BENCH_OPT) $(BENCH_ROBUST)
 	@sh .ci/deps bench
 	$(BENCH_BIN)
 	$(BENCH_UNITS)
 	$(BENCH_OPT)
-	TRUCKDYN=$(CURDIR)/$(BIN) BENCH_COLUMNS=$(CURDIR)/$(BENCH_COLUMNS) \
-		sh tests/bench/throughput.sh
+	BENCH_ROBUST=$(CURDIR)/$(BENCH_ROBUST) sh tests/bench/robust.sh
+	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/throughput.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/instructions.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/load.sh
 	BENCH_KEYS=$(CURDIR)/$(BENCH_KEYS) sh tests/bench/editor.sh
@@ -290,17 +311,23 @@ $(FAULT_SHIM): tests/faults/shim.c
 	$(CC) -std=c11 $(WARN) -O2 -g -fPIC -shared -o $@ tests/faults/shim.c -ldl
 
 # Static checks: cppcheck and clang-tidy (.clang-tidy) on src/ and
-# include/; any finding fails.
+# include/; any finding fails.  Then .ci/cycles: no cycle between files
+# (their #include graph and their uses of each other's functions and
+# variables), and no use of a layer above: the library, the editor
+# without a terminal, the screen, the command line.
 LINT_SRC = $(LIB_SRC) $(TUI_SRC) $(CLI_SRC)
-lint:
+LIB_CORE_SRC = $(filter-out $(EDITOR_SRC),$(LIB_SRC))
+lint: $(BUILD)/config.h
+	sh .ci/cycles -Iinclude -Isrc -L "$(LIB_CORE_SRC)" -L "$(EDITOR_SRC)" \
+		-L "$(TUI_SRC)" -L "$(CLI_SRC)" $(LINT_SRC)
 	cppcheck --std=c11 --enable=warning,style,performance,portability \
-		--inline-suppr --quiet --error-exitcode=1 -Iinclude \
+		--inline-suppr --quiet --error-exitcode=1 -Iinclude -I$(BUILD) \
 		-D_XOPEN_SOURCE=700 $(LINT_SRC)
 	@# one file at a time: clang-tidy 14's analyzer carries state from one
 	@# file to the next and reports va_lists it has not seen started
 	@for f in $(LINT_SRC); do \
-		clang-tidy --quiet $$f -- -std=c11 -Iinclude -D_XOPEN_SOURCE=700 \
-			$(CURSES_CFLAGS) $(GSL_CFLAGS) $(UDUNITS_CFLAGS) || exit 1; \
+		clang-tidy --quiet $$f -- -std=c11 -Iinclude -I$(BUILD) -D_XOPEN_SOURCE=700 \
+			$(CURSES_CFLAGS) $(GSL_CFLAGS) $(UDUNITS_CFLAGS) $(NLOPT_CFLAGS) || exit 1; \
 	done
 
 # The man pages name the configured preset folder.

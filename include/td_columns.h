@@ -10,16 +10,17 @@
 #include "td_physics.h"
 #include "td_report.h"
 
-/* A column is input i (0 .. TD_NPARAM - 1) or result field f
- * (TD_NPARAM + f). */
-#define TD_NCOLUMN (TD_NPARAM + TD_NRFIELD)
+/* A column is one of the 18 inputs i (0 .. TD_NPARAM - 1), a result
+ * field f (TD_NPARAM + f), or an optional input i (TD_NRFIELD + i, i from
+ * TD_NPARAM): the order of the full output. */
+#define TD_NCOLUMN (TD_NINPUT + TD_NRFIELD)
 
 struct td_columns {
 	int n;
 	unsigned char col[TD_NCOLUMN];
 };
 
-/* Every input, then every result: the default. */
+/* The 18 inputs, the results, the optional inputs: the default. */
 void td_columns_all(struct td_columns *c);
 /* A comma-separated list of input keys and result names (the US or the
  * SI name of a result), each at most once, in the order wanted; blanks

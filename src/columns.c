@@ -14,14 +14,22 @@ td_columns_all(struct td_columns *c)
 		c->col[i] = (unsigned char)i;
 }
 
+/* The input of a column, or -1 for a result. */
+static int
+input_of(int col)
+{
+	return col < TD_NPARAM ? col : col >= TD_NPARAM + TD_NRFIELD ?
+	    col - TD_NRFIELD : -1;
+}
+
 /* The column of a name, or -1. */
 static int
 column_of(const char *name, size_t len)
 {
-	int id = td_param_findn(name, len);
+	int id = td_input_findn(name, len);
 
 	if (id >= 0)
-		return id;
+		return id < TD_NPARAM ? id : id + TD_NRFIELD;
 	for (int f = 0; f < TD_NRFIELD; f++)
 		for (int u = 0; u < 2; u++) {
 			const char *s = td_rfield_name(f, u ? TD_UNITS_SI : TD_UNITS_US);
@@ -58,13 +66,14 @@ td_columns_parse(struct td_columns *c, const char *list, char *msg,
 		col = column_of(b, (size_t)(e - b));
 		if (col < 0) {
 			const char *hint = td_param_suggest(name);
-			snprintf(msg, size, "--columns: unknown column '%s'%s%s%s; columns "
-			    "are the input keys and the results vertical_hz, roll_hz, "
-			    "roll_center_in, hunting_mph, roll_status, hunting_status, "
-			    "vertical_band, roll_band, hunting_margin, margin_status, "
-			    "onset_hz, wavelength_ft, restabilize_mph, "
-			    "kinematic_wavelength_ft (or their SI names)", name,
+			size_t n = (size_t)snprintf(msg, size, "--columns: unknown column "
+			    "'%s'%s%s%s; columns are the input keys and the results", name,
 			    hint ? " (did you mean '" : "", hint ? hint : "", hint ? "'?)" : "");
+			for (int f = 0; f < TD_NRFIELD && n < size; f++)
+				n += (size_t)snprintf(msg + n, size - n, "%s%s", f ? ", " : " ",
+				    td_rfields[f].name);
+			if (n < size)
+				snprintf(msg + n, size - n, " (or their SI names)");
 			return -1;
 		}
 		if (seen[col]) {
@@ -86,15 +95,14 @@ td_columns_header(const struct td_columns *c, enum td_units u, char *buf,
 	size_t n = 0;
 
 	for (int k = 0; k < c->n; k++) {
-		int col = c->col[k], w;
+		int col = c->col[k], in = input_of(col), w;
 		char sep = k + 1 < c->n ? ',' : '\n';
-		if (col < TD_NPARAM && u == TD_UNITS_SI &&
-		    td_dim_factor(td_params[col].dim) != 1)
-			w = snprintf(buf + n, size - n, "%s (%s)%c", td_params[col].key,
-			    td_dim_unit(td_params[col].dim, u), sep);
+		if (in >= 0 && u == TD_UNITS_SI && td_dim_factor(td_params[in].dim) != 1)
+			w = snprintf(buf + n, size - n, "%s (%s)%c", td_params[in].key,
+			    td_dim_unit(td_params[in].dim, u), sep);
 		else
-			w = snprintf(buf + n, size - n, "%s%c", col < TD_NPARAM ?
-			    td_params[col].key : td_rfield_name(col - TD_NPARAM, u), sep);
+			w = snprintf(buf + n, size - n, "%s%c", in >= 0 ?
+			    td_params[in].key : td_rfield_name(col - TD_NPARAM, u), sep);
 		if (w < 0 || (size_t)w >= size - n)
 			return 0;
 		n += (size_t)w;
@@ -153,15 +161,23 @@ td_columns_row_from(const struct td_columns *c, int k0, char *buf,
 		if (col < TD_NPARAM) {
 			if (r || !have_input || have_input[col])
 				n += put_input(buf + n, d, col, known);
+		} else if (col >= TD_NPARAM + TD_NRFIELD) {
+			/* (one not given is never in effect: no call for it) */
+			int in = col - TD_NRFIELD;
+			if (d->has[in - TD_NPARAM] && td_input_in_effect(d, in))
+				n += td_csv_input(buf + n, d, in);
 		} else {
-			const struct td_field_value *f = &fv[col - TD_NPARAM];
+			int rf = col - TD_NPARAM;
+			const struct td_field_value *f = &fv[rf];
 			if (!r) {
-				if (td_rfields[col - TD_NPARAM].is_text)
+				if (td_rfields[rf].is_text && !td_rfields[rf].is_bands)
 					n += put_str(buf + n, "error");
 			} else if (f->kind == 2) {
 				n += put_str(buf + n, f->s);
 			} else if (f->kind == 1) {
 				n += td_num_format(f->v, buf + n);
+			} else if (f->kind == TD_FIELD_BANDS) {
+				n += td_bands_cell(buf + n, r, d->units);
 			}
 		}
 		buf[n++] = ',';

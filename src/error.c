@@ -33,7 +33,7 @@ elide(char *dst, size_t room, const char *line, size_t len)
 	size_t tail = char_start(line, len - half + 3);
 
 	memcpy(dst, line, head);
-	memcpy(dst + head, "...", 3);
+	dst[head] = dst[head + 1] = dst[head + 2] = '.';
 	memcpy(dst + head + 3, line + tail, len - tail);
 	return head + 3 + (len - tail);
 }
@@ -153,7 +153,7 @@ td_safe_text(char *out, size_t size, const char *in, size_t len, size_t max)
 		i += cl;
 	}
 	if (i < len) {
-		memcpy(out + n, "...", 3);
+		out[n] = out[n + 1] = out[n + 2] = '.';
 		n += 3;
 	}
 	out[n] = '\0';

@@ -215,16 +215,27 @@ process_start(void)
 		p = strrchr(buf, ')');
 		for (int field = 2; p && field < 22; field++)
 			p = strchr(p + 1, ' ');
-		if (p && sscanf(p + 1, "%llu", &ticks) == 1) {
+		if (p) {
+			char *end;
+			errno = 0;
+			ticks = strtoull(p + 1, &end, 10);
+			if (errno || end == p + 1)
+				p = NULL;
+		}
+		if (p) {
 			FILE *s = fopen("/proc/stat", "re");
 			char line[256];
 			long hz = sysconf(_SC_CLK_TCK);
 			while (s && hz > 0 && fgets(line, sizeof(line), s)) {
+				char *end;
 				unsigned long long btime;
-				if (sscanf(line, "btime %llu", &btime) == 1) {
+				if (strncmp(line, "btime ", 6) != 0)
+					continue;
+				errno = 0;
+				btime = strtoull(line + 6, &end, 10);
+				if (!errno && end != line + 6)
 					start = (time_t)(btime + ticks / (unsigned long long)hz);
-					break;
-				}
+				break;
 			}
 			if (s)
 				fclose(s);

@@ -256,13 +256,18 @@ td_stream_table(const struct td_stream *s, FILE *in)
 	/* inputs not in the table are the base's on every row */
 	for (int i = 0; i < TD_NPARAM; i++)
 		td_csv_input(x.base_text[i], s->base, i);
+	/* the fast path sets the 18 inputs directly: not with optional
+	 * inputs, which td_design_set derives from */
 	x.fast = 1;
-	for (int c = 0; c < x.t.ncol; c++)
-		if (x.t.col_id[c] >= 0) {
-			x.base_text[x.t.col_id[c]][0] = '\0';
-			if (x.t.col_units[c] != TD_UNITS_US)
-				x.fast = 0;
-		}
+	for (int i = 0; i < TD_NOPT; i++)
+		x.fast &= !s->base->has[i];
+	for (int c = 0; c < x.t.ncol; c++) {
+		int id = x.t.col_id[c];
+		if (id >= TD_NPARAM || (id >= 0 && x.t.col_units[c] != TD_UNITS_US))
+			x.fast = 0;
+		if (id >= 0 && id < TD_NPARAM)
+			x.base_text[id][0] = '\0';
+	}
 	x.verbatim = x.fast && x.t.ncol == TD_NPARAM && x.cols.n > TD_NPARAM &&
 	    (s->base->units == TD_UNITS_US);
 	for (int c = 0; x.verbatim && c < TD_NPARAM; c++)
@@ -387,7 +392,7 @@ td_stream_sweep(const struct td_stream *s, const struct td_sweep *sw)
 	else
 		td_columns_all(&x.cols);
 	/* every input but the swept one is the same on each row */
-	x.segments = x.cols.n > TD_NPARAM;
+	x.segments = x.cols.n > TD_NPARAM && sw->id < TD_NPARAM;
 	for (int i = 0; i < TD_NPARAM; i++) {
 		size_t l = td_csv_input(x.base_text[i], s->base, i);
 		char *seg = i < sw->id ? x.before : x.after;

@@ -5,10 +5,9 @@
 # are wall-clock medians of BENCH_RUNS runs (default 5), the programs
 # taking turns, so that the ratios come from the same run on a shared
 # machine.
-#   TRUCKDYN=./truckdyn BENCH_COLUMNS=build/bench-columns sh tests/bench/throughput.sh
+#   TRUCKDYN=./truckdyn sh tests/bench/throughput.sh
 set -eu
 bin=${TRUCKDYN:-./truckdyn}
-cols=${BENCH_COLUMNS:-build/bench-columns}
 runs=${BENCH_RUNS:-5}
 src=$(cd "$(dirname "$0")/../.." && pwd)
 tmp=$(mktemp -d /tmp/truckdyn-bench.XXXXXX)
@@ -29,14 +28,8 @@ differ=$(diff "$tmp/ref.out" "$tmp/td.out" | grep -c '^<' || true)
 nan=$(grep -c NaN "$tmp/ref.out" || true)
 echo "thesis program (gfortran -O2) and truckdyn: $n designs, the four results differ in $differ ($nan unstable in roll: NaN in the thesis's program)"
 
-# --columns: the command line's option when it has one
-if "$bin" --help 2>/dev/null | grep -q -- '--columns'; then
-	four() { "$bin" --table "$tmp/designs.csv" --columns vertical_hz,roll_hz,roll_center_in,hunting_mph; }
-	how="--columns"
-else
-	four() { "$cols" "$tmp/designs.csv"; }
-	how="td_stream_table with 4 columns (--columns is not an option yet)"
-fi
+four() { "$bin" --table "$tmp/designs.csv" --columns vertical_hz,roll_hz,roll_center_in,hunting_mph; }
+how="--columns vertical_hz,roll_hz,roll_center_in,hunting_mph"
 
 now() { date +%s%N; }
 : >"$tmp/t.ref"; : >"$tmp/t.td"; : >"$tmp/t.four"
