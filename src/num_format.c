@@ -203,14 +203,17 @@ write_decimal(char *buf, int neg, uint64_t f, int e)
 			}
 		}
 	}
-	/* trailing zeros go to the exponent, eight at a time first */
-	while (end - p > 8 && memcmp(end - 8, "00000000", 8) == 0) {
-		end -= 8;
-		e += 8;
-	}
-	while (end[-1] == '0') {
-		end--;
-		e++;
+	/* trailing zeros go to the exponent, eight at a time first (most
+	 * numbers have none: one test) */
+	if (end[-1] == '0') {
+		while (end - p > 8 && memcmp(end - 8, "00000000", 8) == 0) {
+			end -= 8;
+			e += 8;
+		}
+		while (end[-1] == '0') {
+			end--;
+			e++;
+		}
 	}
 	nd = (int)(end - p);
 	point = nd + e; /* the value is in [10^(point-1), 10^point) */
@@ -279,7 +282,7 @@ td_num_format(double x, char *buf)
 		int mq = -Q_MIN + 1 - bq; /* v = c 2^-mq */
 		uint64_t c = C_MIN | t;
 		/* an integer below 2^53 is its own shortest decimal */
-		if (mq > 0 && mq < P && (c & ((UINT64_C(1) << mq) - 1)) == 0)
+		if ((unsigned)(mq - 1) < P - 1 && (c & ((UINT64_C(1) << mq) - 1)) == 0)
 			return write_decimal(buf, x < 0, c >> mq, 0);
 		shortest(-mq, c, &f, &e);
 	} else {
