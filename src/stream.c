@@ -142,7 +142,7 @@ table_compute(void *arg, struct batch *b)
 		}
 		/* anything else: the general reader, and its messages */
 		for (int c = 0; c < x->t.ncol; c++)
-			if (x->t.col_id[c] >= 0)
+			if (x->t.col_id[c] >= 0 && x->t.col_id[c] < TD_NPARAM)
 				known.dec[x->t.col_id[c]].ok = 0;
 		if (td_table_row(&x->t, s->base, line, len, &d, &r, have, msg,
 		    sizeof(msg)) == 0) {

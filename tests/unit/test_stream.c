@@ -217,6 +217,21 @@ test_record_cap(void **state)
 	}
 }
 
+/* Optional inputs as columns go the general way, quoted cells too. */
+static void
+test_optional_columns(void **state)
+{
+	struct run r;
+	(void)state;
+	table(&r, "car_weight,sidebearer_spacing,vertical_damping\n"
+	    "\"70000\",50,\n75000,,300\nbad,50,\n", NULL, 2, NULL);
+	assert_int_equal(r.rc, TD_EX_DATAERR);
+	assert_int_equal(lines(r.out), 4);
+	assert_non_null(strstr(r.out, "\n70000,"));
+	assert_non_null(strstr(r.err, "t.csv:4: car_weight = 'bad'"));
+	run_free(&r);
+}
+
 static void
 test_empty_and_blank_lines(void **state)
 {
@@ -374,6 +389,7 @@ main(void)
 		cmocka_unit_test(test_sweep_jobs_same_output),
 		cmocka_unit_test(test_quoted_line_breaks),
 		cmocka_unit_test(test_record_cap),
+		cmocka_unit_test(test_optional_columns),
 		cmocka_unit_test(test_empty_and_blank_lines),
 		cmocka_unit_test(test_pipe_read_as_it_comes),
 		cmocka_unit_test(test_columns_parse),
