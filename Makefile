@@ -18,7 +18,9 @@ WARN       = -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wf
 # The configured paths and the version live in $(BUILD)/config.h, which
 # is rewritten only when one of them changes: what uses them rebuilds.
 CPPFLAGS_TD = -Iinclude -I$(BUILD) -D_XOPEN_SOURCE=700
-ALL_CFLAGS = -std=c11 $(WARN) $(CPPFLAGS_TD) $(CPPFLAGS) $(CFLAGS)
+# --table and --sweep compute on threads.
+PTHREAD    = -pthread
+ALL_CFLAGS = -std=c11 $(WARN) $(CPPFLAGS_TD) $(CPPFLAGS) $(CFLAGS) $(PTHREAD)
 
 # ncursesw (the wide-character build); its own _XOPEN_SOURCE is ours already.
 CURSES_CFLAGS = $(filter-out -D_XOPEN_SOURCE=% -D_DEFAULT_SOURCE,$(shell $(PKG_CONFIG) --cflags ncursesw 2>/dev/null))
@@ -42,10 +44,11 @@ GMP_LIBS      = $(shell $(PKG_CONFIG) --libs gmp 2>/dev/null || echo -lgmp)
 LIB_LIBS = $(UDUNITS_LIBS) $(NLOPT_LIBS) $(GSL_LIBS) -lm
 
 # The library: physics, parameters, presets, reports.  No curses here.
-LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
+LIB_SRC = src/error.c src/params.c src/num.c src/num_format.c src/poly.c src/physics.c \
 	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
 	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
 	  src/units.c src/unitparse.c src/human.c src/typical.c src/table.c \
+	  src/columns.c src/stream.c src/batch.c \
 	  src/save.c src/builtin.c src/design.c src/fileformat.c $(OPT_SRC) \
 	  src/optional.c src/cases.c src/cases_run.c \
 	  src/spread.c src/tolerance.c src/tolerance_report.c \
@@ -116,7 +119,7 @@ $(LIB_A): $(LIB_OBJ)
 	$(AR) rcs $@ $(LIB_OBJ)
 
 $(BIN): $(CLI_OBJ) $(TUI_OBJ) $(LIB_A)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJ) $(TUI_OBJ) $(LIB_A) \
+	$(CC) $(CFLAGS) $(PTHREAD) $(LDFLAGS) -o $@ $(CLI_OBJ) $(TUI_OBJ) $(LIB_A) \
 		$(CURSES_LIBS) $(LIB_LIBS)
 
 run: all
@@ -159,6 +162,20 @@ $(MAP_TESTS): tests/unit/test_map.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_map.c $(LIB_A) \
 		$(CMOCKA_LIBS) $(LIB_LIBS)
 
+# The number reader and writer in bulk, and the table of powers of ten
+# the writer uses, made again and compared with the committed one.
+NUM_TESTS = $(BUILD)/num-tests
+$(NUM_TESTS): tests/unit/test_num.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_num.c $(LIB_A) \
+		$(CMOCKA_LIBS) $(LIB_LIBS)
+# The streamed --table and --sweep: threads, records, columns.
+STREAM_TESTS = $(BUILD)/stream-tests
+$(STREAM_TESTS): tests/unit/test_stream.c $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) -DSRCDIR='"$(CURDIR)"' $(LDFLAGS) -o $@ \
+		tests/unit/test_stream.c $(LIB_A) $(CMOCKA_LIBS) $(LIB_LIBS)
+GEN_POW10 = $(BUILD)/gen-pow10
+$(GEN_POW10): tests/unit/gen_pow10.c | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/gen_pow10.c
 # The robustness suites: unstable bands and optional inputs, load cases,
 # tolerances (one binary each).
 ROBUST_NAMES = bands cases tolerance
@@ -196,6 +213,9 @@ $(JSONCHECK): tests/jsoncheck.c | $(BUILD)
 
 check: test-deps all $(UNIT_BIN) $(UNITS_TESTS) $(JSONCHECK) $(MANKEYS) $(MANTYPICAL)
 	$(UNIT_BIN)
+	$(GEN_POW10) | cmp - src/num_pow10.h
+	$(NUM_TESTS)
+	$(STREAM_TESTS)
 	$(UNITS_TESTS)
 	TRUCKDYN=$(CURDIR)/$(BIN) MANTYPICAL=$(CURDIR)/$(MANTYPICAL) sh tests/e2e_units.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
@@ -213,6 +233,7 @@ check: test-deps all $(UNIT_BIN) $(UNITS_TESTS) $(JSONCHECK) $(MANKEYS) $(MANTYP
 		CC="$(CC)" CFLAGS="$(CFLAGS)" LDFLAGS="$(LDFLAGS)" sh tests/install.sh
 # The editor's tests, built before the recipe above runs.
 check: $(EDITOR_TESTS) $(FINITE_TESTS) $(SCREEN_TESTS) $(OPT_TESTS) $(MAP_TESTS) $(ROBUST_TESTS)
+check: $(NUM_TESTS) $(STREAM_TESTS) $(GEN_POW10)
 
 # The same suite built with AddressSanitizer and UBSan, in its own folder.
 SAN_FLAGS = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
@@ -235,13 +256,16 @@ BENCH_ROBUST = $(BUILD)/bench-robust
 $(BENCH_ROBUST): tests/bench/robust.c $(LIB_A) | $(BUILD)
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -g -o $@ tests/bench/robust.c $(LIB_A) $(LIB_LIBS)
 
+# Figures of the issues' targets: each line says the target and whether
+# it is met.  Needs gfortran (the thesis's program) and valgrind.
 bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_UNITS) $(BENCH_OPT) $(BENCH_ROBUST)
 	@sh .ci/deps bench
 	$(BENCH_BIN)
 	$(BENCH_UNITS)
 	$(BENCH_OPT)
 	BENCH_ROBUST=$(CURDIR)/$(BENCH_ROBUST) sh tests/bench/robust.sh
-	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/sweep.sh
+	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/throughput.sh
+	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/instructions.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/load.sh
 	BENCH_KEYS=$(CURDIR)/$(BENCH_KEYS) sh tests/bench/editor.sh
 
@@ -249,7 +273,7 @@ bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_UNITS) $(BENCH_OPT) $(BENCH_ROBUST
 # FUZZ_SECONDS; a crash, leak or sanitizer report fails.  The library is
 # built apart with the fuzzer's coverage; its preset folder is relative,
 # so that the editor target stays in its temporary folder.
-FUZZ_TARGETS = preset csv_row args roundtrip lineedit editor design
+FUZZ_TARGETS = preset csv_row args roundtrip lineedit editor design num
 FUZZ_SECONDS ?= 60
 FUZZ_CC   ?= clang
 FUZZ_SAN   = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer

@@ -12,6 +12,8 @@
 #include "td_paths.h"
 #include "td_preset.h"
 
+#include "td_columns.h"
+
 #include "cli.h"
 
 const char *cli_progname = "truckdyn";
@@ -116,18 +118,15 @@ cli_write_design(const struct options *o, const struct td_design *shown,
 	return 0;
 }
 
-int
-cli_write_row_fixed(const struct td_design *d, const struct td_results *r,
-    const unsigned char *have, char (*fixed)[TD_NUM_BUF])
+/* --columns, read again (cmd.c checked it), or NULL for every column. */
+const struct td_columns *
+cli_columns(const struct options *o, struct td_columns *c)
 {
-	char row[TD_CSV_ROW_MAX];
-	size_t n = td_csv_row_fixed(row, d, r, have, fixed);
-	return fwrite(row, 1, n, stdout) == n ? 0 : -1;
-}
+	char msg[512];
 
-int
-cli_write_row(const struct td_design *d, const struct td_results *r,
-    const unsigned char *have)
-{
-	return cli_write_row_fixed(d, r, have, NULL);
+	if (!o->columns)
+		return NULL;
+	if (td_columns_parse(c, o->columns, msg, sizeof(msg)) != 0)
+		cli_usage_error("%s", msg);
+	return c;
 }

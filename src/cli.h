@@ -15,8 +15,9 @@
 /* Every option, declared once in cmd.c; its bit goes in a mode's .takes. */
 enum cli_opt {
 	CLI_O_SET, CLI_O_FORMAT, CLI_O_WRITE, CLI_O_STEP, CLI_O_UNITS,
-	CLI_O_TARGET, CLI_O_PLOT_INPUT, CLI_O_PLOT_OUTPUT, CLI_O_NO_COLOR,
-	CLI_O_NO_MOUSE, CLI_O_HELP, CLI_O_VERSION, CLI_NOPT
+	CLI_O_TARGET, CLI_O_PLOT_INPUT, CLI_O_PLOT_OUTPUT, CLI_O_COLUMNS,
+	CLI_O_JOBS, CLI_O_NO_COLOR, CLI_O_NO_MOUSE, CLI_O_HELP, CLI_O_VERSION,
+	CLI_NOPT
 };
 #define CLI_OPT(o) (1u << (o))
 /* The options of every mode that starts from a design. */
@@ -44,6 +45,8 @@ struct options {
 	const char *plot_input;
 	const char *plot_output;
 	const char *target;
+	const char *columns;   /* --columns LIST, read by the mode */
+	int jobs;              /* --jobs N; 0: one a core */
 	double step_pct;
 	const char *sets[MAX_SETS];
 	int nsets;
@@ -122,13 +125,12 @@ void cli_load_design(const struct options *o, struct td_design *d,
 int cli_finish_output(void);
 /* Sets the units results are shown in (see cli.c). */
 void cli_show_units(const struct options *o, struct td_design *d);
+/* --columns (cmd_table.c): the columns chosen into *c, or NULL for all. */
+struct td_columns;
+const struct td_columns *cli_columns(const struct options *o,
+    struct td_columns *c);
 /* --write, in --units or else the preset's own units. */
 int cli_write_design(const struct options *o, const struct td_design *shown,
     enum td_units file_units);
-/* One CSV row on standard output; fixed as td_csv_row_fixed. */
-int cli_write_row(const struct td_design *d, const struct td_results *r,
-    const unsigned char *have);
-int cli_write_row_fixed(const struct td_design *d, const struct td_results *r,
-    const unsigned char *have, char (*fixed)[TD_NUM_BUF]);
 
 #endif

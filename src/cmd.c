@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "td_cli.h"
+#include "td_columns.h"
 #include "td_error.h"
 #include "td_paths.h"
 
@@ -79,6 +80,31 @@ read_units(struct options *o, const char *arg)
 	o->units_set = 1;
 }
 
+/* --columns: checked here, so that a wrong name is a usage error before
+ * anything runs; the mode reads the list again. */
+static void
+read_columns(struct options *o, const char *arg)
+{
+	struct td_columns c;
+	char msg[512];
+
+	if (td_columns_parse(&c, arg, msg, sizeof(msg)) != 0)
+		cli_usage_error("%s", msg);
+	o->columns = arg;
+}
+
+static void
+read_jobs(struct options *o, const char *arg)
+{
+	char *end;
+	long n = strtol(arg, &end, 10);
+
+	if (end == arg || *end || n < 1 || n > 64)
+		cli_usage_error("--jobs takes a number of threads from 1 to 64, got '%s'",
+		    arg);
+	o->jobs = (int)n;
+}
+
 static void print_help(void);
 
 static void
@@ -118,6 +144,11 @@ const struct cli_option cli_options[CLI_NOPT] = {
 	  NULL, 0, NULL, AT(target) },
 	[CLI_O_PLOT_INPUT] = { "plot-input", NULL, 0, "KEY", NULL, 0, NULL,
 	  AT(plot_input) },
+	[CLI_O_COLUMNS] = { "columns", NULL, 0, "LIST",
+	  "--table, --sweep: these columns only (keys, results)",
+	  0, read_columns, 0 },
+	[CLI_O_JOBS] = { "jobs", NULL, 0, "N",
+	  "--table, --sweep: threads (default: one a core)", 0, read_jobs, 0 },
 	[CLI_O_PLOT_OUTPUT] = { "plot-output", NULL, 0, "RESULT", NULL, 0, NULL,
 	  AT(plot_output) },
 	[CLI_O_NO_COLOR] = { "no-color", "no-colour", 0, NULL,

@@ -307,6 +307,10 @@ td_param_parse_in(int id, const char *text, size_t len, enum td_units bare,
 	enum td_units given;
 	int rc;
 
+	/* A bare number in the thesis's units (most cells of a table): no
+	 * unit to look for, and the same result as below. */
+	if (bare == TD_UNITS_US && td_num_parse(text, len, out) == TD_NUM_OK)
+		return td_param_check(id, *out, msg, size);
 	shown(txt, text, len);
 	if ((rc = value_parse(p->key, p->dim, p->unit, p->si_unit, text, len,
 	    bare, out, &given, why, sizeof(why))) != 0) {

@@ -1,6 +1,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "td_error.h"
 #include "td_report.h"
 #include "td_table.h"
 
@@ -46,8 +47,11 @@ td_table_header(struct td_table *t, char *line, size_t len,
 			if (id >= 0) {
 				if (td_unit_lookup(par + 1, (size_t)(p + l - 2 - par), &dim,
 				    &t->col_units[c]) != 0 || dim != td_params[id].dim) {
-					snprintf(msg, size, "column '%.*s': %s takes %s or %s",
-					    (int)(l < 60 ? l : 60), p, td_params[id].key,
+					char cell[256];
+					/* a quoted cell may hold a line break */
+					td_safe_text(cell, sizeof(cell), p, l, 60);
+					snprintf(msg, size, "column '%s': %s takes %s or %s",
+					    cell, td_params[id].key,
 					    td_dim_unit(td_params[id].dim, TD_UNITS_US),
 					    td_dim_unit(td_params[id].dim, TD_UNITS_SI));
 					return -1;
@@ -64,9 +68,9 @@ td_table_header(struct td_table *t, char *line, size_t len,
 		if (id < 0 && td_is_result_column(p, l))
 			continue;
 		{
-			char key[64];
+			char key[256];
 			const char *hint;
-			snprintf(key, sizeof(key), "%.*s", (int)(l < 60 ? l : 60), p);
+			td_safe_text(key, sizeof(key), p, l, 60);
 			hint = id >= 0 ? NULL : td_param_suggest(key);
 			snprintf(msg, size, "%s column '%s'%s%s%s",
 			    id >= 0 ? "duplicate" : "unknown", key,
