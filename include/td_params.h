@@ -217,6 +217,16 @@ int td_param_findn(const char *key, size_t len);
  * nothing is close. */
 const char *td_param_suggest(const char *key);
 
+/* Whether value lies in the range of input p: td_param_check's test,
+ * without a message, for the loops that check many values. */
+static inline int
+td_param_ok(const struct td_param *p, double value)
+{
+	if (!(value >= p->min && value <= p->max))
+		return p->kind == TD_GE0 && value == 0;
+	return p->kind != TD_INT || value == (double)(long long)value;
+}
+
 /* Checks one value against the declaration.  Returns 0 when valid; else
  * writes "KEY = VALUE is ...; allowed: RANGE" into msg and returns -1. */
 int td_param_check(int id, double value, char *msg, size_t size);
@@ -250,5 +260,9 @@ void td_msg_value(double v, double a, double b, char *buf);
  * unsprung weight less than the truck weight, each band's lower limit
  * below its upper one).  Same contract as td_param_check. */
 int td_design_check(const struct td_design *d, char *msg, size_t size);
+/* Only the rules that join two inputs (the unsprung weight below the
+ * truck weight): what td_design_check adds to the checks of each value.
+ * Same contract. */
+int td_design_check_joins(const struct td_design *d, char *msg, size_t size);
 
 #endif

@@ -32,6 +32,12 @@ td_design_check(const struct td_design *d, char *msg, size_t size)
 			return -1;
 		}
 	}
+	return td_design_check_joins(d, msg, size);
+}
+
+int
+td_design_check_joins(const struct td_design *d, char *msg, size_t size)
+{
 	if (!(d->v[TD_P_UNSPRUNG_WEIGHT] < d->v[TD_P_TRUCK_WEIGHT])) {
 		char u[TD_NUM_BUF], t[TD_NUM_BUF];
 		double uw = d->v[TD_P_UNSPRUNG_WEIGHT], tw = d->v[TD_P_TRUCK_WEIGHT];

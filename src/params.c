@@ -174,25 +174,8 @@ td_param_check(int id, double value, char *msg, size_t size)
 {
 	const struct td_param *p = &td_params[id];
 	char range[128], given[TD_NUM_BUF];
-	int ok;
 
-	if (!isfinite(value)) {
-		ok = 0;
-	} else {
-		switch (p->kind) {
-		case TD_INT:
-			ok = value >= p->min && value <= p->max &&
-			    value == floor(value);
-			break;
-		case TD_GE0:
-			ok = value == 0 || (value >= p->min && value <= p->max);
-			break;
-		default:
-			ok = value >= p->min && value <= p->max;
-			break;
-		}
-	}
-	if (ok)
+	if (td_param_ok(p, value))
 		return 0;
 	td_msg_value(value, p->min, p->max, given);
 	td_param_range(id, range, sizeof(range));

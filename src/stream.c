@@ -18,12 +18,40 @@
 
 #define TABLE_BYTES 16384   /* input bytes a batch, beyond one record */
 #define SWEEP_ROWS 512      /* sweep rows a batch */
+#define DIRECT_BYTES 32768  /* a batch's rows written past stdio */
 
 int
 td_stream_cores(void)
 {
 	long n = sysconf(_SC_NPROCESSORS_ONLN);
 	return n < 1 ? 1 : n > MAX_JOBS ? MAX_JOBS : (int)n;
+}
+
+/* Writes a batch's rows straight to the output's file, after what stdio
+ * holds: one write() a batch, and no copy into stdio's buffer (which
+ * cost as much as a number a row).  Where the stream has no file, or a
+ * write fails, the rest goes through stdio, which then meets the same
+ * error and keeps it for the caller's ferror(). */
+static void
+put_rows(FILE *f, const char *p, size_t n)
+{
+	int fd = fileno(f);
+
+	/* small batches (few columns) are gathered by stdio into larger
+	 * writes */
+	if (n >= DIRECT_BYTES && fd >= 0 && fflush(f) == 0) {
+		while (n > 0) {
+			ssize_t w = write(fd, p, n);
+			if (w < 0 && errno == EINTR)
+				continue;
+			if (w <= 0)
+				break;
+			p += w;
+			n -= (size_t)w;
+		}
+	}
+	if (n > 0)
+		fwrite(p, 1, n, f);
 }
 
 /* Writes a batch's rows and messages.  Returns non-zero to stop: the
@@ -33,7 +61,7 @@ emit_batch(const struct td_stream *s, struct batch *b, int *errors)
 {
 	*errors += b->errors;
 	if (b->out.len)
-		fwrite(b->out.p, 1, b->out.len, s->out);
+		put_rows(s->out, b->out.p, b->out.len);
 	if (b->err.len)
 		fwrite(b->err.p, 1, b->err.len, s->err);
 	if (b->oom) {
@@ -101,6 +129,23 @@ fast_row(const struct td_table *t, const char *line, size_t len,
 	return 1 + canon;
 }
 
+/* The check of a fast row: only its own cells can be out of range (the
+ * base design was checked when it was read, and the fast path has no
+ * optional inputs), and the rules that join two inputs.  0 when the row
+ * is valid; else the general reader says why. */
+static int
+fast_check(const struct td_table *t, const struct td_design *d)
+{
+	char msg[8];
+
+	for (int c = 0; c < t->ncol; c++) {
+		int id = t->col_id[c];
+		if (id >= 0 && !td_param_ok(&td_params[id], d->v[id]))
+			return -1;
+	}
+	return td_design_check_joins(d, msg, sizeof(msg));
+}
+
 static void
 table_compute(void *arg, struct batch *b)
 {
@@ -127,7 +172,7 @@ table_compute(void *arg, struct batch *b)
 			break;
 		fast = x->fast ? fast_row(&x->t, line, len, &d, known.dec) : 0;
 
-		if (fast && td_design_check(&d, msg, sizeof(msg)) == 0) {
+		if (fast && fast_check(&x->t, &d) == 0) {
 			td_compute(&d, &r);
 			if (fast == 2 && x->verbatim) {
 				/* the inputs as they are, then the results */
