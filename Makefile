@@ -14,6 +14,14 @@ BUILD     ?= build
 BIN       ?= truckdyn
 
 CFLAGS    ?= -O2 -g
+# Build lines are quiet ("  CC      src/physics.c"); V=1 shows each full
+# command, and the whole output of each test suite.
+V         ?= 0
+ifeq ($(V),1)
+say =
+else
+say = @printf '  %-7s %s\n' '$(1)' '$(2)';
+endif
 WARN       = -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wformat=2
 # The configured paths and the version live in $(BUILD)/config.h, which
 # is rewritten only when one of them changes: what uses them rebuilds.
@@ -44,7 +52,7 @@ LIB_LIBS = $(UDUNITS_LIBS) $(NLOPT_LIBS) $(GSL_LIBS) -lm
 # The library: physics, parameters, presets, reports.  No curses here.
 LIB_SRC = src/error.c src/params.c src/num.c src/poly.c src/physics.c \
 	  src/eigen.c src/preset.c src/report.c src/csv.c src/paths.c src/sens.c \
-	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c \
+	  src/args.c src/solve.c src/analysis.c src/plot.c src/plottext.c src/compare.c src/origin.c \
 	  src/units.c src/unitparse.c src/human.c src/typical.c src/table.c \
 	  src/save.c src/builtin.c src/design.c src/fileformat.c $(OPT_SRC) \
 	  src/optional.c src/cases.c src/cases_run.c \
@@ -75,7 +83,7 @@ UNIT_BIN = $(BUILD)/unit-tests
 EDITOR_TEST_SRC = tests/unit/run.c $(sort $(wildcard tests/unit/editor/*.c))
 BENCH_BIN = $(BUILD)/bench
 
-.PHONY: all deps test-deps run check unit e2e sanitize bench install uninstall clean lint
+.PHONY: all deps test-deps run check test unit e2e sanitize bench install uninstall clean lint
 .PHONY: fuzz fuzz-lib fuzz-regress
 
 all: deps $(BIN)
@@ -87,7 +95,7 @@ test-deps:
 	@sh .ci/deps check
 
 $(BUILD)/%.o: src/%.c | $(BUILD)/config.h
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) $(NLOPT_CFLAGS) -MMD -MP -c $< -o $@
+	$(call say,CC,$<)$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) $(NLOPT_CFLAGS) -MMD -MP -c $< -o $@
 
 .PHONY: FORCE
 $(BUILD)/config.h: FORCE | $(BUILD)
@@ -98,65 +106,65 @@ $(BUILD)/config.h: FORCE | $(BUILD)
 # The shipped presets, built into the binary.
 PRESETS = $(wildcard presets/*.truck)
 $(BUILD)/presets.c: $(PRESETS) src/embed.sh | $(BUILD)
-	sh src/embed.sh $(PRESETS) >$@.new && mv $@.new $@
+	$(call say,GEN,$@)sh src/embed.sh $(PRESETS) >$@.new && mv $@.new $@
 $(BUILD)/presets.o: $(BUILD)/presets.c
-	$(CC) $(ALL_CFLAGS) -c $< -o $@
+	$(call say,CC,$<)$(CC) $(ALL_CFLAGS) -c $< -o $@
 
 $(BUILD)/unitparse.o: src/unitparse.c | $(BUILD)/config.h
-	$(CC) $(ALL_CFLAGS) $(UDUNITS_CFLAGS) -MMD -MP -c $< -o $@
+	$(call say,CC,$<)$(CC) $(ALL_CFLAGS) $(UDUNITS_CFLAGS) -MMD -MP -c $< -o $@
 
 $(TUI_OBJ): $(BUILD)/%.o: src/%.c | $(BUILD)/config.h
-	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) -MMD -MP -c $< -o $@
+	$(call say,CC,$<)$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) -MMD -MP -c $< -o $@
 
 $(BUILD):
-	mkdir -p $(BUILD)
+	@mkdir -p $(BUILD)
 
 $(LIB_A): $(LIB_OBJ)
-	rm -f $@
-	$(AR) rcs $@ $(LIB_OBJ)
+	@rm -f $@
+	$(call say,AR,$@)$(AR) rcs $@ $(LIB_OBJ)
 
 $(BIN): $(CLI_OBJ) $(TUI_OBJ) $(LIB_A)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJ) $(TUI_OBJ) $(LIB_A) \
+	$(call say,LD,$@)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJ) $(TUI_OBJ) $(LIB_A) \
 		$(CURSES_LIBS) $(LIB_LIBS)
 
 run: all
 	./$(BIN)
 
 $(UNIT_BIN): $(UNIT_SRC) tests/unit/unit.h $(wildcard tests/unit/lib/*.h) $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -Itests/unit -DUNIT_NAME='"truckdyn library"' \
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -Itests/unit -DUNIT_NAME='"truckdyn library"' \
 		-DSRCDIR='"$(CURDIR)"' -o $@ $(UNIT_SRC) $(LIB_A) \
 		$(CMOCKA_LIBS) $(JANSSON_LIBS) $(LIB_LIBS)
 
 EDITOR_TESTS = $(BUILD)/editor-tests
 $(EDITOR_TESTS): $(EDITOR_TEST_SRC) tests/unit/unit.h $(wildcard tests/unit/editor/*.h) $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -Itests/unit -DUNIT_NAME='"truckdyn editor"' -o $@ \
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(LDFLAGS) -Itests/unit -DUNIT_NAME='"truckdyn editor"' -o $@ \
 		$(EDITOR_TEST_SRC) $(LIB_A) $(CMOCKA_LIBS) $(LIB_LIBS)
 
 # Units, numbers for people and plausibility, checked against exact
 # rational arithmetic (GMP).
 UNITS_TESTS = $(BUILD)/units-tests
 $(UNITS_TESTS): tests/unit/test_units.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_units.c $(LIB_A) \
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_units.c $(LIB_A) \
 		$(CMOCKA_LIBS) $(GMP_LIBS) $(LIB_LIBS)
 
 MANTYPICAL = $(BUILD)/mantypical
 $(MANTYPICAL): tests/mantypical.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mantypical.c $(LIB_A) $(LIB_LIBS)
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mantypical.c $(LIB_A) $(LIB_LIBS)
 
 # Every result finite over the whole allowed range of the inputs.
 FINITE_TESTS = $(BUILD)/finite-tests
 $(FINITE_TESTS): tests/unit/test_finite.c tests/unit/finite_check.h $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_finite.c $(LIB_A) \
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_finite.c $(LIB_A) \
 		$(CMOCKA_LIBS) $(LIB_LIBS)
 
 OPT_TESTS = $(BUILD)/optimize-tests
 $(OPT_TESTS): tests/unit/test_optimize.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_optimize.c $(LIB_A) \
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_optimize.c $(LIB_A) \
 		$(CMOCKA_LIBS) $(LIB_LIBS)
 
 MAP_TESTS = $(BUILD)/map-tests
 $(MAP_TESTS): tests/unit/test_map.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_map.c $(LIB_A) \
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_map.c $(LIB_A) \
 		$(CMOCKA_LIBS) $(LIB_LIBS)
 
 # The robustness suites: unstable bands and optional inputs, load cases,
@@ -164,53 +172,69 @@ $(MAP_TESTS): tests/unit/test_map.c $(LIB_A) | $(BUILD)
 ROBUST_NAMES = bands cases tolerance
 ROBUST_TESTS = $(ROBUST_NAMES:%=$(BUILD)/test-%)
 $(ROBUST_TESTS): $(BUILD)/test-%: tests/unit/test_%.c tests/unit/robust_test.h $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -DSRCDIR='"$(CURDIR)"' $(LDFLAGS) -o $@ $< \
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -DSRCDIR='"$(CURDIR)"' $(LDFLAGS) -o $@ $< \
 		$(LIB_A) $(CMOCKA_LIBS) $(JANSSON_LIBS) $(LIB_LIBS)
 
 SCREEN_TESTS = $(BUILD)/screen-tests
 $(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
 		tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) \
 		$(CMOCKA_LIBS) $(CURSES_LIBS) $(LIB_LIBS)
 
 BENCH_KEYS = $(BUILD)/bench-keys
 $(BENCH_KEYS): tests/bench/keystroke.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
 		tests/bench/keystroke.c $(TUI_OBJ) $(LIB_A) \
 		$(CURSES_LIBS) $(LIB_LIBS)
 
 unit: test-deps $(UNIT_BIN)
 	$(UNIT_BIN)
 
-e2e: test-deps all $(JSONCHECK) $(MANKEYS)
-	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
-		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
-
 MANKEYS = $(BUILD)/mankeys
 $(MANKEYS): tests/mankeys.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mankeys.c $(LIB_A) $(LIB_LIBS)
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/mankeys.c $(LIB_A) $(LIB_LIBS)
+
+# The table of modes and options, printed for the tests: the README's
+# table of which mode takes which option, and the options truckdyn(1)
+# must list.  Linked with the command line's own objects but main.o.
+CLITABLE = $(BUILD)/clitable
+$(CLITABLE): tests/clitable.c $(filter-out $(BUILD)/main.o,$(CLI_OBJ)) $(TUI_OBJ) $(LIB_A) | $(BUILD)
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) -Isrc $(LDFLAGS) -o $@ tests/clitable.c \
+		$(filter-out $(BUILD)/main.o,$(CLI_OBJ)) $(TUI_OBJ) $(LIB_A) \
+		$(CURSES_LIBS) $(LIB_LIBS)
 
 JSONCHECK = $(BUILD)/jsoncheck
 $(JSONCHECK): tests/jsoncheck.c | $(BUILD)
-	$(CC) $(ALL_CFLAGS) -o $@ tests/jsoncheck.c $(JANSSON_LIBS)
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) -o $@ tests/jsoncheck.c $(JANSSON_LIBS)
 
-check: test-deps all $(UNIT_BIN) $(UNITS_TESTS) $(JSONCHECK) $(MANKEYS) $(MANTYPICAL)
-	$(UNIT_BIN)
-	$(UNITS_TESTS)
-	TRUCKDYN=$(CURDIR)/$(BIN) MANTYPICAL=$(CURDIR)/$(MANTYPICAL) sh tests/e2e_units.sh
+e2e: test-deps all $(JSONCHECK) $(MANKEYS) $(CLITABLE)
 	TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
-		MANKEYS=$(CURDIR)/$(MANKEYS) sh tests/e2e.sh
-	$(EDITOR_TESTS)
-	for t in $(ROBUST_TESTS); do $$t || exit 1; done
-	$(FINITE_TESTS)
-	$(OPT_TESTS)
-	$(MAP_TESTS)
-	$(SCREEN_TESTS)
-	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/tmux.sh
-	$(MAKE) --no-print-directory fuzz-regress
-	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/faults.sh
-	MAKE="$(MAKE) --no-print-directory" BUILD=$(BUILD) BIN=$(BIN) \
+		MANKEYS=$(CURDIR)/$(MANKEYS) CLITABLE=$(CURDIR)/$(CLITABLE) sh tests/e2e.sh
+
+# Every suite runs, each summed up on one line (its output in
+# $(BUILD)/check/NAME.log; all of it on screen with V=1), then the total.
+SUITE = @V=$(V) sh tests/suite.sh $(BUILD)/check
+check: test-deps all $(UNIT_BIN) $(UNITS_TESTS) $(JSONCHECK) $(MANKEYS) $(MANTYPICAL) $(CLITABLE)
+	@rm -rf $(BUILD)/check
+	$(SUITE) unit-lib $(UNIT_BIN)
+	$(SUITE) units $(UNITS_TESTS)
+	$(SUITE) e2e-units env TRUCKDYN=$(CURDIR)/$(BIN) MANTYPICAL=$(CURDIR)/$(MANTYPICAL) sh tests/e2e_units.sh
+	$(SUITE) e2e env TRUCKDYN=$(CURDIR)/$(BIN) JSONCHECK=$(CURDIR)/$(JSONCHECK) \
+		MANKEYS=$(CURDIR)/$(MANKEYS) CLITABLE=$(CURDIR)/$(CLITABLE) sh tests/e2e.sh
+	$(SUITE) unit-editor $(EDITOR_TESTS)
+	@for t in $(ROBUST_NAMES); do \
+		V=$(V) sh tests/suite.sh $(BUILD)/check $$t $(BUILD)/test-$$t; done
+	$(SUITE) finite $(FINITE_TESTS)
+	$(SUITE) optimize $(OPT_TESTS)
+	$(SUITE) map $(MAP_TESTS)
+	$(SUITE) screen $(SCREEN_TESTS)
+	$(SUITE) tmux env TRUCKDYN=$(CURDIR)/$(BIN) CLITABLE=$(CURDIR)/$(CLITABLE) sh tests/tmux.sh
+	$(SUITE) fuzz-replay $(MAKE) --no-print-directory fuzz-regress
+	$(SUITE) faults env TRUCKDYN=$(CURDIR)/$(BIN) sh tests/faults.sh
+	$(SUITE) install env MAKE="$(MAKE) --no-print-directory" BUILD=$(BUILD) BIN=$(BIN) \
 		CC="$(CC)" CFLAGS="$(CFLAGS)" LDFLAGS="$(LDFLAGS)" sh tests/install.sh
+	@sh tests/suite.sh --total $(BUILD)/check
+test: check
 # The editor's tests, built before the recipe above runs.
 check: $(EDITOR_TESTS) $(FINITE_TESTS) $(SCREEN_TESTS) $(OPT_TESTS) $(MAP_TESTS) $(ROBUST_TESTS)
 
@@ -221,19 +245,19 @@ sanitize:
 		CFLAGS="$(SAN_FLAGS)" LDFLAGS="$(SAN_FLAGS)"
 
 $(BENCH_BIN): tests/bench/bench.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -o $@ tests/bench/bench.c $(LIB_A) $(LIB_LIBS)
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -o $@ tests/bench/bench.c $(LIB_A) $(LIB_LIBS)
 
 BENCH_UNITS = $(BUILD)/bench-units
 $(BENCH_UNITS): tests/bench/units.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) -O2 -o $@ tests/bench/units.c $(LIB_A) $(LIB_LIBS)
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) -O2 -o $@ tests/bench/units.c $(LIB_A) $(LIB_LIBS)
 
 BENCH_OPT = $(BUILD)/bench-optimize
 $(BENCH_OPT): tests/bench/optimize.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) -O2 -o $@ tests/bench/optimize.c $(LIB_A) $(LIB_LIBS)
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) -O2 -o $@ tests/bench/optimize.c $(LIB_A) $(LIB_LIBS)
 
 BENCH_ROBUST = $(BUILD)/bench-robust
 $(BENCH_ROBUST): tests/bench/robust.c $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -g -o $@ tests/bench/robust.c $(LIB_A) $(LIB_LIBS)
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -O2 -g -o $@ tests/bench/robust.c $(LIB_A) $(LIB_LIBS)
 
 bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_UNITS) $(BENCH_OPT) $(BENCH_ROBUST)
 	@sh .ci/deps bench
@@ -260,7 +284,7 @@ fuzz-lib:
 		PRESETDIR=fuzz-system-presets \
 		CFLAGS="-O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link" $(FUZZ_LIB)
 $(FUZZ_BINS): build/fuzz/fuzz_%: tests/fuzz/fuzz_%.c fuzz-lib
-	$(FUZZ_CC) $(ALL_CFLAGS) -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $< \
+	$(call say,LD,$@)$(FUZZ_CC) $(ALL_CFLAGS) -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $< \
 		$(FUZZ_LIB) $(LIB_LIBS)
 fuzz: $(FUZZ_BINS)
 	sh tests/fuzz/run.sh $(FUZZ_SECONDS) $(FUZZ_TARGETS)
@@ -269,7 +293,8 @@ fuzz: $(FUZZ_BINS)
 # a plain driver built with $(CC): no clang needed.
 REPLAY_BINS = $(FUZZ_TARGETS:%=$(BUILD)/replay_%)
 $(REPLAY_BINS): $(BUILD)/replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c tests/unit/finite_check.h $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< tests/fuzz/replay.c $(LIB_A) $(LIB_LIBS)
+	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< tests/fuzz/replay.c $(LIB_A) $(LIB_LIBS)
+check: $(REPLAY_BINS)
 fuzz-regress: $(REPLAY_BINS)
 	@for t in $(FUZZ_TARGETS); do \
 		set -- tests/fuzz/corpus/$$t; \
@@ -284,7 +309,7 @@ FAULT_SHIM = build/faults/shim.so
 check: $(FAULT_SHIM)
 $(FAULT_SHIM): tests/faults/shim.c
 	@mkdir -p build/faults
-	$(CC) -std=c11 $(WARN) -O2 -g -fPIC -shared -o $@ tests/faults/shim.c -ldl
+	$(call say,LD,$@)$(CC) -std=c11 $(WARN) -O2 -g -fPIC -shared -o $@ tests/faults/shim.c -ldl
 
 # Static checks: cppcheck and clang-tidy (.clang-tidy) on src/ and
 # include/; any finding fails.  Then .ci/cycles: no cycle between files
