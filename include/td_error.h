@@ -46,4 +46,10 @@ size_t td_edit_distance(const char *a, const char *b);
 size_t td_safe_text(char *out, size_t size, const char *in, size_t len,
     size_t max);
 
+/* "; use a decimal point: 0.05" when text[0..len) is a number written
+ * with a decimal comma ("0,05", "-1693,9"), else "": for the end of a
+ * message about a bad number.  Returns buf (size bytes) or "". */
+const char *td_comma_hint(const char *text, size_t len, char *buf,
+    size_t size);
+
 #endif

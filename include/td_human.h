@@ -57,6 +57,16 @@ size_t td_decimal_text(const struct td_decimal *dec, char *buf, size_t size);
  * holds TD_NUM_BUF bytes.  Returns the length. */
 size_t td_num_fit(double x, int width, char *buf);
 
+/* The most significant digits a number for people carries: 7, what a
+ * single-precision instrument or a printed table shows. */
+#define TD_PEOPLE_DIGITS 7
+/* x for a column of width of a text report: rounded to 7 significant
+ * digits, with dec decimals (trailing zeros kept, as the thesis prints
+ * its results: 1.200) or fewer where the 7 digits run out; dec < 0 for
+ * the value's own shortest digits.  Fitted by td_num_fit when still too
+ * wide.  buf holds TD_NUM_BUF bytes.  Returns the length. */
+size_t td_num_column(double x, int dec, int width, char *buf);
+
 /* x with at most 6 significant digits, for messages: 1693.9, 0.0035809,
  * 3.5809e9, 1e12 (plain from 1e-4 to below 1e6).  An infinity is
  * "infinite", a NaN "undefined".  buf holds TD_NUM_BUF bytes.  Returns the

@@ -231,6 +231,15 @@ int td_param_parse(int id, const char *text, size_t len, double *out,
  * --table's own units). */
 int td_param_parse_in(int id, const char *text, size_t len,
     enum td_units bare, double *out, char *msg, size_t size);
+/* A value of dimension dim whose own units are label and si_label
+ * (an input's, or a result's: "mph" and "km/h"), with an optional unit
+ * as td_param_parse_in reads it, but no range check: the ends of a
+ * --sweep, a --target, a --locus speed.  what names the key in messages
+ * about the unit.  Returns 0 and *out in the thesis's units, or -1 with
+ * "'TEXT': reason" in msg. */
+int td_value_parse_in(const char *what, enum td_dim dim, const char *label,
+    const char *si_label, const char *text, size_t len, enum td_units bare,
+    double *out, char *msg, size_t size);
 /* The unit of input id in a unit system ("lb/in/truck", "N/mm/truck"). */
 const char *td_param_unit(int id, enum td_units u);
 /* A limit's key in units u: max_speed_mph is max_speed_kmh in SI output. */

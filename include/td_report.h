@@ -124,12 +124,55 @@ void td_sens_csv(FILE *f, const struct td_sens_row *rows, int n);
 void td_sens_json(FILE *f, const struct td_design *d,
     const struct td_sens_row *rows, int n, double step_pct);
 
-/* Two designs side by side: the inputs and limits that differ, and every
- * result with its change and band states. */
 enum td_format { TD_FMT_TEXT, TD_FMT_CSV, TD_FMT_JSON, TD_FMT_MARKDOWN };
+
+/* Where a design came from, for a report: its source (a path,
+ * "built-in", "built-in:NAME") and the inputs changed after it was read,
+ * in the order they were given (the command line's --set).  Text and
+ * Markdown say "presets/lightweight.truck, with lateral_spring_rate=3600,
+ * truck_weight=11500", each value as the report shows it (in the design's
+ * units, at most 7 significant digits); JSON has "source" and
+ * "overrides", an object of the values in full (origin.c). */
+struct td_origin {
+	const char *source;
+	int n;
+	int id[TD_NINPUT];
+};
+/* The longest text of an origin. */
+#define TD_ORIGIN_MAX 8192
+/* The origin of a design read from source and not changed. */
+void td_origin_init(struct td_origin *o, const char *source);
+/* Records that input id was changed (again: it keeps its place). */
+void td_origin_add(struct td_origin *o, int id);
+/* The text; returns its length (cut to fit size). */
+size_t td_origin_text(const struct td_origin *o, const struct td_design *d,
+    char *buf, size_t size);
+/* "source": "...", "overrides": {"key": value, ...} (no braces around). */
+void td_origin_json(FILE *f, const struct td_origin *o,
+    const struct td_design *d);
+
+/* Two designs side by side: the inputs and limits that differ, and every
+ * result with its change and band states (compare.c), in any format; the
+ * hunting state in words in text and Markdown ("has a critical speed"). */
+void td_compare_report_from(FILE *f, enum td_format fmt,
+    const struct td_design *a, const struct td_origin *oa,
+    const struct td_design *b, const struct td_origin *ob);
+/* The same, each design unchanged since it was read from its source. */
 void td_compare_report(FILE *f, enum td_format fmt,
     const struct td_design *a, const char *src_a,
     const struct td_design *b, const char *src_b);
+
+/* The sensitivity table in any format, with the design's origin (NULL:
+ * none said): text and Markdown say it on a Source line, JSON in
+ * "source" and "overrides". */
+void td_sens_report(FILE *f, enum td_format fmt, const struct td_design *d,
+    const struct td_sens_row *rows, int n, double step_pct,
+    const struct td_origin *o);
+/* The Markdown table of the sensitivity rows, the levers in bold. */
+void td_sens_markdown_table(FILE *f, const struct td_sens_row *rows, int n);
+/* Text for Markdown: the characters that would break a table or start
+ * markup are escaped. */
+void td_md_text(FILE *f, const char *s);
 
 /* The design report in Markdown: inputs, results with bands and margin,
  * the sensitivity table at +-10 %, and the model's assumptions. */

@@ -10,14 +10,22 @@
 
 #define TD_SWEEP_MAX_N 1000000000000ULL
 
+/* At most 80 bytes of an argument, safe to show in a message. */
+static const char *
+shown(const char *arg, char *buf, size_t size)
+{
+	td_safe_text(buf, size, arg, strlen(arg), 80);
+	return buf;
+}
+
 void
 td_unknown_key_msg(const char *what, const char *key, size_t len, char *msg,
     size_t size)
 {
-	char k[64];
+	char k[256];
 	const char *hint;
 
-	snprintf(k, sizeof(k), "%.*s", (int)(len < 60 ? len : 60), key);
+	td_safe_text(k, sizeof(k), key, len, 60);
 	hint = td_param_suggest(k);
 	if (hint)
 		snprintf(msg, size, "%sunknown key '%s'; did you mean '%s'?", what,
@@ -40,7 +48,9 @@ td_arg_set_in(const char *arg, enum td_units bare, int *id, double *value,
 	char why[400];
 
 	if (!eq || eq == arg) {
-		snprintf(msg, size, "--set expects KEY=VALUE, got '%.80s'", arg);
+		char a[400];
+		snprintf(msg, size, "--set expects KEY=VALUE, got '%s'",
+		    shown(arg, a, sizeof(a)));
 		return TD_EX_USAGE;
 	}
 	*id = td_input_findn(arg, (size_t)(eq - arg));
@@ -56,26 +66,46 @@ td_arg_set_in(const char *arg, enum td_units bare, int *id, double *value,
 	return 0;
 }
 
+/* One end of a range: a value of input id (a --sweep), or a speed (id
+ * < 0, a --locus), with an optional unit; bare in units bare. */
+static int
+parse_end(const char *s, size_t len, int id, enum td_units bare, double *out,
+    char *why, size_t size)
+{
+	if (id >= 0)
+		return td_value_parse_in(td_params[id].key, td_params[id].dim,
+		    td_params[id].unit, td_params[id].si_unit, s, len, bare, out,
+		    why, size);
+	return td_value_parse_in("speed", TD_DIM_SPEED, "mph",
+	    td_dim_unit(TD_DIM_SPEED, TD_UNITS_SI), s, len, bare, out, why, size);
+}
+
 /* FROM:TO:N of --sweep and --locus; opt names the option in messages,
- * form is the whole expected form. */
+ * form is the whole expected form.  FROM and TO in the thesis's units. */
 static int
 parse_range(const char *range, const char *arg, const char *opt,
-    const char *form, struct td_sweep *sw, char *msg, size_t size)
+    const char *form, int id, enum td_units bare, struct td_sweep *sw,
+    char *msg, size_t size)
 {
 	const char *c1 = strchr(range, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
 	const char *np;
-	char *end;
+	char *end, why[300], a[400];
 
 	if (!c2 || strchr(c2 + 1, ':')) {
-		snprintf(msg, size, "%s expects %s, got '%.80s'", opt, form, arg);
+		snprintf(msg, size, "%s expects %s, got '%s'", opt, form,
+		    shown(arg, a, sizeof(a)));
 		return TD_EX_USAGE;
 	}
-	if (td_num_parse(range, (size_t)(c1 - range), &sw->from) != TD_NUM_OK) {
-		snprintf(msg, size, "%s: FROM is not a number in '%.80s'", opt, arg);
+	if (parse_end(range, (size_t)(c1 - range), id, bare, &sw->from, why,
+	    sizeof(why)) != 0) {
+		snprintf(msg, size, "%s: FROM %s, in '%s'", opt, why,
+		    shown(arg, a, sizeof(a)));
 		return TD_EX_USAGE;
 	}
-	if (td_num_parse(c1 + 1, (size_t)(c2 - c1 - 1), &sw->to) != TD_NUM_OK) {
-		snprintf(msg, size, "%s: TO is not a number in '%.80s'", opt, arg);
+	if (parse_end(c1 + 1, (size_t)(c2 - c1 - 1), id, bare, &sw->to, why,
+	    sizeof(why)) != 0) {
+		snprintf(msg, size, "%s: TO %s, in '%s'", opt, why,
+		    shown(arg, a, sizeof(a)));
 		return TD_EX_USAGE;
 	}
 	np = c2 + 1;
@@ -84,12 +114,12 @@ parse_range(const char *range, const char *arg, const char *opt,
 	if (*np < '0' || *np > '9' || *end || errno || sw->n < 1 ||
 	    sw->n > TD_SWEEP_MAX_N) {
 		snprintf(msg, size, "%s: N must be a whole number from 1 to "
-		    "%llu in '%.80s'", opt, TD_SWEEP_MAX_N, arg);
+		    "%llu in '%s'", opt, TD_SWEEP_MAX_N, shown(arg, a, sizeof(a)));
 		return TD_EX_USAGE;
 	}
 	if (sw->n == 1 && sw->from != sw->to) {
-		snprintf(msg, size, "%s: N = 1 needs FROM equal to TO in '%.80s'",
-		    opt, arg);
+		snprintf(msg, size, "%s: N = 1 needs FROM equal to TO in '%s'",
+		    opt, shown(arg, a, sizeof(a)));
 		return TD_EX_USAGE;
 	}
 	return 0;
@@ -98,10 +128,19 @@ parse_range(const char *range, const char *arg, const char *opt,
 int
 td_arg_sweep(const char *arg, struct td_sweep *sw, char *msg, size_t size)
 {
+	return td_arg_sweep_in(arg, TD_UNITS_US, sw, msg, size);
+}
+
+int
+td_arg_sweep_in(const char *arg, enum td_units bare, struct td_sweep *sw,
+    char *msg, size_t size)
+{
 	const char *eq = strchr(arg, '=');
+	char a[400];
 
 	if (!eq) {
-		snprintf(msg, size, "--sweep expects KEY=FROM:TO:N, got '%.80s'", arg);
+		snprintf(msg, size, "--sweep expects KEY=FROM:TO:N, got '%s'",
+		    shown(arg, a, sizeof(a)));
 		return TD_EX_USAGE;
 	}
 	sw->id = td_param_findn(arg, (size_t)(eq - arg));
@@ -109,22 +148,34 @@ td_arg_sweep(const char *arg, struct td_sweep *sw, char *msg, size_t size)
 		td_unknown_key_msg("--sweep: ", arg, (size_t)(eq - arg), msg, size);
 		return TD_EX_USAGE;
 	}
-	return parse_range(eq + 1, arg, "--sweep", "KEY=FROM:TO:N", sw, msg, size);
+	return parse_range(eq + 1, arg, "--sweep", "KEY=FROM:TO:N", sw->id, bare,
+	    sw, msg, size);
 }
 
 int
 td_arg_locus(const char *arg, struct td_sweep *sw, char *msg, size_t size)
 {
-	int rc = parse_range(arg, arg, "--locus", "FROM:TO:N (speeds in mph)", sw,
-	    msg, size);
+	return td_arg_locus_in(arg, TD_UNITS_US, sw, msg, size);
+}
 
+int
+td_arg_locus_in(const char *arg, enum td_units bare, struct td_sweep *sw,
+    char *msg, size_t size)
+{
+	const char *u = td_dim_unit(TD_DIM_SPEED, bare);
+	char form[64], a[400];
+	int rc;
+
+	snprintf(form, sizeof(form), "FROM:TO:N (speeds in %s)", u);
+	rc = parse_range(arg, arg, "--locus", form, -1, bare, sw, msg, size);
 	sw->id = -1;
 	if (rc)
 		return rc;
 	if (!(sw->from > 0 && sw->to > 0 && sw->from <= TD_LOCUS_MAX_MPH &&
 	    sw->to <= TD_LOCUS_MAX_MPH)) {
 		snprintf(msg, size, "--locus: speeds must be greater than 0 and at "
-		    "most %g mph, got '%.80s'", TD_LOCUS_MAX_MPH, arg);
+		    "most %g %s, got '%s'", td_to_units(TD_LOCUS_MAX_MPH,
+		    TD_DIM_SPEED, bare), u, shown(arg, a, sizeof(a)));
 		return TD_EX_USAGE;
 	}
 	return 0;

@@ -6,11 +6,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "td_args.h"
 #include "td_error.h"
 #include "td_paths.h"
 #include "td_preset.h"
+#include "td_save.h"
 
 #include "cli.h"
 
@@ -29,6 +31,89 @@ cli_usage_error(const char *fmt, ...)
 	exit(TD_EX_USAGE);
 }
 
+const char *
+cli_shown(const char *arg)
+{
+	static char buf[4][400];
+	static int next;
+	char *b = buf[next++ % 4];
+
+	size_t len = strlen(arg), n;
+
+	/* a long one keeps its end, where a file's name is */
+	if (len <= 80)
+		td_safe_text(b, sizeof(buf[0]), arg, len, 80);
+	else {
+		n = td_safe_text(b, sizeof(buf[0]) / 2, arg, len, 36);
+		td_safe_text(b + n, sizeof(buf[0]) - n, arg + len - 40, 40, 40);
+	}
+	return b;
+}
+
+const char *
+cli_comma_hint(const char *text)
+{
+	static char buf[96];
+
+	return td_comma_hint(text, strlen(text), buf, sizeof(buf));
+}
+
+/* --write's target, looked at before anything is computed or printed:
+ * a path a save refuses (and, without --force, a read-only file or one
+ * with other hard links) ends the run at once with 73. */
+static void
+check_target(const struct options *o)
+{
+	struct td_error err;
+	char dir[TD_PATH_MAX];
+	const char *slash;
+
+	switch (td_save_check(o->write, &err)) {
+	case TD_SAVE_REFUSED:
+		fprintf(stderr, "%s: %s", cli_progname, err.msg);
+		exit(err.code);
+	case TD_SAVE_READONLY:
+	case TD_SAVE_LINKED:
+		if (o->force)
+			return;
+		fprintf(stderr, "%s: %.*s; not replaced (--force replaces it)\n",
+		    cli_progname, (int)strcspn(err.msg, "\n"), err.msg);
+		exit(TD_EX_CANTCREAT);
+	case TD_SAVE_NEW:
+		/* the folder a new file goes in */
+		slash = strrchr(o->write, '/');
+		if (!slash)
+			snprintf(dir, sizeof(dir), ".");
+		else
+			snprintf(dir, sizeof(dir), "%.*s", slash == o->write ? 1 :
+			    (int)(slash - o->write), o->write);
+		if (access(dir, W_OK | X_OK) != 0) {
+			fprintf(stderr, "%s: %s: cannot create file in %s: %s\n",
+			    cli_progname, cli_shown(o->write), cli_shown(dir),
+			    strerror(errno));
+			exit(TD_EX_CANTCREAT);
+		}
+		return;
+	default:
+		return;
+	}
+}
+
+/* --name and --description: checked as a preset's lines are. */
+static void
+set_text(const char *opt, const char *arg, char *dst, size_t max)
+{
+	const char *b = arg, *e = arg + strlen(arg), *why;
+
+	td_trim(&b, &e);
+	why = td_text_check(b, (size_t)(e - b), max);
+	if (why) {
+		fprintf(stderr, "%s: --%s: %s\n", cli_progname, opt, why);
+		exit(TD_EX_DATAERR);
+	}
+	snprintf(dst, max, "%.*s", (int)(e - b), b);
+}
+
 /* Reads the base design: PRESET or the built-in truck, then --set. */
 void
 cli_load_design(const struct options *o, struct td_design *d, char *source,
@@ -37,11 +122,14 @@ cli_load_design(const struct options *o, struct td_design *d, char *source,
 	struct td_error err;
 	char msg[512];
 
+	if (o->write)
+		check_target(o);
 	if (o->preset) {
 		char why[TD_PATH_MAX + 256];
 		if (td_preset_resolve(o->preset, source, size, why,
 		    sizeof(why)) != 0) {
-			fprintf(stderr, "%s: %s: %s\n", cli_progname, o->preset, why);
+			fprintf(stderr, "%s: %s: %s\n", cli_progname,
+			    cli_shown(o->preset), why);
 			exit(TD_EX_NOINPUT);
 		}
 		if (td_preset_load(source, d, &err) != 0) {
@@ -65,10 +153,63 @@ cli_load_design(const struct options *o, struct td_design *d, char *source,
 		}
 		td_design_set(d, id, v);
 	}
+	if (o->name)
+		set_text("name", o->name, d->name, TD_NAME_MAX);
+	if (o->description)
+		set_text("description", o->description, d->description,
+		    TD_DESC_MAX);
 	if (td_design_check(d, msg, sizeof(msg)) != 0) {
 		fprintf(stderr, "%s: %s: %s\n", cli_progname, source, msg);
 		exit(TD_EX_DATAERR);
 	}
+}
+
+void
+cli_origin(const struct options *o, const char *source, struct td_origin *org)
+{
+	td_origin_init(org, source);
+	for (int i = 0; i < o->nsets; i++) {
+		const char *eq = strchr(o->sets[i], '=');
+		int id = eq ? td_input_findn(o->sets[i], (size_t)(eq - o->sets[i])) :
+		    -1;
+		if (id >= 0)
+			td_origin_add(org, id);
+	}
+}
+
+size_t
+cli_source_text(const struct options *o, const struct td_design *d,
+    const char *source, char *buf, size_t size)
+{
+	struct td_origin org;
+
+	cli_origin(o, source, &org);
+	return td_origin_text(&org, d, buf, size);
+}
+
+void
+cli_source_json(const struct options *o, const struct td_design *d,
+    const char *source, char *buf, size_t size)
+{
+	struct td_origin org;
+	FILE *f = fmemopen(buf, size, "w");
+
+	buf[0] = '\0';
+	if (!f)
+		return;
+	cli_origin(o, source, &org);
+	td_origin_json(f, &org, d);
+	if (fclose(f) != 0 || !memchr(buf, '\0', size))
+		buf[0] = '\0';
+}
+
+int
+cli_report_end(const struct options *o, const struct td_design *d,
+    enum td_units file_units)
+{
+	int out = cli_finish_output(), rc = cli_write_design(o, d, file_units);
+
+	return out ? out : rc;
 }
 
 /* Output that cannot be written ends the run: quietly on a closed pipe. */
@@ -109,7 +250,8 @@ cli_write_design(const struct options *o, const struct td_design *shown,
 	d.units = file_units;
 	if (o->units_set)
 		td_design_set_units(&d, o->units);
-	if (td_preset_save(o->write, &d, &err) != 0) {
+	if (td_preset_write(o->write, &d, o->force ? TD_SAVE_FORCE : 0,
+	    &err) != 0) {
 		fprintf(stderr, "%s: %s", cli_progname, err.msg);
 		return err.code;
 	}

@@ -16,11 +16,17 @@
 enum cli_opt {
 	CLI_O_SET, CLI_O_FORMAT, CLI_O_WRITE, CLI_O_STEP, CLI_O_UNITS,
 	CLI_O_TARGET, CLI_O_PLOT_INPUT, CLI_O_PLOT_OUTPUT, CLI_O_NO_COLOR,
-	CLI_O_NO_MOUSE, CLI_O_HELP, CLI_O_VERSION, CLI_NOPT
+	CLI_O_NO_MOUSE, CLI_O_HELP, CLI_O_VERSION,
+	CLI_O_NAME, CLI_O_DESCRIPTION, CLI_O_FORCE,
+	CLI_NOPT
 };
 #define CLI_OPT(o) (1u << (o))
-/* The options of every mode that starts from a design. */
-#define CLI_DESIGN CLI_OPT(CLI_O_SET)
+/* The options of every mode that starts from a design: its inputs, its
+ * units, its name and description. */
+#define CLI_DESIGN (CLI_OPT(CLI_O_SET) | CLI_OPT(CLI_O_UNITS) | \
+	CLI_OPT(CLI_O_NAME) | CLI_OPT(CLI_O_DESCRIPTION))
+/* --write FILE and --force. */
+#define CLI_WRITE (CLI_OPT(CLI_O_WRITE) | CLI_OPT(CLI_O_FORCE))
 /* The --format values, as a mode's .formats. */
 #define CLI_FMT(f) (1u << (f))
 #define CLI_FMT_TEXT_CSV_JSON (CLI_FMT(TD_FMT_TEXT) | CLI_FMT(TD_FMT_CSV) | \
@@ -47,6 +53,8 @@ struct options {
 	double step_pct;
 	const char *sets[MAX_SETS];
 	int nsets;
+	const char *name, *description; /* --name, --description */
+	int force;
 	int no_color, no_mouse;
 	enum td_units units;  /* of output, and of bare numbers on the line */
 	int units_set;
@@ -114,10 +122,31 @@ extern const char *cli_progname;
 /* Prints "truckdyn: MESSAGE" and a hint, and exits with 64. */
 void cli_usage_error(const char *fmt, ...)
 	__attribute__((format(printf, 1, 2), noreturn));
-/* The base design: PRESET or the built-in truck, then --set; exits on
- * error with the documented code.  source names where it came from. */
+/* arg from the command line, safe to show in a message (td_safe_text),
+ * at most 80 bytes of it; one of four buffers in turn. */
+const char *cli_shown(const char *arg);
+/* "; use a decimal point: 0.05" for a number with a decimal comma. */
+const char *cli_comma_hint(const char *text);
+/* The base design: PRESET or the built-in truck, then --set, --name and
+ * --description; exits on error with the documented code.  source names
+ * where it came from.  With --write, its target is checked first (a
+ * refused one exits with 73 before anything is computed or printed). */
 void cli_load_design(const struct options *o, struct td_design *d,
     char *source, size_t size);
+/* The design's origin for a report: source and the --set inputs. */
+void cli_origin(const struct options *o, const char *source,
+    struct td_origin *org);
+/* Its text ("presets/x.truck, with lateral_spring_rate=3600"), in the
+ * units of d, and its JSON members ("source": ..., "overrides": {...}). */
+size_t cli_source_text(const struct options *o, const struct td_design *d,
+    const char *source, char *buf, size_t size);
+void cli_source_json(const struct options *o, const struct td_design *d,
+    const char *source, char *buf, size_t size);
+/* The end of a report with --write: standard output flushed, then the
+ * design saved even when the output failed (the save does not depend on
+ * it).  Returns the output's exit code, else the save's. */
+int cli_report_end(const struct options *o, const struct td_design *d,
+    enum td_units file_units);
 /* Flushes standard output: 0, or 74 (quietly on a closed pipe). */
 int cli_finish_output(void);
 /* Sets the units results are shown in (see cli.c). */

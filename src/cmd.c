@@ -8,7 +8,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
+#include "td_args.h"
 #include "td_cli.h"
 #include "td_error.h"
 #include "td_paths.h"
@@ -27,7 +29,8 @@
 	X(compare) \
 	X(locus) \
 	X(plot) \
-	X(selftest)
+	X(selftest) \
+	X(completion)
 
 #define DECLARE(n) extern const struct cli_mode cmd_##n;
 MODES(DECLARE)
@@ -58,7 +61,7 @@ read_format(struct options *o, const char *arg)
 		o->format = TD_FMT_MARKDOWN;
 	else
 		cli_usage_error("unknown format '%s' (use text, csv, json or "
-		    "markdown)", arg);
+		    "markdown)", cli_shown(arg));
 	o->format_set = 1;
 }
 
@@ -68,14 +71,14 @@ read_step(struct options *o, const char *arg)
 	if (td_num_parse(arg, strlen(arg), &o->step_pct) != TD_NUM_OK ||
 	    !(o->step_pct > 0 && o->step_pct < 100))
 		cli_usage_error("--step takes a percentage greater than 0 and "
-		    "less than 100, got '%s'", arg);
+		    "less than 100, got '%s'%s", cli_shown(arg), cli_comma_hint(arg));
 }
 
 static void
 read_units(struct options *o, const char *arg)
 {
 	if (td_units_parse(arg, strlen(arg), &o->units) != 0)
-		cli_usage_error("--units takes si or us, got '%s'", arg);
+		cli_usage_error("--units takes si or us, got '%s'", cli_shown(arg));
 	o->units_set = 1;
 }
 
@@ -104,15 +107,14 @@ const struct cli_option cli_options[CLI_NOPT] = {
 	[CLI_O_SET] = { "set", NULL, 's', "KEY=VALUE",
 	  "override one input (repeatable)", 0, read_set, 0 },
 	[CLI_O_FORMAT] = { "format", NULL, 'f', "FMT",
-	  "text (default), csv, json; markdown for --batch", 0, read_format,
-	  0 },
+	  "text (default), csv, json or markdown", 0, read_format, 0 },
 	[CLI_O_WRITE] = { "write", NULL, 'w', "FILE",
 	  "also save the design as a preset (--batch, --solve)", 0, NULL,
 	  AT(write) },
 	[CLI_O_STEP] = { "step", NULL, 0, "PCT",
 	  "--sensitivity step, percent (default 10)", 0, read_step, 0 },
 	[CLI_O_UNITS] = { "units", NULL, 0, "si|us",
-	  "show (and take bare numbers) in SI or US units", 1, read_units,
+	  "show (and take bare numbers) in SI or US units", 0, read_units,
 	  0 },
 	[CLI_O_TARGET] = { "target", NULL, 0, "OUTPUT=VALUE|>=VALUE|<=VALUE",
 	  NULL, 0, NULL, AT(target) },
@@ -128,6 +130,14 @@ const struct cli_option cli_options[CLI_NOPT] = {
 	  read_help, 0 },
 	[CLI_O_VERSION] = { "version", NULL, 'V', NULL, "show the version", 1,
 	  read_version, 0 },
+	[CLI_O_NAME] = { "name", NULL, 0, "TEXT",
+	  "the design's name, for its reports and --write", 0, NULL,
+	  AT(name) },
+	[CLI_O_DESCRIPTION] = { "description", NULL, 0, "TEXT",
+	  "the design's description, likewise", 0, NULL, AT(description) },
+	[CLI_O_FORCE] = { "force", NULL, 0, NULL,
+	  "--write over a read-only file or one with other links", 0, NULL,
+	  AT(force) },
 };
 
 /* An option read with no function of its own: its argument stored in a
@@ -238,7 +248,10 @@ print_help(void)
 		}
 	}
 	printf("\nOptions:\n");
-	for (int k = 0; k < CLI_NOPT; k++) {
+	/* --help and --version last */
+	for (int i = 0; i < CLI_NOPT; i++) {
+		int k = i < CLI_NOPT - 2 ? i + (i >= CLI_O_HELP) * 2 :
+		    CLI_O_HELP + (i - (CLI_NOPT - 2));
 		const struct cli_option *opt = &cli_options[k];
 		char name[64];
 		if (!opt->help)
@@ -352,6 +365,67 @@ check_options(const struct options *o)
 	}
 }
 
+/* The argument that held the short option optopt, for a message: the
+ * element getopt is in, or the one it has just left. */
+static const char *
+short_arg(int argc, char **argv)
+{
+	const char *e = optind < argc ? argv[optind] : NULL;
+
+	if (e && e[0] == '-' && e[1] && e[1] != '-' && strchr(e + 1, optopt))
+		return e;
+	return argv[optind - 1];
+}
+
+/* "unknown option '-x'", with its cluster when there is one ("(in
+ * '-bx')"), or "option '--set' needs an argument" (missing). */
+static void
+bad_option(int missing, int argc, char **argv)
+{
+	const char *how = missing ? " needs an argument" : "";
+	const char *what = missing ? "option" : "unknown option";
+	char name[8];
+
+	if (optopt > 0 && optopt < 256 && (!missing ||
+	    strncmp(argv[optind - 1], "--", 2) != 0)) {
+		const char *e = short_arg(argc, argv);
+		snprintf(name, sizeof(name), "-%c", optopt);
+		if (strlen(e) > 2)
+			cli_usage_error("%s '%s'%s (in '%s')", what, name, how,
+			    cli_shown(e));
+		cli_usage_error("%s '%s'%s", what, name, how);
+	}
+	cli_usage_error("%s '%s'%s", what, cli_shown(argv[optind - 1]), how);
+}
+
+/* --set KEY VALUE and --set KEY=NUMBER UNIT split by the shell: next is
+ * the argument after the one --set took. */
+static void
+check_set(const char *arg, const char *next, const struct options *o)
+{
+	const char *eq = strchr(arg, '=');
+	char joined[512], msg[512];
+	struct stat st;
+	double v;
+	int id;
+
+	if (!next || next[0] == '-' || stat(next, &st) == 0)
+		return;
+	if (!eq) {
+		if (td_input_findn(arg, strlen(arg)) >= 0)
+			cli_usage_error("--set takes KEY=VALUE in one argument: write "
+			    "--set %s=%s", cli_shown(arg), cli_shown(next));
+		return;
+	}
+	/* "630" then "N/mm": together a value with its unit */
+	if ((size_t)snprintf(joined, sizeof(joined), "%s %s", arg, next) <
+	    sizeof(joined) && td_arg_set_in(joined, o->units, &id, &v, msg,
+	    sizeof(msg)) == 0)
+		cli_usage_error("--set %s %s: the shell split the value at the "
+		    "space; quote it: --set '%s'", cli_shown(arg), cli_shown(next),
+		    cli_shown(joined));
+}
+
 void
 cli_parse(int argc, char **argv, struct options *o)
 {
@@ -370,8 +444,7 @@ cli_parse(int argc, char **argv, struct options *o)
 		const struct cli_mode *m = NULL;
 		int opt = -1;
 		if (c == ':')
-			cli_usage_error("option '%s' needs an argument",
-			    argv[optind - 1]);
+			bad_option(1, argc, argv);
 		if (c >= 512 && c < 512 + CLI_NOPT)
 			opt = c - 512;
 		else if (c >= 256 && c < 256 + (int)cli_nmodes)
@@ -387,12 +460,14 @@ cli_parse(int argc, char **argv, struct options *o)
 			o->arg = optarg;
 		} else if (opt >= 0) {
 			o->given |= CLI_OPT(opt);
+			if (opt == CLI_O_SET)
+				check_set(optarg, optind < argc ? argv[optind] : NULL, o);
 			if (cli_options[opt].read)
 				cli_options[opt].read(o, optarg);
 			else
 				store(o, &cli_options[opt], optarg);
 		} else {
-			cli_usage_error("unknown option '%s'", argv[optind - 1]);
+			bad_option(0, argc, argv);
 		}
 	}
 	if (optind < argc)
@@ -400,8 +475,8 @@ cli_parse(int argc, char **argv, struct options *o)
 	if (o->mode->presets >= 2 && optind < argc)
 		o->preset2 = argv[optind++];
 	if (optind < argc)
-		cli_usage_error("unexpected argument '%s' (only one PRESET)",
-		    argv[optind]);
+		cli_usage_error("unexpected argument '%s' (only %s PRESET)",
+		    cli_shown(argv[optind]), o->mode->presets >= 2 ? "two" : "one");
 	check_options(o);
 	if (o->step_pct == 0)
 		o->step_pct = 10;

@@ -11,9 +11,8 @@ run_batch(const struct options *o)
 {
 	struct td_design d;
 	struct td_results r;
-	char source[TD_PATH_MAX];
+	char source[TD_PATH_MAX], shown[TD_ORIGIN_MAX];
 	enum td_units file_units;
-	int rc;
 
 	cli_load_design(o, &d, source, sizeof(source));
 	file_units = d.units;
@@ -21,7 +20,8 @@ run_batch(const struct options *o)
 	cli_show_units(o, &d);
 	switch (o->format) {
 	case TD_FMT_JSON:
-		td_report_json(stdout, &d, &r, NULL);
+		cli_source_json(o, &d, source, shown, sizeof(shown));
+		td_report_json(stdout, &d, &r, shown);
 		break;
 	case TD_FMT_CSV: {
 		char row[TD_CSV_ROW_MAX];
@@ -31,20 +31,21 @@ run_batch(const struct options *o)
 		break;
 	}
 	case TD_FMT_MARKDOWN:
-		td_report_markdown(stdout, &d, &r, source);
+		cli_source_text(o, &d, source, shown, sizeof(shown));
+		td_report_markdown(stdout, &d, &r, shown);
 		break;
 	default:
-		td_report_text(stdout, &d, &r, source);
+		cli_source_text(o, &d, source, shown, sizeof(shown));
+		td_report_text(stdout, &d, &r, shown);
 		break;
 	}
-	rc = cli_finish_output();
-	return rc ? rc : cli_write_design(o, &d, file_units);
+	return cli_report_end(o, &d, file_units);
 }
 
 const struct cli_mode cmd_batch = {
 	.name = "batch",
 	.letter = 'b',
-	.takes = CLI_DESIGN | CLI_OPT(CLI_O_FORMAT) | CLI_OPT(CLI_O_WRITE),
+	.takes = CLI_DESIGN | CLI_OPT(CLI_O_FORMAT) | CLI_WRITE,
 	.formats = CLI_FMT_TEXT_CSV_JSON | CLI_FMT(TD_FMT_MARKDOWN),
 	.presets = 1,
 	.usage = "--batch [PRESET]",

@@ -28,7 +28,8 @@ run_editor(const struct options *o)
 	to.path = o->preset && !td_is_builtin_source(source) ? source : NULL;
 	to.no_color = o->no_color;
 	to.no_mouse = o->no_mouse;
-	to.modified = o->nsets > 0 || (o->units_set && o->units != d.units);
+	to.modified = o->nsets > 0 || o->name || o->description ||
+	    (o->units_set && o->units != d.units);
 	/* --units: the editor shows the design in those units and saves
 	 * it so, as its units key would */
 	if (o->units_set)

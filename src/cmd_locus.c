@@ -16,19 +16,22 @@ run_locus(const struct options *o)
 	char source[TD_PATH_MAX], msg[512];
 	int errors = 0;
 
-	if (td_arg_locus(o->arg, &sw, msg, sizeof(msg)) != 0)
+	if (td_arg_locus_in(o->arg, o->units, &sw, msg, sizeof(msg)) != 0)
 		cli_usage_error("%s", msg);
 	cli_load_design(o, &d, source, sizeof(source));
-	fputs("speed_mph,mode,real,imag,frequency_hz,damping_ratio\n", stdout);
+	/* speeds in km/h with --units si, in and out */
+	printf("speed_%s,mode,real,imag,frequency_hz,damping_ratio\n",
+	    o->units == TD_UNITS_SI ? "kmh" : "mph");
 	for (unsigned long long i = 0; i < sw.n && !ferror(stdout); i++) {
 		double mph = td_sweep_value(&sw, i);
 		struct td_mode m[4];
 		char sp[TD_NUM_BUF];
 		int n = td_modes(&d, mph / TD_MPH_PER_INS, m);
-		td_num_format(mph, sp);
+		td_num_format(td_to_units(mph, TD_DIM_SPEED, o->units), sp);
 		if (n < 0) {
-			fprintf(stderr, "%s: --locus: the eigenvalues at %s mph could "
-			    "not be computed\n", cli_progname, sp);
+			fprintf(stderr, "%s: --locus: the eigenvalues at %s %s could "
+			    "not be computed\n", cli_progname, sp,
+			    td_dim_unit(TD_DIM_SPEED, o->units));
 			errors++;
 			continue;
 		}
@@ -58,6 +61,6 @@ const struct cli_mode cmd_locus = {
 	.writes = "CSV",
 	.presets = 1,
 	.usage = "--locus FROM:TO:N [PRESET]",
-	.help = "eigenvalues at N speeds (mph), as CSV",
+	.help = "eigenvalues at N speeds (mph, km/h in SI),\nas CSV",
 	.run = run_locus,
 };

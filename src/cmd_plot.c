@@ -57,6 +57,10 @@ run_plot(const struct options *o)
 	const char *out = o->plot_output ? o->plot_output : "hunting_mph";
 	int id = td_param_find(in), field = td_result_findn(out, strlen(out)), rc;
 
+	/* an SI name (hunting_kmh) as well */
+	for (int i = 0; field < 0 && i < TD_NRFIELD; i++)
+		if (strcmp(td_rfields[i].si_name, out) == 0)
+			field = i;
 	if (id < 0) {
 		char msg[512];
 		td_unknown_key_msg("--plot-input: ", in, strlen(in), msg, sizeof(msg));
@@ -64,21 +68,23 @@ run_plot(const struct options *o)
 	}
 	if (field < 0 || td_rfields[field].is_text)
 		cli_usage_error("--plot-output: '%s' is not a numeric result (such as "
-		    "vertical_hz, roll_hz, roll_center_in, hunting_mph)", out);
+		    "vertical_hz, roll_hz, roll_center_in, hunting_mph)",
+		    cli_shown(out));
 	cli_load_design(o, &d, source, sizeof(source));
 	td_compute(&d, &r);
 	if (o->units_set)
 		d.units = o->units;
 	if (td_mkdirs(o->arg) != 0) {
 		fprintf(stderr, "%s: %s: cannot create the folder: %s\n", cli_progname,
-		    o->arg, strerror(errno));
+		    cli_shown(o->arg), strerror(errno));
 		return TD_EX_CANTCREAT;
 	}
 	td_plot_damping(&d, &r, 241, &p);
 	if ((rc = write_plot(o->arg, "damping", &p)) != 0)
 		return rc;
 	td_plot_output(&d, id, field, 241, &p);
-	snprintf(name, sizeof(name), "%s-vs-%s", out, in);
+	snprintf(name, sizeof(name), "%s-vs-%s", td_rfield_name(field, d.units),
+	    in);
 	if ((rc = write_plot(o->arg, name, &p)) != 0)
 		return rc;
 	return cli_finish_output();
@@ -92,6 +98,6 @@ const struct cli_mode cmd_plot = {
 	.writes = "SVG files",
 	.presets = 1,
 	.usage = "--plot DIR [--plot-input KEY] [--plot-output RESULT] [PRESET]",
-	.help = "SVG plots: damping against speed, and\nRESULT against KEY",
+	.help = "SVG plots: damping against speed, and\nRESULT against KEY (in km/h with --units si)",
 	.run = run_plot,
 };

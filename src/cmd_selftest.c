@@ -6,14 +6,6 @@
 
 #include "cli.h"
 
-static void
-check_selftest(const struct options *o)
-{
-	if (o->preset || o->nsets || o->write)
-		cli_usage_error("%s takes no PRESET, --set or --write",
-		    "--self-test");
-}
-
 static int
 run_selftest(const struct options *o)
 {
@@ -23,13 +15,10 @@ run_selftest(const struct options *o)
 	return rc ? rc : (fails ? TD_EX_FAIL : 0);
 }
 
-/* --format is taken and has no effect, as --units. */
+/* It takes no design and no option: its checks are fixed. */
 const struct cli_mode cmd_selftest = {
 	.name = "self-test",
-	.takes = CLI_OPT(CLI_O_FORMAT),
-	.formats = CLI_FMT_TEXT_CSV_JSON,
 	.usage = "--self-test",
 	.help = "built-in reference checks",
-	.check = check_selftest,
 	.run = run_selftest,
 };

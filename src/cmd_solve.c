@@ -5,6 +5,7 @@
 
 #include "td_args.h"
 #include "td_error.h"
+#include "td_human.h"
 #include "td_paths.h"
 #include "td_solve.h"
 
@@ -18,7 +19,8 @@ run_solve(const struct options *o)
 	struct td_target t;
 	struct td_solution sol;
 	char source[TD_PATH_MAX], msg[512], tt[128], from[TD_NUM_BUF], to[TD_NUM_BUF];
-	int id = td_param_find(o->arg), rc;
+	char line[512], shown[TD_ORIGIN_MAX];
+	int id = td_param_find(o->arg);
 	enum td_units file_units;
 	double old;
 
@@ -44,40 +46,52 @@ run_solve(const struct options *o)
 	d.v[id] = sol.value;
 	td_compute(&d, &r);
 	cli_show_units(o, &d);
-	/* in the units shown */
-	snprintf(from, sizeof(from), "%.10g", td_to_units(old, td_params[id].dim, d.units));
-	snprintf(to, sizeof(to), "%.10g", td_to_units(sol.value, td_params[id].dim,
-	    d.units));
+	/* in the units shown, as the report shows them */
+	td_num_column(td_to_units(old, td_params[id].dim, d.units), -1,
+	    TD_NUM_BUF - 1, from);
+	td_num_column(td_to_units(sol.value, td_params[id].dim, d.units), -1,
+	    TD_NUM_BUF - 1, to);
 	if (d.units == TD_UNITS_SI) {
-		snprintf(tt, sizeof(tt), "%s %s %.10g", td_rfield_name(t.field, d.units),
-		    t.op == TD_TGT_EQ ? "=" : t.op == TD_TGT_GE ? ">=" : "<=",
-		    td_to_units(t.value, td_rfields[t.field].dim, d.units));
+		char num[TD_NUM_BUF];
+		td_num_column(td_to_units(t.value, td_rfields[t.field].dim, d.units),
+		    -1, TD_NUM_BUF - 1, num);
+		snprintf(tt, sizeof(tt), "%s %s %s", td_rfield_name(t.field, d.units),
+		    t.op == TD_TGT_EQ ? "=" : t.op == TD_TGT_GE ? ">=" : "<=", num);
 	}
+	if (sol.status == TD_SOLVE_ALREADY)
+		snprintf(line, sizeof(line), "Target %s is already met: %s stays %s "
+		    "%s.", tt, td_params[id].key, from, td_param_unit(id, d.units));
+	else
+		snprintf(line, sizeof(line), "Target %s: %s %s -> %s %s (%+.2f%%)",
+		    tt, td_params[id].key, from, to, td_param_unit(id, d.units),
+		    old != 0 ? 100 * (sol.value - old) / old : 0.0);
 	if (o->format == TD_FMT_JSON) {
-		char extra[512], num[TD_NUM_BUF];
+		char extra[TD_ORIGIN_MAX + 512], num[TD_NUM_BUF];
+		size_t n;
 		td_num_format(sol.value, num);
-		snprintf(extra, sizeof(extra), "\"solve\": {\"key\": \"%s\", "
-		    "\"value\": %s, \"target\": \"%s\", \"status\": \"%s\"}",
-		    td_params[id].key, num, tt,
+		n = (size_t)snprintf(extra, sizeof(extra), "\"solve\": {\"key\": "
+		    "\"%s\", \"value\": %s, \"target\": \"%s\", \"status\": "
+		    "\"%s\"},\n ", td_params[id].key, num, tt,
 		    sol.status == TD_SOLVE_ALREADY ? "already met" : "solved");
+		cli_source_json(o, &d, source, extra + n, sizeof(extra) - n);
 		td_report_json(stdout, &d, &r, extra);
 	} else if (o->format == TD_FMT_CSV) {
 		char row[TD_CSV_ROW_MAX];
 		size_t len = td_csv_row(row, &d, &r, NULL);
 		td_csv_header(stdout, d.units);
 		fwrite(row, 1, len, stdout);
+	} else if (o->format == TD_FMT_MARKDOWN) {
+		cli_source_text(o, &d, source, shown, sizeof(shown));
+		fputs("**", stdout);
+		td_md_text(stdout, line);
+		fputs("**\n\n", stdout);
+		td_report_markdown(stdout, &d, &r, shown);
 	} else {
-		if (sol.status == TD_SOLVE_ALREADY)
-			printf("Target %s is already met: %s stays %s %s.\n\n", tt,
-			    td_params[id].key, from, td_param_unit(id, d.units));
-		else
-			printf("Target %s: %s %s -> %s %s (%+.2f%%)\n\n", tt,
-			    td_params[id].key, from, to, td_param_unit(id, d.units),
-			    old != 0 ? 100 * (sol.value - old) / old : 0.0);
-		td_report_text(stdout, &d, &r, source);
+		cli_source_text(o, &d, source, shown, sizeof(shown));
+		printf("%s\n\n", line);
+		td_report_text(stdout, &d, &r, shown);
 	}
-	rc = cli_finish_output();
-	return rc ? rc : cli_write_design(o, &d, file_units);
+	return cli_report_end(o, &d, file_units);
 }
 
 static void
@@ -91,9 +105,9 @@ check_solve(const struct options *o)
 const struct cli_mode cmd_solve = {
 	.name = "solve",
 	.arg = "KEY",
-	.takes = CLI_DESIGN | CLI_OPT(CLI_O_FORMAT) | CLI_OPT(CLI_O_WRITE) |
+	.takes = CLI_DESIGN | CLI_OPT(CLI_O_FORMAT) | CLI_WRITE |
 	    CLI_OPT(CLI_O_TARGET),
-	.formats = CLI_FMT_TEXT_CSV_JSON,
+	.formats = CLI_FMT_TEXT_CSV_JSON | CLI_FMT(TD_FMT_MARKDOWN),
 	.presets = 1,
 	.usage = "--solve KEY --target OUTPUT=VALUE|>=VALUE|<=VALUE [PRESET]",
 	.help = "the KEY value that meets the target",

@@ -18,7 +18,7 @@ run_sweep(const struct options *o)
 	char fixed[TD_NPARAM][TD_NUM_BUF];
 	int errors = 0, rc;
 
-	if (td_arg_sweep(o->arg, &sw, msg, sizeof(msg)) != 0)
+	if (td_arg_sweep_in(o->arg, o->units, &sw, msg, sizeof(msg)) != 0)
 		cli_usage_error("%s", msg);
 	cli_load_design(o, &base, source, sizeof(source));
 	base.units = o->units;
@@ -30,8 +30,7 @@ run_sweep(const struct options *o)
 		else
 			td_csv_input(fixed[i], &base, i);
 	for (unsigned long long i = 0; i < sw.n; i++) {
-		double v = td_from_units(td_sweep_value(&sw, i),
-		    td_params[sw.id].dim, o->units);
+		double v = td_sweep_value(&sw, i);
 		d = base;
 		d.v[sw.id] = v;
 		/* the base design is valid: only the swept input and the rule

@@ -159,3 +159,35 @@ td_safe_text(char *out, size_t size, const char *in, size_t len, size_t max)
 	out[n] = '\0';
 	return n;
 }
+
+const char *
+td_comma_hint(const char *text, size_t len, char *buf, size_t size)
+{
+	const char *b = text, *e = text + len, *digits, *comma = NULL;
+	int n;
+
+	while (b < e && (*b == ' ' || *b == '\t'))
+		b++;
+	while (e > b && (e[-1] == ' ' || e[-1] == '\t'))
+		e--;
+	digits = b < e && (*b == '-' || *b == '+') ? b + 1 : b;
+	if (e - b > 40)
+		return "";
+	for (const char *c = digits; c < e; c++)
+		if (*c == ',' && !comma && c > digits && c + 1 < e)
+			comma = c;
+		else if (*c < '0' || *c > '9')
+			return "";
+	if (!comma)
+		return "";
+	/* three digits after it: perhaps a thousands separator */
+	if (e - comma == 4)
+		n = snprintf(buf, size, "; use a decimal point (%.*s.%.*s), and no "
+		    "thousands separator (%.*s%.*s)", (int)(comma - b), b,
+		    (int)(e - comma - 1), comma + 1, (int)(comma - b), b,
+		    (int)(e - comma - 1), comma + 1);
+	else
+		n = snprintf(buf, size, "; use a decimal point: %.*s.%.*s",
+		    (int)(comma - b), b, (int)(e - comma - 1), comma + 1);
+	return n > 0 && (size_t)n < size ? buf : "";
+}

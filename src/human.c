@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "td_human.h"
+#include "td_round.h"
 
 locale_t
 td_c_locale(void)
@@ -306,4 +307,29 @@ td_text_break(const char *s, size_t width)
 		cols++;
 	}
 	return i;
+}
+
+size_t
+td_num_column(double x, int dec, int width, char *buf)
+{
+	double r;
+	int n;
+
+	if (!isfinite(x))
+		return (size_t)snprintf(buf, TD_NUM_BUF, "-");
+	if (width > TD_NUM_BUF - 1)
+		width = TD_NUM_BUF - 1;
+	r = td_round_sig(x, TD_PEOPLE_DIGITS, 0);
+	if (dec >= 0) {
+		/* the digits before the point leave the rest to the decimals;
+		 * x itself is printed, so that it is rounded once */
+		int whole = x == 0 ? 1 : (int)floor(log10(fabs(x))) + 1;
+		if (dec > TD_PEOPLE_DIGITS - whole)
+			dec = TD_PEOPLE_DIGITS - whole > 0 ? TD_PEOPLE_DIGITS - whole : 0;
+		n = snprintf(buf, TD_NUM_BUF, "%.*f", dec, whole > TD_PEOPLE_DIGITS ?
+		    r : x);
+		if (n > 0 && n <= width)
+			return (size_t)n;
+	}
+	return td_num_fit(r, width, buf);
 }

@@ -274,7 +274,9 @@ value_parse(const char *key, enum td_dim dim, const char *label,
 			if (text[i] >= '0' && text[i] <= '9')
 				unitlike = 0;
 		if (!unitlike) {
-			snprintf(why, size, "%s", td_num_strerror(TD_NUM_BAD));
+			char hint[160];
+			snprintf(why, size, "%s%s", td_num_strerror(TD_NUM_BAD),
+			    td_comma_hint(text, len, hint, sizeof(hint)));
 			return -1;
 		}
 		int rc = td_unit_parse(text + ss, se - ss, dim, key, label,
@@ -378,4 +380,20 @@ td_limit_name(int id, enum td_units u)
 	if (u == TD_UNITS_SI && id == TD_L_MAX_SPEED_MPH)
 		return "max_speed_kmh";
 	return td_limits[id].key;
+}
+
+int
+td_value_parse_in(const char *what, enum td_dim dim, const char *label,
+    const char *si_label, const char *text, size_t len, enum td_units bare,
+    double *out, char *msg, size_t size)
+{
+	char why[200], txt[48];
+	enum td_units given;
+
+	if (value_parse(what, dim, label, si_label, text, len, bare, out, &given,
+	    why, sizeof(why)) == 0)
+		return 0;
+	shown(txt, text, len);
+	snprintf(msg, size, "'%s': %s", txt, why);
+	return -1;
 }

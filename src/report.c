@@ -1,5 +1,6 @@
 #include <string.h>
 
+#include "td_human.h"
 #include "td_num.h"
 #include "td_report.h"
 
@@ -146,14 +147,19 @@ td_band_words(enum td_band b)
 	return "?";
 }
 
-/* A number for people: exact in the thesis's units, 7 digits in SI. */
+/* An input for people: at most 7 significant digits, in units u. */
 static void
 show_value(double us, enum td_dim dim, enum td_units u, char *buf)
 {
-	if (u == TD_UNITS_US || td_dim_factor(dim) == 1)
-		td_num_format(us, buf);
-	else
-		snprintf(buf, TD_NUM_BUF, "%.7g", td_to_units(us, dim, u));
+	td_num_column(td_to_units(us, dim, u), -1, 14, buf);
+}
+
+/* A result in the report's column: 3 decimals, at most 7 digits. */
+static const char *
+n3(char *buf, double x)
+{
+	td_num_column(x, 3, 14, buf);
+	return buf;
 }
 
 /* The edges of the unstable bands after the critical speed: each band's
@@ -163,7 +169,7 @@ text_bands(FILE *f, const struct td_results *r, enum td_units u)
 {
 	const char *spd_u = td_dim_unit(TD_DIM_SPEED, u);
 	double spd = td_to_units(1, TD_DIM_SPEED, u);
-	char label[96];
+	char label[96], b[TD_NUM_BUF];
 
 	for (int k = 0; k < td_unstable_bands(r); k++) {
 		double from, to;
@@ -171,16 +177,16 @@ text_bands(FILE *f, const struct td_results *r, enum td_units u)
 		if (k > 0) {
 			snprintf(label, sizeof(label), "Unstable again above (%s)", spd_u);
 			if (closed)
-				fprintf(f, "    %-44s %14.3f  unstable from %.3f to %.3f %s\n",
-				    label, from * spd, from * spd, to * spd, spd_u);
+				fprintf(f, "    %-44s %14s  unstable from %.3f to %.3f %s\n",
+				    label, n3(b, from * spd), from * spd, to * spd, spd_u);
 			else
-				fprintf(f, "    %-44s %14.3f  unstable at every higher "
-				    "speed\n", label, from * spd);
+				fprintf(f, "    %-44s %14s  unstable at every higher "
+				    "speed\n", label, n3(b, from * spd));
 		}
 		if (closed) {
 			snprintf(label, sizeof(label), "Stable again above (%s)", spd_u);
-			fprintf(f, "    %-44s %14.3f  unstable from %.3f to %.3f %s\n",
-			    label, to * spd, from * spd, to * spd, spd_u);
+			fprintf(f, "    %-44s %14s  unstable from %.3f to %.3f %s\n",
+			    label, n3(b, to * spd), from * spd, to * spd, spd_u);
 		}
 	}
 }
@@ -194,7 +200,7 @@ td_report_text(FILE *f, const struct td_design *d, const struct td_results *r,
 	const char *spd_u = td_dim_unit(TD_DIM_SPEED, u);
 	const char *ft_u = td_dim_unit(TD_DIM_FEET, u);
 	double spd = td_to_units(1, TD_DIM_SPEED, u);
-	char num[TD_NUM_BUF], label[96];
+	char num[TD_NUM_BUF], label[96], b[TD_NUM_BUF];
 
 	fprintf(f, "%s\n", d->name[0] ? d->name : "(unnamed design)");
 	if (d->description[0])
@@ -223,25 +229,25 @@ td_report_text(FILE *f, const struct td_design *d, const struct td_results *r,
 	}
 
 	fprintf(f, "\nPROGRAM CALCULATIONS%42s  BAND\n", "VALUE");
-	fprintf(f, " 1. %-44s %14.3f  %s (%.2f-%.2f Hz)\n",
-	    "Vertical natural frequency (Hz)", r->vertical_hz,
+	fprintf(f, " 1. %-44s %14s  %s (%.2f-%.2f Hz)\n",
+	    "Vertical natural frequency (Hz)", n3(b, r->vertical_hz),
 	    td_band_words(r->vertical_band), d->lim[TD_L_VERTICAL_HZ_MIN],
 	    d->lim[TD_L_VERTICAL_HZ_MAX]);
 	if (r->vertical_zeta_assumed)
-		fprintf(f, "    %-44s %14.3f  at 30 %% of critical damping "
+		fprintf(f, "    %-44s %14s  at 30 %% of critical damping "
 		    "(assumed, Eq. 3)\n", "Damped vertical frequency (Hz)",
-		    r->damped_vertical_hz);
+		    n3(b, r->damped_vertical_hz));
 	else if (r->vertical_oscillates)
-		fprintf(f, "    %-44s %14.3f  damping ratio %.3f (Eq. 2)\n",
-		    "Damped vertical frequency (Hz)", r->damped_vertical_hz,
+		fprintf(f, "    %-44s %14s  damping ratio %.3f (Eq. 2)\n",
+		    "Damped vertical frequency (Hz)", n3(b, r->damped_vertical_hz),
 		    r->vertical_zeta);
 	else
 		fprintf(f, "    %-44s %14s  no oscillation: damping ratio %.3f, "
 		    "at or above critical\n", "Damped vertical frequency (Hz)",
 		    "none", r->vertical_zeta);
 	if (r->roll_status == TD_ROLL_OK)
-		fprintf(f, " 2. %-44s %14.3f  %s (%.2f-%.2f Hz)\n",
-		    "Roll natural frequency (Hz)", r->roll_hz,
+		fprintf(f, " 2. %-44s %14s  %s (%.2f-%.2f Hz)\n",
+		    "Roll natural frequency (Hz)", n3(b, r->roll_hz),
 		    td_band_words(r->roll_band), d->lim[TD_L_ROLL_HZ_MIN],
 		    d->lim[TD_L_ROLL_HZ_MAX]);
 	else
@@ -249,23 +255,23 @@ td_report_text(FILE *f, const struct td_design *d, const struct td_results *r,
 		    "Roll natural frequency (Hz)", "none",
 		    "UNSTABLE: unstable in roll (no positive roll stiffness)");
 	snprintf(label, sizeof(label), "Distance, car C.G. to roll centre (%s)", len_u);
-	fprintf(f, " 3. %-44s %14.3f\n", label,
-	    td_to_units(r->roll_center_in, TD_DIM_LENGTH, u));
+	fprintf(f, " 3. %-44s %14s\n", label,
+	    n3(b, td_to_units(r->roll_center_in, TD_DIM_LENGTH, u)));
 	snprintf(label, sizeof(label), "Hunting speed (%s)", spd_u);
 	if (r->hunting_status == TD_HUNT_CRITICAL) {
-		fprintf(f, " 4. %-44s %14.3f  linear critical speed\n", label,
-		    r->hunting_mph * spd);
+		fprintf(f, " 4. %-44s %14s  linear critical speed\n", label,
+		    n3(b, r->hunting_mph * spd));
 		text_bands(f, r, u);
 		snprintf(label, sizeof(label), "Hunting margin (speed / %g %s)",
 		    d->lim[TD_L_MAX_SPEED_MPH] * spd, spd_u);
-		fprintf(f, " 5. %-44s %14.3f  %s (required %.2f)\n", label,
-		    r->hunting_margin, td_band_words(r->margin_band),
+		fprintf(f, " 5. %-44s %14s  %s (required %.2f)\n", label,
+		    n3(b, r->hunting_margin), td_band_words(r->margin_band),
 		    d->lim[TD_L_REQUIRED_MARGIN]);
-		fprintf(f, " 6. %-44s %14.3f\n", "Hunting frequency at onset (Hz)",
-		    r->onset_hz);
+		fprintf(f, " 6. %-44s %14s\n", "Hunting frequency at onset (Hz)",
+		    n3(b, r->onset_hz));
 		snprintf(label, sizeof(label), "Hunting wavelength at onset (%s)", ft_u);
-		fprintf(f, " 7. %-44s %14.3f\n", label,
-		    td_to_units(r->wavelength_ft, TD_DIM_FEET, u));
+		fprintf(f, " 7. %-44s %14s\n", label,
+		    n3(b, td_to_units(r->wavelength_ft, TD_DIM_FEET, u)));
 	} else {
 		fprintf(f, " 4. %-44s %14s  %s\n", label, "none",
 		    "stable at all speeds (linear model)");
@@ -274,8 +280,8 @@ td_report_text(FILE *f, const struct td_design *d, const struct td_results *r,
 	if (r->has_kinematic) {
 		snprintf(label, sizeof(label), "Kinematic wavelength, rigid truck (%s)",
 		    ft_u);
-		fprintf(f, " 8. %-44s %14.3f\n", label,
-		    td_to_units(r->kinematic_wavelength_ft, TD_DIM_FEET, u));
+		fprintf(f, " 8. %-44s %14s\n", label,
+		    n3(b, td_to_units(r->kinematic_wavelength_ft, TD_DIM_FEET, u)));
 	}
 	fprintf(f, "\nThe hunting speed is " MODEL_NOTE ".\n");
 }

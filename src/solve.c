@@ -28,11 +28,13 @@ td_arg_target_opt(const char *opt, const char *arg, struct td_target *t,
 	const char *num;
 	size_t klen;
 	double v;
-	int si;
+	int si, f;
+	char why[300], a[400];
 
+	td_safe_text(a, sizeof(a), arg, strlen(arg), 80);
 	if (!op || op == arg) {
 		snprintf(msg, size, "%s expects OUTPUT=VALUE, OUTPUT>=VALUE or "
-		    "OUTPUT<=VALUE, got '%.80s'", opt, arg);
+		    "OUTPUT<=VALUE, got '%s'", opt, a);
 		return TD_EX_USAGE;
 	}
 	klen = (size_t)(op - arg);
@@ -43,8 +45,8 @@ td_arg_target_opt(const char *opt, const char *arg, struct td_target *t,
 		t->op = op[0] == '>' ? TD_TGT_GE : TD_TGT_LE;
 		num = op + 2;
 	} else {
-		snprintf(msg, size, "%s: use >= or <=, not '%c', in '%.80s'",
-		    opt, op[0], arg);
+		snprintf(msg, size, "%s: use >= or <=, not '%c', in '%s'",
+		    opt, op[0], a);
 		return TD_EX_USAGE;
 	}
 	t->field = td_result_findn(arg, klen);
@@ -57,23 +59,29 @@ td_arg_target_opt(const char *opt, const char *arg, struct td_target *t,
 				si = 1;
 			}
 	if (t->field < 0 || td_rfields[t->field].is_text) {
-		char names[512];
+		char names[512], k[256];
 		size_t n = 0;
 		for (int i = 0; i < TD_NRFIELD; i++)
 			if (!td_rfields[i].is_text)
 				n += (size_t)snprintf(names + n, sizeof(names) - n,
 				    "%s%s", n ? ", " : "", td_rfields[i].name);
-		snprintf(msg, size, "%s: unknown output '%.*s' (use %s)", opt,
-		    (int)(klen < 60 ? klen : 60), arg, names);
+		td_safe_text(k, sizeof(k), arg, klen, 60);
+		snprintf(msg, size, "%s: unknown output '%s' (use %s)", opt, k,
+		    names);
 		return TD_EX_USAGE;
 	}
-	if (td_num_parse(num, strlen(num), &v) != TD_NUM_OK) {
-		snprintf(msg, size, "%s: '%.40s' is not a number in '%.80s'", opt,
-		    num, arg);
+	/* A bare number is in the unit the name says (hunting_kmh >= 145),
+	 * or it carries one (hunting_mph >= 145 km/h); the target is kept in
+	 * the thesis's units. */
+	f = t->field;
+	if (td_value_parse_in(td_rfield_name(f, TD_UNITS_US), td_rfields[f].dim,
+	    td_rfield_unit(f, TD_UNITS_US), td_rfield_unit(f, TD_UNITS_SI), num,
+	    strlen(num), si ? TD_UNITS_SI : TD_UNITS_US, &v, why,
+	    sizeof(why)) != 0) {
+		snprintf(msg, size, "%s: %s, in '%s'", opt, why, a);
 		return TD_EX_USAGE;
 	}
-	/* hunting_kmh = 145: the target is kept in the thesis's units */
-	t->value = si ? td_from_units(v, td_rfields[t->field].dim, TD_UNITS_SI) : v;
+	t->value = v;
 	return 0;
 }
 

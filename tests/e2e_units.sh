@@ -19,13 +19,14 @@ run() {
 	(cd "$SRC" && "$BIN" "$@") >"$T/out" 2>"$T/err"
 	rc=$?
 }
-# value KEY: the value the report shows for KEY
+# value KEY: the value of input KEY in the JSON report, in full (the
+# text report rounds it for people)
 value() {
-	awk -v k="$1" '$NF == k { print $(NF - 1); exit }' "$T/out"
+	sed -n "s/.*\"$1\": \([^,}]*\).*/\1/p" "$T/out" | head -n 1
 }
 # set_is KEY=TEXT WANT: --set KEY=TEXT gives the value WANT in the report
 set_is() {
-	run --batch --set "$1"
+	run --batch --format json --set "$1"
 	got=$(value "${1%%=*}")
 	[ "$rc" = 0 ] && [ "$got" = "$2" ] && ok ||
 	    bad "--set '$1': exit $rc, value '$got', expected $2; $(head -c 300 "$T/err")"
@@ -60,11 +61,11 @@ set_is 'wheel_base=6.8333333333333333 ft' 82
 # a decimal shift is exact here, where products of doubles are not.
 same() { # KEY TEXT...: every TEXT gives the same value
 	k=$1; shift
-	run --batch --set "$k=$1"
+	run --batch --format json --set "$k=$1"
 	first=$(value "$k"); f=$1; shift
 	[ -n "$first" ] || { bad "--set '$k=$f' not accepted: $(cat "$T/err")"; return; }
 	for t in "$@"; do
-		run --batch --set "$k=$t"
+		run --batch --format json --set "$k=$t"
 		[ "$(value "$k")" = "$first" ] && ok ||
 		    bad "$k: '$t' gives $(value "$k"), '$f' gives $first $(head -c 200 "$T/err")"
 	done
@@ -135,7 +136,7 @@ run --batch --set 'track_gauge=1 kg'
     ok || bad "wrong dimension: $rc $(cat "$T/err")"
 # the message itself, as the editor shows it, fits its 80 columns
 [ "$(sed 's/^truckdyn: --set //' "$T/err" | wc -L)" -le 80 ] && ok || bad "message wider than 80 columns"
-run --batch --set 'track_gauge=1.4986 m'
+run --batch --format json --set 'track_gauge=1.4986 m'
 [ "$rc" = 0 ] && [ "$(value track_gauge)" = 59 ] && ok || bad "metres for the gauge: $(cat "$T/err")"
 run --batch --set 'lateral_spring_rate=3600 lb/in/spring'
 grep -qF "lateral_spring_rate is per truck, not per spring" "$T/err" && ok || bad "per spring: $(cat "$T/err")"

@@ -44,7 +44,7 @@ check "--solve roll on a preset" 0 "0.600  ok"
 
 run --compare lightweight design-example
 check "--compare" 0 "truck_weight                          12000 -> 11500              -4.17%  lb/truck"
-grep -q "hunting_mph (mph) *67.437 *90.238 *+22.800 *+33.81%  critical -> critical" "$T/out" && ok || bad "compare hunting"
+grep -q "hunting_mph (mph) *67.437 *90.238 *+22.800 *+33.81%  has a critical speed -> has a critical speed$" "$T/out" && ok || bad "compare hunting"
 grep -q "hunting_margin *0.843 *1.128 .* low -> ok" "$T/out" && ok || bad "compare margin"
 run --compare lightweight lightweight
 check "--compare identical" 0 "(none: the inputs and limits are the same)"

@@ -56,4 +56,4 @@ check "--set with a unit" 0 " 8. Wheel diameter (in)                            
 run --batch --units si --set wheel_diameter=711.2
 check "--set bare number in --units si" 0 " 8. Wheel diameter (mm)                                   711.2"
 run --solve lateral_spring_rate --target 'hunting_kmh>=145' --units si
-check "--solve with an SI target" 0 "Target hunting_kmh >= 145: lateral_spring_rate 361.8120416 -> 657.79877"
+check "--solve with an SI target" 0 "Target hunting_kmh >= 145: lateral_spring_rate 361.812 -> 657.7988 N/mm/truck (+81.81%)"
