@@ -4,6 +4,12 @@ BINDIR    ?= $(PREFIX)/bin
 DATADIR   ?= $(PREFIX)/share
 MANPREFIX ?= $(DATADIR)/man
 PRESETDIR ?= $(DATADIR)/truckdyn/presets
+# Where each shell looks for completions: bash-completion, zsh (Debian's
+# zsh reads /usr/share/zsh/vendor-completions and
+# /usr/local/share/zsh/site-functions) and fish.
+BASHCOMPDIR ?= $(DATADIR)/bash-completion/completions
+ZSHCOMPDIR  ?= $(if $(filter /usr,$(PREFIX)),$(DATADIR)/zsh/vendor-completions,$(DATADIR)/zsh/site-functions)
+FISHCOMPDIR ?= $(DATADIR)/fish/vendor_completions.d
 DESTDIR   ?=
 PKG_CONFIG ?= pkg-config
 CC        ?= cc
@@ -342,11 +348,20 @@ install: all
 	install -m 644 $(BUILD)/truckdyn.1 $(DESTDIR)$(MANPREFIX)/man1/truckdyn.1
 	install -m 644 $(BUILD)/truckdyn-preset.5 $(DESTDIR)$(MANPREFIX)/man5/truckdyn-preset.5
 	install -m 644 presets/*.truck $(DESTDIR)$(PRESETDIR)/
+	install -d $(DESTDIR)$(BASHCOMPDIR) $(DESTDIR)$(ZSHCOMPDIR) $(DESTDIR)$(FISHCOMPDIR)
+	./$(BIN) --completion bash >$(BUILD)/truckdyn.bash
+	./$(BIN) --completion zsh >$(BUILD)/_truckdyn
+	./$(BIN) --completion fish >$(BUILD)/truckdyn.fish
+	install -m 644 $(BUILD)/truckdyn.bash $(DESTDIR)$(BASHCOMPDIR)/truckdyn
+	install -m 644 $(BUILD)/_truckdyn $(DESTDIR)$(ZSHCOMPDIR)/_truckdyn
+	install -m 644 $(BUILD)/truckdyn.fish $(DESTDIR)$(FISHCOMPDIR)/truckdyn.fish
 
 uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/truckdyn \
 		$(DESTDIR)$(MANPREFIX)/man1/truckdyn.1 \
-		$(DESTDIR)$(MANPREFIX)/man5/truckdyn-preset.5
+		$(DESTDIR)$(MANPREFIX)/man5/truckdyn-preset.5 \
+		$(DESTDIR)$(BASHCOMPDIR)/truckdyn $(DESTDIR)$(ZSHCOMPDIR)/_truckdyn \
+		$(DESTDIR)$(FISHCOMPDIR)/truckdyn.fish
 	rm -f $(DESTDIR)$(PRESETDIR)/*.truck
 	-rmdir $(DESTDIR)$(PRESETDIR) $(DESTDIR)$(DATADIR)/truckdyn 2>/dev/null
 

@@ -122,17 +122,25 @@ mode_word(const struct cli_mode *m)
 	return m->name ? m->name : "";
 }
 
-/* "--set -s" and the like: an option's spellings, joined by sep. */
+/* "--set|-s" and the like: an option's spellings, each after pre,
+ * joined by sep. */
+static void
+spell(const char *pre, const char *name, const char *alias, int letter,
+    const char *sep, char *buf, size_t size)
+{
+	int n = snprintf(buf, size, "%s--%s", pre, name);
+
+	if (alias && n > 0 && (size_t)n < size)
+		n += snprintf(buf + n, size - (size_t)n, "%s%s--%s", sep, pre, alias);
+	if (letter && n > 0 && (size_t)n < size)
+		snprintf(buf + n, size - (size_t)n, "%s%s-%c", sep, pre, letter);
+}
+
 static void
 spellings(const char *name, const char *alias, int letter, const char *sep,
     char *buf, size_t size)
 {
-	int n = snprintf(buf, size, "--%s", name);
-
-	if (alias && n > 0 && (size_t)n < size)
-		n += snprintf(buf + n, size - (size_t)n, "%s--%s", sep, alias);
-	if (letter && n > 0 && (size_t)n < size)
-		snprintf(buf + n, size - (size_t)n, "%s-%c", sep, letter);
+	spell("", name, alias, letter, sep, buf, size);
 }
 
 /* The options offered in mode m (every one it takes), or, before any
@@ -190,11 +198,11 @@ print_bash(const struct table *t)
 	    "\tfor w in \"$@\"; do\n"
 	    "\t\tw=$_td_opt$w\n"
 	    "\t\t[[ $w == \"$_td_cur\"* ]] && COMPREPLY+=(\"${w#\"$_td_pre\"}\")\n"
-	    "\t\t[[ $w == *= && $w == \"$_td_cur\"* ]] && compopt -o nospace\n"
+	    "\t\t[[ $w == *= && $w == \"$_td_cur\"* ]] && compopt -o nospace 2>/dev/null\n"
 	    "\tdone\n"
 	    "}\n"
 	    "_truckdyn_files() { # -f files or -d folders\n"
-	    "\tcompopt -o filenames\n"
+	    "\tcompopt -o filenames 2>/dev/null\n"
 	    "\tlocal f\n"
 	    "\twhile IFS= read -r f; do COMPREPLY+=(\"$f\"); done < <(compgen "
 	    "\"$1\" -- \"$_td_val\")\n"
@@ -236,31 +244,27 @@ print_bash(const struct table *t)
 	/* --format first, by mode: each writes its own formats */
 	for (size_t i = 0; i < t->n; i++) {
 		const struct cli_mode *m = t->mode[i];
-		char pat[256];
-		spellings("format", NULL, cli_options[CLI_O_FORMAT].letter, "|*:",
-		    sp, sizeof(sp));
+		char pre[64];
 		if (!(t->takes[i] & CLI_OPT(CLI_O_FORMAT)))
 			continue;
-		snprintf(pat, sizeof(pat), "%s:%s", mode_word(m), sp);
-		bash_value(pat, K_FORMAT, NULL, m);
+		snprintf(pre, sizeof(pre), "%s:", mode_word(m));
+		spell(pre, "format", NULL, cli_options[CLI_O_FORMAT].letter, "|",
+		    sp, sizeof(sp));
+		bash_value(sp, K_FORMAT, NULL, m);
 	}
 	for (int o = 0; o < CLI_NOPT; o++) {
 		const struct cli_option *opt = &cli_options[o];
-		char pat[256];
 		if (o == CLI_O_FORMAT)
 			continue;
-		spellings(opt->name, opt->alias, opt->letter, "|*:", sp, sizeof(sp));
-		snprintf(pat, sizeof(pat), "*:%s", sp);
-		bash_value(pat, kind_of(opt->arg), opt->arg, NULL);
+		spell("*:", opt->name, opt->alias, opt->letter, "|", sp, sizeof(sp));
+		bash_value(sp, kind_of(opt->arg), opt->arg, NULL);
 	}
 	for (size_t i = 0; i < t->n; i++) {
 		const struct cli_mode *m = t->mode[i];
-		char pat[256];
 		if (!m->name)
 			continue;
-		spellings(m->name, NULL, m->letter, "|*:", sp, sizeof(sp));
-		snprintf(pat, sizeof(pat), "*:%s", sp);
-		bash_value(pat, kind_of(m->arg), m->arg, m);
+		spell("*:", m->name, NULL, m->letter, "|", sp, sizeof(sp));
+		bash_value(sp, kind_of(m->arg), m->arg, m);
 	}
 	/* an option that takes an argument this script cannot guess */
 	printf("\t*:--step|*:--locus)\n\t\treturn ;;\n"
@@ -338,31 +342,27 @@ print_zsh(const struct table *t)
 	    "\tdone\n"
 	    "\tcase $mode:$prev in\n");
 	for (size_t i = 0; i < t->n; i++) {
-		char pat[256];
+		char pre[64];
 		if (!(t->takes[i] & CLI_OPT(CLI_O_FORMAT)))
 			continue;
-		spellings("format", NULL, cli_options[CLI_O_FORMAT].letter, "|*:",
+		snprintf(pre, sizeof(pre), "%s:", mode_word(t->mode[i]));
+		spell(pre, "format", NULL, cli_options[CLI_O_FORMAT].letter, "|",
 		    sp, sizeof(sp));
-		snprintf(pat, sizeof(pat), "%s:%s", mode_word(t->mode[i]), sp);
-		zsh_value(pat, K_FORMAT, NULL, t->mode[i]);
+		zsh_value(sp, K_FORMAT, NULL, t->mode[i]);
 	}
 	for (int o = 0; o < CLI_NOPT; o++) {
 		const struct cli_option *opt = &cli_options[o];
-		char pat[256];
 		if (o == CLI_O_FORMAT)
 			continue;
-		spellings(opt->name, opt->alias, opt->letter, "|*:", sp, sizeof(sp));
-		snprintf(pat, sizeof(pat), "*:%s", sp);
-		zsh_value(pat, kind_of(opt->arg), opt->arg, NULL);
+		spell("*:", opt->name, opt->alias, opt->letter, "|", sp, sizeof(sp));
+		zsh_value(sp, kind_of(opt->arg), opt->arg, NULL);
 	}
 	for (size_t i = 0; i < t->n; i++) {
 		const struct cli_mode *m = t->mode[i];
-		char pat[256];
 		if (!m->name)
 			continue;
-		spellings(m->name, NULL, m->letter, "|*:", sp, sizeof(sp));
-		snprintf(pat, sizeof(pat), "*:%s", sp);
-		zsh_value(pat, kind_of(m->arg), m->arg, m);
+		spell("*:", m->name, NULL, m->letter, "|", sp, sizeof(sp));
+		zsh_value(sp, kind_of(m->arg), m->arg, m);
 	}
 	printf("\t(*:--step|*:--locus)\n\t\treturn ;;\n"
 	    "\tesac\n"

@@ -52,6 +52,26 @@ rm -rf "$T/moved/usr/share/truckdyn"
     bad "--compare of built-in copies: $(head -3 "$T/out")"
 "$B" --self-test >"$T/out" 2>&1 && ok || bad "--self-test outside the source tree: $(tail -3 "$T/out")"
 grep -q " 0 failed" "$T/out" && ok || bad "self-test: $(tail -1 "$T/out")"
+# The completion scripts, where each shell looks, and gone after an
+# uninstall with everything else.
 cd "$SRC" || exit 1
+rm -rf "$T/dest"
+for prefix in /usr /usr/local; do
+	$MAKE -s BUILD="$BUILD" BIN="$BIN" install DESTDIR="$T/dest" PREFIX=$prefix >/dev/null ||
+	    bad "make install PREFIX=$prefix"
+	zsh_dir=site-functions
+	[ $prefix = /usr ] && zsh_dir=vendor-completions
+	for f in share/bash-completion/completions/truckdyn share/zsh/$zsh_dir/_truckdyn \
+	    share/fish/vendor_completions.d/truckdyn.fish; do
+		[ -s "$T/dest$prefix/$f" ] && ok || bad "PREFIX=$prefix: no $f"
+	done
+	grep -qF "complete -F _truckdyn truckdyn" "$T/dest$prefix/share/bash-completion/completions/truckdyn" &&
+	    ok || bad "PREFIX=$prefix: the bash file is not the completion script"
+	$MAKE -s BUILD="$BUILD" BIN="$BIN" uninstall DESTDIR="$T/dest" PREFIX=$prefix >/dev/null ||
+	    bad "make uninstall PREFIX=$prefix"
+	left=$(find "$T/dest" -type f | sed "s|^$T/dest||")
+	[ -z "$left" ] && ok || bad "PREFIX=$prefix: uninstall left $left"
+	rm -rf "$T/dest"
+done
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -1,0 +1,103 @@
+/* The table of modes and options, printed for the tests:
+ *   clitable readme    the README's table of which mode takes which
+ *                      option (Markdown), from cli_walk
+ *   clitable options   every option and mode, as --NAME, one a line:
+ *                      truckdyn(1) must describe each */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const char *const fnames[] = { "text", "csv", "json", "markdown" };
+
+struct row {
+	const struct cli_mode *m;
+	char opts[1024];
+	size_t n;
+};
+
+/* Appends pre, then a. */
+static void
+add(struct row *r, const char *pre, const char *a)
+{
+	int k = snprintf(r->opts + r->n, sizeof(r->opts) - r->n, "%s%s", pre, a);
+	if (k > 0 && (size_t)k < sizeof(r->opts) - r->n)
+		r->n += (size_t)k;
+}
+
+static void
+flush(struct row *r)
+{
+	if (!r->m)
+		return;
+	if (r->m->name)
+		printf("| `--%s` | %s |\n", r->m->name, r->n ? r->opts : "none");
+	else
+		printf("| `[PRESET]` (the editor) | %s |\n", r->n ? r->opts : "none");
+}
+
+static void
+readme_row(const struct cli_mode *m, const struct cli_option *opt, void *arg)
+{
+	struct row *r = arg;
+
+	if (!opt) {
+		flush(r);
+		r->m = m;
+		r->n = 0;
+		r->opts[0] = '\0';
+		return;
+	}
+	if (opt->any_mode)
+		return;
+	add(r, r->n ? ", `--" : "`--", opt->name);
+	add(r, "`", "");
+	if (opt == &cli_options[CLI_O_FORMAT]) {
+		const char *sep = " (";
+		for (int f = 0; f < 4; f++)
+			if (m->formats & CLI_FMT(f)) {
+				add(r, sep, fnames[f]);
+				sep = ", ";
+			}
+		add(r, ")", "");
+	}
+}
+
+static void
+option_names(const struct cli_mode *m, const struct cli_option *opt, void *arg)
+{
+	(void)arg;
+	if (!opt && m->name)
+		printf("--%s\n", m->name);
+}
+
+int
+main(int argc, char **argv)
+{
+	if (argc == 2 && strcmp(argv[1], "readme") == 0) {
+		struct row r = { NULL, "", 0 };
+		const char *sep = "";
+		printf("| mode | options |\n|---|---|\n");
+		cli_walk(readme_row, &r);
+		flush(&r);
+		printf("\nEvery mode also takes ");
+		for (int k = 0; k < CLI_NOPT; k++)
+			if (cli_options[k].any_mode) {
+				printf("%s`--%s`", sep, cli_options[k].name);
+				sep = ", ";
+			}
+		printf(" (the editor's options have no effect elsewhere).\n");
+		return 0;
+	}
+	if (argc == 2 && strcmp(argv[1], "options") == 0) {
+		for (int k = 0; k < CLI_NOPT; k++) {
+			printf("--%s\n", cli_options[k].name);
+			if (cli_options[k].alias)
+				printf("--%s\n", cli_options[k].alias);
+		}
+		cli_walk(option_names, NULL);
+		return 0;
+	}
+	fprintf(stderr, "usage: clitable readme|options\n");
+	return 64;
+}
