@@ -26,7 +26,7 @@ struct td_sweep {
 };
 int td_arg_sweep(const char *arg, struct td_sweep *sw, char *msg, size_t size);
 /* The same, FROM and TO with an optional unit ("300 N/mm"), bare numbers
- * in units bare; FROM and TO are kept in the thesis's units. */
+ * in units bare; FROM and TO are kept in units bare. */
 int td_arg_sweep_in(const char *arg, enum td_units bare, struct td_sweep *sw,
     char *msg, size_t size);
 /* FROM:TO:N for --locus: speeds in mph, both greater than 0 (the model's
@@ -34,7 +34,7 @@ int td_arg_sweep_in(const char *arg, enum td_units bare, struct td_sweep *sw,
 #define TD_LOCUS_MAX_MPH 100000.0
 int td_arg_locus(const char *arg, struct td_sweep *sw, char *msg, size_t size);
 /* The same, bare speeds in units bare (km/h in SI), or with a unit;
- * FROM and TO are kept in mph. */
+ * FROM and TO are kept in units bare. */
 int td_arg_locus_in(const char *arg, enum td_units bare, struct td_sweep *sw,
     char *msg, size_t size);
 /* The i-th value (0-based) of a sweep: FROM and TO exactly at the ends. */

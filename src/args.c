@@ -66,22 +66,32 @@ td_arg_set_in(const char *arg, enum td_units bare, int *id, double *value,
 	return 0;
 }
 
-/* One end of a range: a value of input id (a --sweep), or a speed (id
- * < 0, a --locus), with an optional unit; bare in units bare. */
+/* One end of a range, in units bare: a value of input id (a --sweep),
+ * or a speed (id < 0, a --locus).  A bare number is taken as it is
+ * written, so that the points between are evenly spaced in the units it
+ * is written in; one with a unit is converted to bare. */
 static int
 parse_end(const char *s, size_t len, int id, enum td_units bare, double *out,
     char *why, size_t size)
 {
+	enum td_dim dim = id >= 0 ? td_params[id].dim : TD_DIM_SPEED;
+	int rc;
+
+	if (td_num_parse(s, len, out) == TD_NUM_OK)
+		return 0;
 	if (id >= 0)
-		return td_value_parse_in(td_params[id].key, td_params[id].dim,
-		    td_params[id].unit, td_params[id].si_unit, s, len, bare, out,
-		    why, size);
-	return td_value_parse_in("speed", TD_DIM_SPEED, "mph",
-	    td_dim_unit(TD_DIM_SPEED, TD_UNITS_SI), s, len, bare, out, why, size);
+		rc = td_value_parse_in(td_params[id].key, dim, td_params[id].unit,
+		    td_params[id].si_unit, s, len, bare, out, why, size);
+	else
+		rc = td_value_parse_in("speed", dim, "mph",
+		    td_dim_unit(dim, TD_UNITS_SI), s, len, bare, out, why, size);
+	if (rc == 0)
+		*out = td_to_units(*out, dim, bare);
+	return rc;
 }
 
 /* FROM:TO:N of --sweep and --locus; opt names the option in messages,
- * form is the whole expected form.  FROM and TO in the thesis's units. */
+ * form is the whole expected form.  FROM and TO in units bare. */
 static int
 parse_range(const char *range, const char *arg, const char *opt,
     const char *form, int id, enum td_units bare, struct td_sweep *sw,
@@ -171,8 +181,9 @@ td_arg_locus_in(const char *arg, enum td_units bare, struct td_sweep *sw,
 	sw->id = -1;
 	if (rc)
 		return rc;
-	if (!(sw->from > 0 && sw->to > 0 && sw->from <= TD_LOCUS_MAX_MPH &&
-	    sw->to <= TD_LOCUS_MAX_MPH)) {
+	if (!(sw->from > 0 && sw->to > 0 &&
+	    td_from_units(sw->from, TD_DIM_SPEED, bare) <= TD_LOCUS_MAX_MPH &&
+	    td_from_units(sw->to, TD_DIM_SPEED, bare) <= TD_LOCUS_MAX_MPH)) {
 		snprintf(msg, size, "--locus: speeds must be greater than 0 and at "
 		    "most %g %s, got '%s'", td_to_units(TD_LOCUS_MAX_MPH,
 		    TD_DIM_SPEED, bare), u, shown(arg, a, sizeof(a)));

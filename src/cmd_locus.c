@@ -23,11 +23,12 @@ run_locus(const struct options *o)
 	printf("speed_%s,mode,real,imag,frequency_hz,damping_ratio\n",
 	    o->units == TD_UNITS_SI ? "kmh" : "mph");
 	for (unsigned long long i = 0; i < sw.n && !ferror(stdout); i++) {
-		double mph = td_sweep_value(&sw, i);
+		double shown = td_sweep_value(&sw, i);
+		double mph = td_from_units(shown, TD_DIM_SPEED, o->units);
 		struct td_mode m[4];
 		char sp[TD_NUM_BUF];
 		int n = td_modes(&d, mph / TD_MPH_PER_INS, m);
-		td_num_format(td_to_units(mph, TD_DIM_SPEED, o->units), sp);
+		td_num_format(shown, sp);
 		if (n < 0) {
 			fprintf(stderr, "%s: --locus: the eigenvalues at %s %s could "
 			    "not be computed\n", cli_progname, sp,

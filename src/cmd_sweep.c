@@ -30,7 +30,8 @@ run_sweep(const struct options *o)
 		else
 			td_csv_input(fixed[i], &base, i);
 	for (unsigned long long i = 0; i < sw.n; i++) {
-		double v = td_sweep_value(&sw, i);
+		double v = td_from_units(td_sweep_value(&sw, i),
+		    td_params[sw.id].dim, o->units);
 		d = base;
 		d.v[sw.id] = v;
 		/* the base design is valid: only the swept input and the rule

@@ -91,7 +91,8 @@ td_target_text(const struct td_target *t, char *buf, size_t size)
 	static const char *const ops[] = { "=", ">=", "<=" };
 	char num[TD_NUM_BUF];
 
-	td_num_format(t->value, num);
+	/* for people: at most 7 significant digits */
+	td_num_column(t->value, -1, TD_NUM_BUF - 1, num);
 	snprintf(buf, size, "%s %s %s", td_rfields[t->field].name, ops[t->op], num);
 }
 
