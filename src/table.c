@@ -1,6 +1,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "td_error.h"
 #include "td_report.h"
 #include "td_table.h"
 
@@ -66,7 +67,7 @@ td_table_header(struct td_table *t, char *line, size_t len,
 		{
 			char key[64];
 			const char *hint;
-			snprintf(key, sizeof(key), "%.*s", (int)(l < 60 ? l : 60), p);
+			td_safe_text(key, sizeof(key), p, l, 60);
 			hint = id >= 0 ? NULL : td_param_suggest(key);
 			snprintf(msg, size, "%s column '%s'%s%s%s",
 			    id >= 0 ? "duplicate" : "unknown", key,

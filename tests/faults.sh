@@ -244,6 +244,38 @@ plain_save "$S/two.truck"
     ok || bad "hard link: exit $rc, $(cat "$T/err")"
 [ "$(stat -c %h "$S/one.truck")" = 2 ] && cmp -s "$S/one.truck" "$T/old.truck" && ok ||
     bad "hard link: the link was split or changed"
+# Each refusal names --force and comes before the report; --force
+# replaces the file, keeping its mode; a hard link is then split.
+grep -qF "(--force replaces it)" "$T/err" && ok || bad "the refusal does not name --force: $(cat "$T/err")"
+[ ! -s "$T/out" ] && ok || bad "a refused target after the report was printed: $(head -3 "$T/out")"
+plain_save "$S/ro.truck" --force
+[ "$rc" = 0 ] && cmp -s "$S/ro.truck" "$T/new.truck" && [ "$(stat -c %a "$S/ro.truck")" = 444 ] &&
+    ok || bad "--force on a read-only file: exit $rc, mode $(stat -c %a "$S/ro.truck"), $(cat "$T/err")"
+plain_save "$S/two.truck" --force
+[ "$rc" = 0 ] && cmp -s "$S/two.truck" "$T/new.truck" && cmp -s "$S/one.truck" "$T/old.truck" &&
+    [ "$(stat -c %h "$S/one.truck")" = 1 ] && ok ||
+    bad "--force on a hard link: exit $rc, $(cat "$T/err")"
+# --force replaces nothing a save refuses: a FIFO stays a FIFO.
+plain_save "$S/fifo" --force
+[ "$rc" = 73 ] && [ -p "$S/fifo" ] && ok || bad "--force on a FIFO: exit $rc, $(cat "$T/err")"
+# The faults of a forced save leave the read-only file as it was.
+cp "$T/old.truck" "$S/ro2.truck"
+chmod 444 "$S/ro2.truck"
+env LD_PRELOAD="$SHIM" TD_FAULT=rename:EIO "$BIN" --batch --set lateral_spring_rate=3600 \
+    --force --write "$S/ro2.truck" "$T/old.truck" >/dev/null 2>"$T/err"
+rc=$?
+[ "$rc" = 73 ] || [ "$rc" = 74 ] && cmp -s "$S/ro2.truck" "$T/old.truck" &&
+    [ "$(stat -c %a "$S/ro2.truck")" = 444 ] && ok ||
+    bad "a failed forced save: exit $rc, $(cat "$T/err")"
+[ -z "$(ls -A "$S" | grep '^\.ro2')" ] && ok || bad "a failed forced save left a temporary file"
+# Standard output failing does not stop the save: the report is lost,
+# the design is saved, and the exit status says 74.
+rm -f "$S/full.truck"
+"$BIN" --batch --set lateral_spring_rate=3600 --write "$S/full.truck" "$T/old.truck" \
+    >/dev/full 2>"$T/err"
+rc=$?
+[ "$rc" = 74 ] && cmp -s "$S/full.truck" "$T/new.truck" && ok ||
+    bad "--write with standard output full: exit $rc, $(cat "$T/err")"
 
 # Permission bits are kept, set-ID bits never; the owner where we may.
 cp "$T/old.truck" "$S/mode.truck"
