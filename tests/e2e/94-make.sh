@@ -29,7 +29,8 @@ if command -v "${MAKE:-make}" >/dev/null 2>&1; then
 	rm -f "$T/qb/error.o"
 	(cd "$SRC" && ${MAKE:-make} --no-print-directory V=1 BUILD="$T/qb" "$T/qb/error.o") >"$T/loud" 2>&1
 	grep -q -- '-c src/error.c -o '"$T/qb/error.o" "$T/loud" && ok || bad "V=1 build line: $(cat "$T/loud")"
-	(cd "$SRC" && ${MAKE:-make} -n test) | grep -q 'tests/suite.sh --total' && ok || bad "make test is not make check"
+	# (not by make -n: it would run the suites' recursive makes)
+	grep -qx 'test: check' "$SRC/Makefile" && ok || bad "make test is not make check"
 else
 	bad "make is not installed"
 fi
