@@ -146,9 +146,9 @@ td_arg_sweep_in(const char *arg, enum td_units bare, struct td_sweep *sw,
     char *msg, size_t size)
 {
 	const char *eq = strchr(arg, '=');
-	char a[400];
 
 	if (!eq) {
+		char a[400];
 		snprintf(msg, size, "--sweep expects KEY=FROM:TO:N, got '%s'",
 		    shown(arg, a, sizeof(a)));
 		return TD_EX_USAGE;
@@ -173,7 +173,7 @@ td_arg_locus_in(const char *arg, enum td_units bare, struct td_sweep *sw,
     char *msg, size_t size)
 {
 	const char *u = td_dim_unit(TD_DIM_SPEED, bare);
-	char form[64], a[400];
+	char form[64];
 	int rc;
 
 	snprintf(form, sizeof(form), "FROM:TO:N (speeds in %s)", u);
@@ -184,6 +184,7 @@ td_arg_locus_in(const char *arg, enum td_units bare, struct td_sweep *sw,
 	if (!(sw->from > 0 && sw->to > 0 &&
 	    td_from_units(sw->from, TD_DIM_SPEED, bare) <= TD_LOCUS_MAX_MPH &&
 	    td_from_units(sw->to, TD_DIM_SPEED, bare) <= TD_LOCUS_MAX_MPH)) {
+		char a[400];
 		snprintf(msg, size, "--locus: speeds must be greater than 0 and at "
 		    "most %g %s, got '%s'", td_to_units(TD_LOCUS_MAX_MPH,
 		    TD_DIM_SPEED, bare), u, shown(arg, a, sizeof(a)));

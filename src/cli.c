@@ -38,13 +38,13 @@ cli_shown(const char *arg)
 	static int next;
 	char *b = buf[next++ % 4];
 
-	size_t len = strlen(arg), n;
+	size_t len = strlen(arg);
 
 	/* a long one keeps its end, where a file's name is */
 	if (len <= 80)
 		td_safe_text(b, sizeof(buf[0]), arg, len, 80);
 	else {
-		n = td_safe_text(b, sizeof(buf[0]) / 2, arg, len, 36);
+		size_t n = td_safe_text(b, sizeof(buf[0]) / 2, arg, len, 36);
 		td_safe_text(b + n, sizeof(buf[0]) - n, arg + len - 40, 40, 40);
 	}
 	return b;

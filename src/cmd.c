@@ -384,11 +384,11 @@ bad_option(int missing, int argc, char **argv)
 {
 	const char *how = missing ? " needs an argument" : "";
 	const char *what = missing ? "option" : "unknown option";
-	char name[8];
 
 	if (optopt > 0 && optopt < 256 && (!missing ||
 	    strncmp(argv[optind - 1], "--", 2) != 0)) {
 		const char *e = short_arg(argc, argv);
+		char name[8];
 		snprintf(name, sizeof(name), "-%c", optopt);
 		if (strlen(e) > 2)
 			cli_usage_error("%s '%s'%s (in '%s')", what, name, how,

@@ -510,10 +510,10 @@ print_presets(void)
 	}
 	qsort(names, n, sizeof(names[0]), by_name);
 	for (size_t i = 0; i < n; i++) {
-		char safe[1024];
 		if (names[i] && (i == 0 || !names[i - 1] ||
 		    strcmp(names[i], names[i - 1]) != 0) &&
 		    !strpbrk(names[i], " \t\n")) {
+			char safe[1024];
 			td_safe_text(safe, sizeof(safe), names[i], strlen(names[i]), 200);
 			if (strcmp(safe, names[i]) == 0)
 				printf("%s\n", names[i]);

@@ -161,10 +161,9 @@ write_json(FILE *f, const struct cmp *c, const struct td_design *a,
 static void
 csv_num(FILE *f, double v, int exists)
 {
-	char num[TD_NUM_BUF];
-
 	fputc(',', f);
 	if (exists && !isnan(v)) {
+		char num[TD_NUM_BUF];
 		td_num_format(v, num);
 		fputs(num, f);
 	}
@@ -226,7 +225,7 @@ write_text(FILE *f, const struct cmp *c, const struct td_design *a,
 		fputs("  (none: the inputs and limits are the same)\n", f);
 	for (int i = 0; i < c->n; i++) {
 		const struct cmp_row *w = &c->row[i];
-		struct cmp_cells t;
+		struct cmp_cells t = { "", "", "", "" };
 		char lab[64], line[320];
 		size_t len;
 		if (i == c->ndiff)
@@ -277,7 +276,7 @@ write_markdown(FILE *f, const struct cmp *c, const struct td_design *a,
 		    "|---|---:|---:|---:|---|\n", f);
 	for (int i = 0; i < c->n; i++) {
 		const struct cmp_row *w = &c->row[i];
-		struct cmp_cells t;
+		struct cmp_cells t = { "", "", "", "" };
 		if (i == c->ndiff)
 			fputs("\n## Results\n\n| Result | A | B | Change | % | "
 			    "State A → B |\n|---|---:|---:|---:|---:|---|\n", f);

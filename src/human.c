@@ -313,7 +313,6 @@ size_t
 td_num_column(double x, int dec, int width, char *buf)
 {
 	double r;
-	int n;
 
 	if (!isfinite(x))
 		return (size_t)snprintf(buf, TD_NUM_BUF, "-");
@@ -326,8 +325,8 @@ td_num_column(double x, int dec, int width, char *buf)
 		int whole = x == 0 ? 1 : (int)floor(log10(fabs(x))) + 1;
 		if (dec > TD_PEOPLE_DIGITS - whole)
 			dec = TD_PEOPLE_DIGITS - whole > 0 ? TD_PEOPLE_DIGITS - whole : 0;
-		n = snprintf(buf, TD_NUM_BUF, "%.*f", dec, whole > TD_PEOPLE_DIGITS ?
-		    r : x);
+		int n = snprintf(buf, TD_NUM_BUF, "%.*f", dec,
+		    whole > TD_PEOPLE_DIGITS ? r : x);
 		if (n > 0 && n <= width)
 			return (size_t)n;
 	}
