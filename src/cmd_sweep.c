@@ -18,7 +18,7 @@ run_sweep(const struct options *o)
 	char source[TD_PATH_MAX], msg[512];
 	int rc;
 
-	if (td_arg_sweep(o->arg, &sw, msg, sizeof(msg)) != 0)
+	if (td_arg_sweep_in(o->arg, o->units, &sw, msg, sizeof(msg)) != 0)
 		cli_usage_error("%s", msg);
 	cli_load_design(o, &base, source, sizeof(source));
 	base.units = o->units;
