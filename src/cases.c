@@ -223,8 +223,13 @@ td_cases_arg(struct td_cases *c, const char *arg, enum td_units bare,
 	rc = cases_line(c, arg, strlen(arg), bare, 0, &id, why, sizeof(why));
 	if (rc == TD_EX_USAGE && !strchr(arg, '='))
 		snprintf(msg, size, "--case expects KEY=V1,V2,..., got '%.80s'", arg);
-	else if (rc)
-		snprintf(msg, size, "--case %s", why);
+	else if (rc) {
+		/* "--case KEY = 'x': ...", else "--case: too many cases ..." */
+		size_t kl = id >= 0 ? strlen(td_params[id].key) : 0;
+		int keyed = kl && strncmp(why, td_params[id].key, kl) == 0 &&
+		    (why[kl] == ' ' || why[kl] == ':');
+		snprintf(msg, size, "--case%s %s", keyed ? "" : ":", why);
+	}
 	return rc;
 }
 

@@ -15,7 +15,8 @@
 /* Every option, declared once in cmd.c; its bit goes in a mode's .takes. */
 enum cli_opt {
 	CLI_O_SET, CLI_O_FORMAT, CLI_O_WRITE, CLI_O_STEP, CLI_O_UNITS,
-	CLI_O_TARGET, CLI_O_PLOT_INPUT, CLI_O_PLOT_OUTPUT, CLI_O_NO_COLOR,
+	CLI_O_TARGET, CLI_O_PLOT_INPUT, CLI_O_PLOT_OUTPUT, CLI_O_CASE,
+	CLI_O_SAMPLES, CLI_O_SEED, CLI_O_NO_COLOR,
 	CLI_O_NO_MOUSE, CLI_O_HELP, CLI_O_VERSION, CLI_NOPT
 };
 #define CLI_OPT(o) (1u << (o))
@@ -35,6 +36,8 @@ struct options {
 	const struct cli_mode *mode;
 	int mode_set;
 	const char *arg;       /* the mode's own argument: --table FILE... */
+	const char *args[MAX_SETS]; /* each time it was given (--tolerance) */
+	int nargs;
 	unsigned given;        /* CLI_OPT() of each option given */
 	enum td_format format;
 	int format_set;
@@ -47,6 +50,9 @@ struct options {
 	double step_pct;
 	const char *sets[MAX_SETS];
 	int nsets;
+	const char *case_lines[MAX_SETS]; /* --case */
+	int ncase_lines;
+	const char *samples, *seed;       /* --samples, --seed */
 	int no_color, no_mouse;
 	enum td_units units;  /* of output, and of bare numbers on the line */
 	int units_set;
@@ -66,6 +72,8 @@ struct cli_option {
 	int any_mode;
 	void (*read)(struct options *o, const char *arg);
 	size_t at;
+	/* The mode it implies when no mode is given, or NULL. */
+	const struct cli_mode *implies;
 };
 extern const struct cli_option cli_options[CLI_NOPT];
 
@@ -130,5 +138,11 @@ int cli_write_row(const struct td_design *d, const struct td_results *r,
     const unsigned char *have);
 int cli_write_row_fixed(const struct td_design *d, const struct td_results *r,
     const unsigned char *have, char (*fixed)[TD_NUM_BUF]);
+
+/* ---- cmd_cases.c ---- */
+
+/* The --case lines added to the design's cases, bare numbers in
+ * --units; exits with 64 or 65 on a bad one. */
+void cli_apply_cases(const struct options *o, struct td_design *d);
 
 #endif

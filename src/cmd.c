@@ -23,6 +23,8 @@
 	X(table) \
 	X(sweep) \
 	X(sensitivity) \
+	X(cases) \
+	X(tolerance) \
 	X(solve) \
 	X(compare) \
 	X(locus) \
@@ -37,12 +39,26 @@ const size_t cli_nmodes = sizeof(cli_modes) / sizeof(cli_modes[0]);
 
 /* ---- how each option is read ---- */
 
+/* One more argument of a repeatable option. */
+static void
+push(const char **list, int *n, const char *arg, const char *name)
+{
+	if (*n == MAX_SETS)
+		cli_usage_error("too many --%s options (at most %d)", name,
+		    MAX_SETS);
+	list[(*n)++] = arg;
+}
+
 static void
 read_set(struct options *o, const char *arg)
 {
-	if (o->nsets == MAX_SETS)
-		cli_usage_error("too many --set options (at most %s)", "256");
-	o->sets[o->nsets++] = arg;
+	push(o->sets, &o->nsets, arg, "set");
+}
+
+static void
+read_case(struct options *o, const char *arg)
+{
+	push(o->case_lines, &o->ncase_lines, arg, "case");
 }
 
 static void
@@ -120,6 +136,15 @@ const struct cli_option cli_options[CLI_NOPT] = {
 	  AT(plot_input) },
 	[CLI_O_PLOT_OUTPUT] = { "plot-output", NULL, 0, "RESULT", NULL, 0, NULL,
 	  AT(plot_output) },
+	[CLI_O_CASE] = { "case", NULL, 0, "KEY=V1,V2,...",
+	  "a load case line, or the preset's line for KEY\n"
+	  "(repeatable; implies --cases)", 0, read_case, 0,
+	  &cmd_cases },
+	[CLI_O_SAMPLES] = { "samples", NULL, 0, "N",
+	  "--tolerance samples, 1 to 10^7 (default 10000)", 0, NULL,
+	  AT(samples) },
+	[CLI_O_SEED] = { "seed", NULL, 0, "S",
+	  "--tolerance seed, 1 to 4294967295 (default 1)", 0, NULL, AT(seed) },
 	[CLI_O_NO_COLOR] = { "no-color", "no-colour", 0, NULL,
 	  "editor: no colours (also NO_COLOR)", 1, NULL, AT(no_color) },
 	[CLI_O_NO_MOUSE] = { "no-mouse", NULL, 'M', NULL,
@@ -211,6 +236,21 @@ cli_option_modes(enum cli_opt opt, int f, char *buf, size_t size)
 
 /* ---- --help ---- */
 
+/* Help text of lines split by '\n': the first where the cursor is, the
+ * others indented. */
+static void
+help_lines(const char *h, int indent)
+{
+	for (;;) {
+		size_t len = strcspn(h, "\n");
+		printf("%.*s\n", (int)len, h);
+		if (!h[len])
+			break;
+		h += len + 1;
+		printf("%*s", indent, "");
+	}
+}
+
 static void
 print_help(void)
 {
@@ -220,7 +260,6 @@ print_help(void)
 	    "\n");
 	for (size_t i = 0; i < cli_nmodes; i++) {
 		const struct cli_mode *m = cli_modes[i];
-		const char *h = m->help;
 		char usage[128];
 		int n = snprintf(usage, sizeof(usage), "truckdyn %s", m->usage);
 		/* The help beside a short usage, else on the next lines. */
@@ -228,14 +267,7 @@ print_help(void)
 			printf("  %-30s", usage);
 		else
 			printf("  %s\n%32s", usage, "");
-		for (;;) {
-			size_t len = strcspn(h, "\n");
-			printf("%.*s\n", (int)len, h);
-			if (!h[len])
-				break;
-			h += len + 1;
-			printf("%32s", "");
-		}
+		help_lines(m->help, 32);
 	}
 	printf("\nOptions:\n");
 	for (int k = 0; k < CLI_NOPT; k++) {
@@ -246,15 +278,20 @@ print_help(void)
 		snprintf(name, sizeof(name), "--%s%s%s", opt->name,
 		    opt->arg ? " " : "", opt->arg ? opt->arg : "");
 		if (opt->letter)
-			printf("  -%c, %-20s%s\n", opt->letter, name, opt->help);
+			printf("  -%c, %-20s", opt->letter, name);
 		else
-			printf("      %-20s%s\n", name, opt->help);
+			printf("      %-20s", name);
+		/* a name as wide as its column: the help on the next line */
+		if (strlen(name) >= 20)
+			printf("\n%26s", "");
+		help_lines(opt->help, 26);
 	}
 	printf("\n"
 	    "PRESET is a path, or a name looked up in ./presets, the user's preset\n"
 	    "folder and %s.\n"
-	    "Exit status: 0 ok, 1 self-test failure or unreachable target, 64 usage,\n"
-	    "65 bad data, 66 missing input, 73 cannot create output, 74 I/O error.\n"
+	    "Exit status: 0 ok, 1 self-test failure, unreachable target or a load\n"
+	    "case out of its bands, 64 usage, 65 bad data, 66 missing input, 70\n"
+	    "internal error, 73 cannot create output, 74 I/O error.\n"
 	    "See truckdyn(1) and truckdyn-preset(5).\n", td_system_preset_dir());
 }
 
@@ -385,6 +422,8 @@ cli_parse(int argc, char **argv, struct options *o)
 		if (m) {
 			set_mode(o, m);
 			o->arg = optarg;
+			if (m->arg)
+				push(o->args, &o->nargs, optarg, m->name);
 		} else if (opt >= 0) {
 			o->given |= CLI_OPT(opt);
 			if (cli_options[opt].read)
@@ -395,6 +434,10 @@ cli_parse(int argc, char **argv, struct options *o)
 			cli_usage_error("unknown option '%s'", argv[optind - 1]);
 		}
 	}
+	/* an option that implies a mode, given with none */
+	for (int k = 0; k < CLI_NOPT && !o->mode_set; k++)
+		if ((o->given & CLI_OPT(k)) && cli_options[k].implies)
+			set_mode(o, cli_options[k].implies);
 	if (optind < argc)
 		o->preset = argv[optind++];
 	if (o->mode->presets >= 2 && optind < argc)

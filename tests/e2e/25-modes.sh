@@ -18,6 +18,7 @@ while read -r mode; do
 	--compare) set -- --compare lightweight lightweight ;;
 	--locus) set -- --locus 60:70:2 ;;
 	--plot) set -- --plot "$T/p" ;;
+	--tolerance) set -- --tolerance car_weight=+-5 ;;
 	*) set -- "$mode" ;;
 	esac
 	run "$@" --step 5
@@ -30,4 +31,4 @@ done <"$T/modes"
 run --write "$T/x.truck"
 check "--write in the editor" 64 "--write goes with --batch or --solve"
 run --format json
-check "--format in the editor" 64 "--format goes with --batch, --table, --sweep, --sensitivity, --solve, --compare, --locus or --self-test"
+check "--format in the editor" 64 "--format goes with --batch, --table, --sweep, --sensitivity, --cases, --tolerance, --solve, --compare, --locus or --self-test"
