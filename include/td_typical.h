@@ -10,7 +10,8 @@
 
 #include "td_params.h"
 
-/* X(id, low, high, source), in the thesis's units, one row per input. */
+/* X(id, low, high, source), in the thesis's units, one row per input,
+ * the optional ones too (TD_NINPUT rows). */
 #define TD_TYPICAL(X) \
 	X(CAR_WEIGHT, 40000, 150000, "transit cars from a streetcar to a commuter car, about 18 to 68 t; Table 1: 71820 lb") \
 	X(TRUCK_WEIGHT, 5000, 25000, "transit trucks of about 2.3 to 11 t; Table 1: 12000 lb") \
@@ -29,14 +30,18 @@
 	X(LATERAL_SPRING_RATE, 500, 10000, "a secondary suspension of about 2000 lb/in (Platner 1976); 3600 lb/in in its design study") \
 	X(YAW_SPRING_RATE, 50000, 10000000, "Table 1 (529000 in-lb/rad) within a factor of 10 or 20; the rate is limited by curving (Platner 1976)") \
 	X(LATERAL_DAMPING, 100, 5000, "lateral dampers of about 20 to 900 kN·s/m per truck; Table 1: 413 lb-sec/in") \
-	X(YAW_DAMPING, 50000, 10000000, "Table 1 (761000 in-lb-sec/rad) within a factor of 10 or 15")
+	X(YAW_DAMPING, 50000, 10000000, "Table 1 (761000 in-lb-sec/rad) within a factor of 10 or 15") \
+	X(VERTICAL_DAMPING, 20, 1000, "damping ratios of about 0.1 to 0.5 (Eq. 1-2) for the car weights and vertical spring rates above; the thesis assumes 0.3 (Eq. 3), 206.6 lb-sec/in for Table 1") \
+	X(SIDEBEARER_STIFFNESS, 40, 8000, "the typical yaw spring rates above at a spacing of 50 in (Eq. 21); Table 1's yaw rate at 50 in: 423.2 lb/in") \
+	X(SIDEBEARER_DAMPING, 40, 8000, "the typical yaw damper constants above at a spacing of 50 in (Eq. 22); Table 1's at 50 in: 608.8 lb-sec/in") \
+	X(SIDEBEARER_SPACING, 30, 80, "side bearers over or inside the side frames, about 0.75 to 2 m apart; freight trucks put them 25 in either side of the centre plate, 50 in apart")
 
 struct td_typical {
 	double low, high; /* thesis's units */
 	const char *source;
 };
 
-extern const struct td_typical td_typical[TD_NPARAM];
+extern const struct td_typical td_typical[TD_NINPUT];
 
 /* 0 when v is inside the typical range of input id, -1 below, 1 above. */
 int td_typical_check(int id, double v);
@@ -54,10 +59,11 @@ struct td_warning {
 	char text[TD_WARN_TEXT];
 };
 
-/* The warnings for a design (every input outside its typical range, then
- * the rules: two trucks that weigh as much as the car, a roll spring rate
- * above the vertical one, a wheel base no longer than a wheel).  Writes
- * at most max of them; returns how many there are. */
+/* The warnings for a design (every input it has in effect outside its
+ * typical range, then the rules: two trucks that weigh as much as the
+ * car, a roll spring rate above the vertical one, a wheel base no longer
+ * than a wheel).  Writes at most max of them; returns how many there
+ * are. */
 int td_design_warnings(const struct td_design *d, struct td_warning *w,
     int max);
 

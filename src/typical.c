@@ -5,7 +5,7 @@
 #include "td_typical.h"
 #include "td_units.h"
 
-const struct td_typical td_typical[TD_NPARAM] = {
+const struct td_typical td_typical[TD_NINPUT] = {
 #define TD_X_ROW(id, lo, hi, src) [TD_P_##id] = { lo, hi, src },
 	TD_TYPICAL(TD_X_ROW)
 #undef TD_X_ROW
@@ -63,8 +63,8 @@ td_design_warnings(const struct td_design *d, struct td_warning *w, int max)
 	char scratch[TD_WARN_TEXT], a[64], b[64], range[128];
 	int n = 0;
 
-	for (int i = 0; i < TD_NPARAM; i++) {
-		int c = td_typical_check(i, v[i]);
+	for (int i = 0; i < TD_NINPUT; i++) {
+		int c = td_input_in_effect(d, i) ? td_typical_check(i, v[i]) : 0;
 		if (!c)
 			continue;
 		value_text(i, v[i], d->units, a, sizeof(a));

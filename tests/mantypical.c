@@ -24,7 +24,7 @@ troff(const char *s)
 int
 main(void)
 {
-	for (int i = 0; i < TD_NPARAM; i++) {
+	for (int i = 0; i < TD_NINPUT; i++) {
 		char us[128], si[128];
 		td_typical_range(i, TD_UNITS_US, us, sizeof(us));
 		td_typical_range(i, TD_UNITS_SI, si, sizeof(si));

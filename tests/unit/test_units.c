@@ -798,8 +798,9 @@ test_typical(void **state)
 	(void)state;
 
 	td_design_default(&d);
-	/* every range holds Table 1, within the hard limits */
-	for (int i = 0; i < TD_NPARAM; i++) {
+	/* every range holds Table 1 (an optional input's default), within
+	 * the hard limits */
+	for (int i = 0; i < TD_NINPUT; i++) {
 		const struct td_typical *t = &td_typical[i];
 		assert_true(t->low < t->high || i == TD_P_LEVEL_VALVES);
 		assert_true(t->low <= td_params[i].def && td_params[i].def <= t->high);
@@ -825,6 +826,27 @@ test_typical(void **state)
 		assert_true(n >= 1);
 		assert_non_null(strstr(w[0].text, "below the typical"));
 	}
+	/* an optional input is warned about when the design has it */
+	for (int i = TD_NPARAM; i < TD_NINPUT; i++) {
+		struct td_design e = d;
+		int found = 0;
+		e.v[i] = td_typical[i].high * 1.5;
+		assert_int_equal(td_design_warnings(&e, w, 32), 0);
+		td_design_set(&e, i, td_typical[i].high * 1.5);
+		if (i != TD_P_SIDEBEARER_SPACING && i != TD_P_VERTICAL_DAMPING)
+			td_design_set(&e, TD_P_SIDEBEARER_SPACING, 50);
+		if (i == TD_P_SIDEBEARER_SPACING)
+			td_design_set(&e, TD_P_SIDEBEARER_DAMPING, 100);
+		n = td_design_warnings(&e, w, 32);
+		for (int k = 0; k < n && k < 32; k++)
+			if (w[k].id == i) {
+				found = 1;
+				assert_non_null(strstr(w[k].text, "above the typical"));
+			}
+		assert_true(found);
+	}
+	td_typical_range(TD_P_SIDEBEARER_SPACING, TD_UNITS_SI, buf, sizeof(buf));
+	assert_string_equal(buf, "762 to 2032 mm");
 	td_typical_range(TD_P_WHEEL_DIAMETER, TD_UNITS_US, buf, sizeof(buf));
 	assert_string_equal(buf, "20 to 40 in");
 	td_typical_range(TD_P_WHEEL_DIAMETER, TD_UNITS_SI, buf, sizeof(buf));
