@@ -39,6 +39,10 @@ int td_cases_arg(struct td_cases *c, const char *arg, enum td_units bare,
     char *msg, size_t size);
 /* Removes every line. */
 void td_cases_clear(struct td_cases *c);
+/* The line of input id (its index), or -1. */
+int td_cases_find(const struct td_cases *c, int id);
+/* Removes the line of input id: 0, or -1 when there is none. */
+int td_cases_remove(struct td_cases *c, int id);
 
 /* The number of cases: the product of the lines' counts (0 when there
  * are no lines). */
@@ -54,6 +58,11 @@ void td_case_name(const struct td_design *base, long k, char *buf,
 /* A value of input id for people, in units u: 7 significant digits,
  * with the unit in SI ("98000", "44452.03 kg"). */
 void td_case_value(double us, int id, enum td_units u, char *buf,
+    size_t size);
+/* Line i's values as a preset writes them, in the design's units, with
+ * its labels as the comment: "71820, 85000, 98000  # empty, seated,
+ * crush".  Returns the length, or -1 when size is too small. */
+int td_cases_values_text(const struct td_design *d, int i, char *buf,
     size_t size);
 /* The [cases] section as a preset writes it (in the design's units, with
  * the labels as the comment); "" when there are no lines.  Returns the
@@ -101,6 +110,14 @@ struct td_case_run {
  * JSON key ("vertical_hz_min"). */
 const char *td_worst_label(int w);
 const char *td_worst_key(int w);
+
+/* The worst case of a result field (TD_RF_VERTICAL_HZ, ROLL_HZ,
+ * HUNTING_MPH, HUNTING_MARGIN) against d's limits: of the lowest and the
+ * highest frequency the one nearer its band's edge (or further outside);
+ * for the roll, the first case unstable in roll when there is one.  Its
+ * index is -1 when no case has the result; NULL for another field. */
+const struct td_worst *td_case_worst(const struct td_case_run *run,
+    const struct td_design *d, int field);
 
 void td_case_run_init(struct td_case_run *run);
 void td_case_run_free(struct td_case_run *run);

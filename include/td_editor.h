@@ -10,6 +10,7 @@
 #include <sys/types.h>
 #include <time.h>
 
+#include "td_cases.h"
 #include "td_error.h"
 #include "td_lineedit.h"
 #include "td_params.h"
@@ -18,6 +19,7 @@
 #include "td_plot.h"
 #include "td_sens.h"
 #include "td_solve.h"
+#include "td_tolerance.h"
 #include "td_undo.h"
 
 /* Keys that are not characters sit above Unicode. */
@@ -47,9 +49,11 @@ enum td_ed_mode {
 	TD_ED_HELP     /* the key list */
 };
 
-/* The rows of the table: the 18 inputs, then the design limits. */
-#define TD_NROWS (TD_NPARAM + TD_NLIMIT)
-#define TD_ROW_LIMIT(i) (TD_NPARAM + (i))
+/* The rows of the table: the 18 inputs, the optional inputs (present or
+ * not), then the design limits.  A row below TD_NINPUT is the input of
+ * that id. */
+#define TD_NROWS (TD_NINPUT + TD_NLIMIT)
+#define TD_ROW_LIMIT(i) (TD_NINPUT + (i))
 
 /* Contexts of the key table: where a binding applies. */
 enum td_ctx {
@@ -74,7 +78,8 @@ enum td_action {
 	TD_A_SENS, TD_A_SENS_SORT, TD_A_SENS_STEP, TD_A_GOAL, TD_A_REF,
 	TD_A_REPORT, TD_A_NEXT_FIELD, TD_A_PREV_FIELD,
 	TD_A_PLOT, TD_A_PLOT_VIEW, TD_A_PLOT_NEXT_OUT, TD_A_PLOT_PREV_OUT,
-	TD_A_PLOT_FASTER, TD_A_PLOT_SLOWER, TD_A_UNITS
+	TD_A_PLOT_FASTER, TD_A_PLOT_SLOWER, TD_A_UNITS, TD_A_REMOVE,
+	TD_A_CASES, TD_A_CASE_LINE, TD_A_TOLERANCE
 };
 
 /* One binding: up to four keys, their names as shown to the user, the
@@ -115,7 +120,8 @@ struct td_file_id {
 };
 
 enum td_ask_kind { TD_ASK_SAVE_CHANGES, TD_ASK_OVERWRITE, TD_ASK_RESTORE };
-enum td_prompt_kind { TD_PROMPT_SAVE_AS, TD_PROMPT_STEP };
+enum td_prompt_kind { TD_PROMPT_SAVE_AS, TD_PROMPT_STEP, TD_PROMPT_CASE,
+	TD_PROMPT_TOLERANCE };
 
 /* The outputs a goal can be set on, in the order the dialog offers. */
 #define TD_GOAL_NOUT 5
@@ -181,6 +187,37 @@ struct td_plot_panel {
 	struct td_plot plot;
 };
 
+/* The cases panel (editor_cases.c): the load cases of the design shown,
+ * each with its results and the worst of each result, and the tolerance
+ * view: the spread of each case over the tolerances set in the panel,
+ * from about TD_TOL_EDITOR_EVALS evaluations (TD_TOL_TYPING_EVALS while
+ * a value is typed), at most TD_TOL_SAMPLES_DEFAULT samples a case. */
+#define TD_TOL_EDITOR_EVALS 200000L
+#define TD_TOL_TYPING_EVALS 20000L
+#define TD_TOL_MIN_SAMPLES 10L
+struct td_cases_panel {
+	int open;
+	/* The cases, for the design in "of" (stale when that differs). */
+	int valid;
+	struct td_design of;
+	struct td_case_run run;
+	long computed;               /* case runs, for tests */
+	/* The tolerances (none when tol.n is 0) and their spread. */
+	struct td_tol_spec tol;
+	unsigned tol_gen;            /* changes with tol */
+	int tol_valid;
+	struct td_design tol_of;
+	unsigned tol_of_gen;
+	long tol_samples;            /* a case, in the spread shown */
+	int tol_typing;              /* it is the preview's, with fewer */
+	struct td_tol_result tres;
+	char tol_why[256];           /* no spread: why */
+	long tol_computed;           /* spreads, for tests */
+	/* The [cases] sections an undo step restores (TD_UNDO_CASES). */
+	struct td_cases *snap;
+	size_t nsnap, capsnap;
+};
+
 enum td_pending { TD_PEND_NONE, TD_PEND_QUIT, TD_PEND_OPEN };
 
 #define TD_MSG_MAX 1024
@@ -236,6 +273,7 @@ struct td_editor {
 	struct td_goal goal;         /* TD_ED_GOAL */
 	struct td_sens_panel sens;
 	struct td_plot_panel plot;
+	struct td_cases_panel cases;
 
 	/* The reference design the outputs are compared with. */
 	int has_ref;
@@ -268,6 +306,8 @@ struct td_panel {
 	const char *help;            /* with a mode: their heading in the help */
 	/* Its defaults, at td_editor_init(); NULL when it has none. */
 	void (*init)(struct td_editor *ed);
+	/* What it allocated, at td_editor_free(); NULL when nothing. */
+	void (*free)(struct td_editor *ed);
 	/* A side panel: the flag that says it is shown. */
 	int *(*open)(struct td_editor *ed);
 	/* A side panel: its actions.  With a mode: its toggle, then every
@@ -281,6 +321,7 @@ extern const size_t td_npanels;
 extern const struct td_panel td_panel_sens;      /* editor_sens.c */
 extern const struct td_panel td_panel_plot;      /* editor_plot.c */
 extern const struct td_panel td_panel_goal;      /* editor_goal.c */
+extern const struct td_panel td_panel_cases;     /* editor_cases.c */
 
 /* ---- the dispatcher (editor.c) ---- */
 
@@ -321,8 +362,6 @@ const struct td_results *td_editor_results(const struct td_editor *ed,
 const struct td_design *td_editor_shown(const struct td_editor *ed);
 /* Non-zero when the input or limit of row differs from the reference. */
 int td_editor_ref_differs(const struct td_editor *ed, int row);
-/* Applies one committed value to a row, as one undoable edit. */
-void td_editor_set_row(struct td_editor *ed, int row, double v);
 /* The value of a row (an input or a limit) in a design, and where it is
  * kept. */
 double td_row_value(const struct td_design *d, int row);
@@ -336,8 +375,43 @@ const char *td_row_unit(int row, enum td_units u);
 /* The text of a row's value in the design's units: the shortest decimal
  * that reads back as the value; buf holds TD_NUM_BUF bytes. */
 void td_row_format(const struct td_design *d, int row, char *buf);
-/* An undo step that switched the units, not a row's value. */
+/* An undo step that switched the units, not a row's value; one that
+ * changed the load cases (before and after: the panel's snapshots). */
 #define TD_UNDO_UNITS (-1)
+#define TD_UNDO_CASES (-2)
+
+/* ---- edits of rows as whole designs (editor_inputs.c) ---- */
+
+/* A step of an undo group after its first: its row | TD_UNDO_JOINED. */
+#define TD_UNDO_JOINED 0x10000
+/* The design that setting row to v (thesis units) makes of d: an
+ * optional input becomes present, a side bearer's stiffness or damping
+ * brings the spacing (at its default) when there is none, a spacing
+ * given alone brings the stiffness and damping that keep the yaw values,
+ * and a derived yaw value given directly replaces the side bearers. */
+void td_row_edit(const struct td_design *d, int row, double v,
+    struct td_design *out);
+/* d without the optional input of row (with the spacing, every side
+ * bearer; without both side bearers, the spacing); the yaw values they
+ * gave stay as values of their own.  -1 when row is not a present
+ * optional input. */
+int td_row_remove(const struct td_design *d, int row, struct td_design *out);
+/* Applies the inputs, their presence and the limits of nd as one
+ * undoable edit (one undo step a changed row, joined), and says what
+ * changed, row first. */
+void td_editor_apply(struct td_editor *ed, const struct td_design *nd,
+    int row);
+/* Applies one committed value to a row (td_row_edit), as one edit. */
+void td_editor_set_row(struct td_editor *ed, int row, double v);
+/* x, Delete: removes the selected row's optional input, as one edit. */
+void td_editor_remove_row(struct td_editor *ed);
+/* What the info line says of a row instead of its range: a derived yaw
+ * value, an optional input not given; NULL for the others. */
+const char *td_row_state(const struct td_design *d, int row);
+/* Reverts (or applies again) the edit whose step s was just taken from
+ * the undo stack, every step of its group; returns the row it names. */
+int td_editor_undo_rows(struct td_editor *ed, const struct td_undo_step *s,
+    int redo);
 
 /* ---- typing a value (editor_edit.c) ---- */
 
@@ -412,5 +486,22 @@ double td_editor_plot_speed(const struct td_editor *ed);
 /* The modes of the design shown at that speed; returns their count, or
  * -1 when the eigen solver failed. */
 int td_editor_modes(const struct td_editor *ed, struct td_mode modes[4]);
+
+/* ---- the cases panel (editor_cases.c) ---- */
+
+/* The load cases of the design shown (the preview while one is typed),
+ * computed again only when that design changed; NULL when it has none
+ * (or memory ran out). */
+const struct td_case_run *td_editor_cases(struct td_editor *ed);
+/* The spread of the design shown over the panel's tolerances, NULL when
+ * there are none or they cannot be drawn (tol_why says why); *samples:
+ * a case, *typing: fewer while a value is typed. */
+const struct td_tol_result *td_editor_tolerance(struct td_editor *ed,
+    long *samples, int *typing);
+/* The prompts for a case line and a tolerance. */
+int td_editor_key_cases_prompt(struct td_editor *ed, enum td_action a,
+    int key);
+/* Puts back the load cases of snapshot i (an undo step). */
+void td_editor_cases_restore(struct td_editor *ed, size_t i);
 
 #endif

@@ -11,6 +11,7 @@
 
 #include <stddef.h>
 
+#include "td_cases.h"
 #include "td_params.h"
 #include "td_physics.h"
 #include "td_units.h"
@@ -47,7 +48,7 @@ struct td_tui_look {
 enum td_role {
 	TD_R_NORMAL, TD_R_TITLE, TD_R_HEADER, TD_R_SELECTED, TD_R_BAND,
 	TD_R_OK, TD_R_ERROR, TD_R_PREVIEW, TD_R_KEY, TD_R_EDIT, TD_R_QUESTION,
-	TD_R_LEVER, TD_R_LEVER_SEL, TD_R_COUNT
+	TD_R_LEVER, TD_R_LEVER_SEL, TD_R_WORST, TD_R_COUNT
 };
 
 /* ---- text on the screen (tui_text.c) ---- */
@@ -83,6 +84,9 @@ struct td_tui_pane {
 	const struct td_results *r;
 	const struct td_results *ref; /* NULL: no change shown */
 	const char *ref_word;         /* "reference", "now" */
+	/* d's load cases evaluated: the worst case of each result is shown
+	 * beside it; NULL when d has none */
+	const struct td_case_run *cases;
 };
 /* A heading, then the results: in full with blank lines when they fit,
  * else in full without them, else one line each (compact 1, or 2 for

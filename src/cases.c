@@ -313,34 +313,90 @@ td_case_name(const struct td_design *base, long k, char *buf, size_t size)
 	}
 }
 
+#define PUT(...) do { \
+	if (td_appendf(buf, size, &n, __VA_ARGS__) != 0) \
+		return -1; \
+} while (0)
+
+int
+td_cases_values_text(const struct td_design *d, int i, char *buf,
+    size_t size)
+{
+	const struct td_cases *c = &d->cases;
+	const struct td_case_line *l = &c->line[i];
+	size_t n = 0;
+
+	buf[0] = '\0';
+	for (int k = 0; k < l->n; k++) {
+		char val[64];
+		td_preset_value(c->value[l->first + k], td_params[l->id].dim,
+		    d->units, val, sizeof(val));
+		PUT("%s%s", k ? ", " : "", val);
+	}
+	for (int k = 0; l->labelled && k < l->n; k++)
+		PUT("%s%s", k ? ", " : "  # ", c->text + c->label[l->first + k]);
+	return (int)n;
+}
+
 int
 td_cases_format(const struct td_design *d, char *buf, size_t size)
 {
 	const struct td_cases *c = &d->cases;
 	size_t n = 0;
 
-#define PUT(...) do { \
-	if (td_appendf(buf, size, &n, __VA_ARGS__) != 0) \
-		return -1; \
-} while (0)
-
 	buf[0] = '\0';
 	if (!c->nlines)
 		return 0;
 	PUT("\n[cases]\n# every combination of these values is a case\n");
 	for (int i = 0; i < c->nlines; i++) {
-		const struct td_case_line *l = &c->line[i];
-		PUT("%s =", td_params[l->id].key);
-		for (int k = 0; k < l->n; k++) {
-			char val[64];
-			td_preset_value(c->value[l->first + k], td_params[l->id].dim,
-			    d->units, val, sizeof(val));
-			PUT("%s %s", k ? "," : "", val);
-		}
-		for (int k = 0; l->labelled && k < l->n; k++)
-			PUT("%s%s", k ? ", " : "  # ", c->text + c->label[l->first + k]);
-		PUT("\n");
+		char line[TD_CASE_TEXT + TD_CASE_VALUES * 32];
+		if (td_cases_values_text(d, i, line, sizeof(line)) < 0)
+			return -1;
+		PUT("%s = %s\n", td_params[c->line[i].id].key, line);
 	}
-#undef PUT
 	return (int)n;
+}
+#undef PUT
+
+int
+td_cases_find(const struct td_cases *c, int id)
+{
+	for (int i = 0; i < c->nlines; i++)
+		if (c->line[i].id == id)
+			return i;
+	return -1;
+}
+
+int
+td_cases_remove(struct td_cases *c, int id)
+{
+	struct td_cases out;
+	int nv = 0, nt = 0;
+
+	if (td_cases_find(c, id) < 0)
+		return -1;
+	memset(&out, 0, sizeof(out));
+	for (int i = 0; i < c->nlines; i++) {
+		const struct td_case_line *ol = &c->line[i];
+		struct td_case_line *l;
+		if (ol->id == id)
+			continue;
+		l = &out.line[out.nlines++];
+		*l = *ol;
+		l->first = nv;
+		for (int k = 0; k < ol->n; k++) {
+			out.value[nv + k] = c->value[ol->first + k];
+			if (ol->labelled) {
+				const char *t = c->text + c->label[ol->first + k];
+				size_t tl = strlen(t);
+				out.label[nv + k] = (unsigned short)nt;
+				memcpy(out.text + nt, t, tl + 1);
+				nt += (int)tl + 1;
+			}
+		}
+		nv += ol->n;
+	}
+	out.text_len = nt;
+	*c = out;
+	return 0;
 }

@@ -122,6 +122,41 @@ td_cases_run(const struct td_design *base, struct td_case_run *run)
 	return 0;
 }
 
+/* Of two worst cases of a band, the one nearer its edge or further out. */
+static const struct td_worst *
+nearer(const struct td_worst *low, const struct td_worst *high, double lo,
+    double hi)
+{
+	if (low->index < 0 || high->index < 0)
+		return low->index < 0 ? high : low;
+	return low->value - lo <= hi - high->value ? low : high;
+}
+
+const struct td_worst *
+td_case_worst(const struct td_case_run *run, const struct td_design *d,
+    int field)
+{
+	const struct td_worst *w = run->worst;
+	const double *lim = d->lim;
+
+	switch (field) {
+	case TD_RF_VERTICAL_HZ:
+		return nearer(&w[TD_W_VERTICAL_LOW], &w[TD_W_VERTICAL_HIGH],
+		    lim[TD_L_VERTICAL_HZ_MIN], lim[TD_L_VERTICAL_HZ_MAX]);
+	case TD_RF_ROLL_HZ:
+		if (w[TD_W_ROLL_UNSTABLE].index >= 0)
+			return &w[TD_W_ROLL_UNSTABLE];
+		return nearer(&w[TD_W_ROLL_LOW], &w[TD_W_ROLL_HIGH],
+		    lim[TD_L_ROLL_HZ_MIN], lim[TD_L_ROLL_HZ_MAX]);
+	case TD_RF_HUNTING_MPH:
+		return &w[TD_W_HUNTING_LOW];
+	case TD_RF_HUNTING_MARGIN:
+		return &w[TD_W_MARGIN_LOW];
+	default:
+		return NULL;
+	}
+}
+
 /* ---- reports ---- */
 
 /* A result for the case table: the value and its band marker. */

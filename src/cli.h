@@ -72,8 +72,6 @@ struct cli_option {
 	int any_mode;
 	void (*read)(struct options *o, const char *arg);
 	size_t at;
-	/* The mode it implies when no mode is given, or NULL. */
-	const struct cli_mode *implies;
 };
 extern const struct cli_option cli_options[CLI_NOPT];
 
@@ -87,6 +85,8 @@ struct cli_mode {
 	const char *arg;       /* its argument (options.arg); NULL: none */
 	unsigned takes;        /* CLI_OPT() of the options it takes */
 	unsigned formats;      /* CLI_FMT() of the --format values it writes */
+	unsigned implied_by;   /* CLI_OPT() of options that, given without a
+	                        * mode, choose this one (--case: --cases) */
 	const char *writes;    /* what it writes, when only one kind */
 	int presets;           /* PRESET arguments, at most */
 	int terminal;          /* leaves standard output to the terminal */

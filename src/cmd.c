@@ -138,8 +138,7 @@ const struct cli_option cli_options[CLI_NOPT] = {
 	  AT(plot_output) },
 	[CLI_O_CASE] = { "case", NULL, 0, "KEY=V1,V2,...",
 	  "a load case line, or the preset's line for KEY\n"
-	  "(repeatable; implies --cases)", 0, read_case, 0,
-	  &cmd_cases },
+	  "(repeatable; implies --cases)", 0, read_case, 0 },
 	[CLI_O_SAMPLES] = { "samples", NULL, 0, "N",
 	  "--tolerance samples, 1 to 10^7 (default 10000)", 0, NULL,
 	  AT(samples) },
@@ -435,9 +434,9 @@ cli_parse(int argc, char **argv, struct options *o)
 		}
 	}
 	/* an option that implies a mode, given with none */
-	for (int k = 0; k < CLI_NOPT && !o->mode_set; k++)
-		if ((o->given & CLI_OPT(k)) && cli_options[k].implies)
-			set_mode(o, cli_options[k].implies);
+	for (size_t i = 0; i < cli_nmodes && !o->mode_set; i++)
+		if (o->given & cli_modes[i]->implied_by)
+			set_mode(o, cli_modes[i]);
 	if (optind < argc)
 		o->preset = argv[optind++];
 	if (o->mode->presets >= 2 && optind < argc)

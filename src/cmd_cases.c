@@ -60,6 +60,7 @@ const struct cli_mode cmd_cases = {
 	.name = "cases",
 	.takes = CLI_DESIGN | CLI_OPT(CLI_O_FORMAT) | CLI_OPT(CLI_O_CASE),
 	.formats = CLI_FMT_TEXT_CSV_JSON,
+	.implied_by = CLI_OPT(CLI_O_CASE),
 	.presets = 1,
 	.usage = "--cases [--case KEY=V1,V2,...] [PRESET]",
 	.help = "every load case, the worst of each result;\n"

@@ -36,6 +36,9 @@ td_editor_init(struct td_editor *ed, const struct td_design *d,
 void
 td_editor_free(struct td_editor *ed)
 {
+	for (size_t i = 0; i < td_npanels; i++)
+		if (td_panels[i]->free)
+			td_panels[i]->free(ed);
 	td_undo_free(&ed->undo);
 	td_editor_close_picker(ed);
 }
@@ -66,6 +69,17 @@ undo_redo(struct td_editor *ed, int redo)
 		    "Nothing to undo");
 		return;
 	}
+	if (s->id == TD_UNDO_CASES) {
+		td_editor_cases_restore(ed, (size_t)(redo ? s->after : s->before));
+		long n = td_cases_count(&ed->d.cases);
+		if (n)
+			td_editor_msg(ed, 0, "%s: %ld load case%s", redo ? "Redo" :
+			    "Undo", n, n == 1 ? "" : "s");
+		else
+			td_editor_msg(ed, 0, "%s: no load cases", redo ? "Redo" :
+			    "Undo");
+		return;
+	}
 	if (s->id == TD_UNDO_UNITS) {
 		enum td_units u = (enum td_units)(redo ? s->after : s->before);
 		td_design_set_units(&ed->d, u);
@@ -74,12 +88,15 @@ undo_redo(struct td_editor *ed, int redo)
 		    u == TD_UNITS_SI ? "SI" : "US customary");
 		return;
 	}
-	*td_row_slot(&ed->d, s->id) = redo ? s->after : s->before;
-	ed->row = s->id;
-	td_compute(&ed->d, &ed->r);
-	td_row_format(&ed->d, s->id, num);
+	ed->row = td_editor_undo_rows(ed, s, redo);
+	if (ed->row < TD_NINPUT && !td_input_present(&ed->d, ed->row)) {
+		td_editor_msg(ed, 0, "%s: %s removed", redo ? "Redo" : "Undo",
+		    td_row_key(ed->row));
+		return;
+	}
+	td_row_format(&ed->d, ed->row, num);
 	td_editor_msg(ed, 0, "%s: %s = %s", redo ? "Redo" : "Undo",
-	    td_row_key(s->id), num);
+	    td_row_key(ed->row), num);
 }
 
 static void
@@ -220,6 +237,9 @@ key_table(struct td_editor *ed, enum td_action a, int key)
 	case TD_A_UNITS:
 		toggle_units(ed);
 		break;
+	case TD_A_REMOVE:
+		td_editor_remove_row(ed);
+		break;
 	default:
 		if ((f = panel_key(ed, a, key)) != 0)
 			return f;
@@ -287,7 +307,9 @@ td_editor_key(struct td_editor *ed, int key)
 	case TD_ED_PROMPT:
 		f = ed->prompt_kind == TD_PROMPT_STEP ?
 		    td_editor_key_step(ed, a, key) :
-		    td_editor_key_prompt(ed, a, key);
+		    ed->prompt_kind == TD_PROMPT_SAVE_AS ?
+		    td_editor_key_prompt(ed, a, key) :
+		    td_editor_key_cases_prompt(ed, a, key);
 		break;
 	case TD_ED_ASK:
 		f = ed->ask == TD_ASK_RESTORE ? td_editor_key_restore(ed, a) :

@@ -41,10 +41,10 @@ update_preview(struct td_editor *ed)
 		    td_row_key(ed->row));
 		return;
 	}
-	if ((ed->row < TD_NPARAM ?
+	if ((ed->row < TD_NINPUT ?
 	    td_param_parse_in(ed->row, text, (size_t)n, ed->d.units, &v,
 	    ed->msg, sizeof(ed->msg)) :
-	    td_limit_parse_in(ed->row - TD_NPARAM, text, (size_t)n,
+	    td_limit_parse_in(ed->row - TD_NINPUT, text, (size_t)n,
 	    ed->d.units, &v, ed->msg, sizeof(ed->msg))) != 0) {
 		ed->msg_error = 1;
 		return;
@@ -57,8 +57,7 @@ update_preview(struct td_editor *ed)
 			v = round_typed(&ed->d, ed->row, v);
 			break;
 		}
-	ed->pd = ed->d;
-	*td_row_slot(&ed->pd, ed->row) = v;
+	td_row_edit(&ed->d, ed->row, v, &ed->pd);
 	if (td_design_check(&ed->pd, ed->msg, sizeof(ed->msg)) != 0) {
 		ed->msg_error = 1;
 		return;
@@ -77,7 +76,12 @@ td_editor_edit_start(struct td_editor *ed, int first)
 		td_le_insert(&ed->le, (wchar_t)first);
 	} else {
 		char num[TD_NUM_BUF];
-		td_row_format(&ed->d, ed->row, num);
+		/* an optional input not given starts from its default */
+		if (ed->row < TD_NINPUT && !td_input_present(&ed->d, ed->row))
+			td_format_in(td_params[ed->row].def, td_params[ed->row].dim,
+			    ed->d.units, num);
+		else
+			td_row_format(&ed->d, ed->row, num);
 		td_le_set(&ed->le, num);
 	}
 	update_preview(ed);
@@ -96,7 +100,7 @@ commit(struct td_editor *ed)
 	ed->mode = TD_ED_TABLE;
 	ed->msg[0] = '\0';
 	ed->msg_error = 0;
-	td_editor_set_row(ed, ed->row, td_row_value(&ed->pd, ed->row));
+	td_editor_apply(ed, &ed->pd, ed->row);
 }
 
 int

@@ -21,6 +21,9 @@ const struct td_keybind td_keytable[] = {
 	  "level valves: one fewer (2, 3 or 4)", TD_A_STEP_DOWN, TD_CTX_TABLE, 0 },
 	{ { TD_K_RIGHT, '+' }, "Right, +", NULL, NULL,
 	  "level valves: one more (2, 3 or 4)", TD_A_STEP_UP, TD_CTX_TABLE, 0 },
+	{ { 'x', TD_K_DELETE }, "x, Delete", NULL, NULL,
+	  "optional input (O1-O4): remove it (Enter adds it)", TD_A_REMOVE,
+	  TD_CTX_TABLE, 0 },
 	{ { 'u' }, "u", "u", "Undo", "undo the last edit", TD_A_UNDO, TD_CTX_TABLE, 0 },
 	{ { TD_CTRL('r') }, "Ctrl-R", "^R", "Redo", "redo what was undone", TD_A_REDO,
 	  TD_CTX_TABLE, 2 },
@@ -57,6 +60,15 @@ const struct td_keybind td_keytable[] = {
 	  TD_A_PLOT_FASTER, TD_CTX_TABLE, 0 },
 	{ { '[' }, "[", NULL, NULL, "plot panel: the modes 5 mph (5 km/h) slower",
 	  TD_A_PLOT_SLOWER, TD_CTX_TABLE, 0 },
+	{ { 'C' }, "C", "C", "Cases",
+	  "cases panel (load cases, the worst of each result, tolerances): show or hide",
+	  TD_A_CASES, TD_CTX_TABLE, 2 },
+	{ { 'c' }, "c", NULL, NULL,
+	  "cases panel: the load cases of the selected input (its values; none removes them)",
+	  TD_A_CASE_LINE, TD_CTX_TABLE, 0 },
+	{ { '~' }, "~", NULL, NULL,
+	  "cases panel: the tolerance of the selected input (+-PCT or ~PCT; none removes it)",
+	  TD_A_TOLERANCE, TD_CTX_TABLE, 0 },
 	{ { 'U' }, "U", "U", "Units",
 	  "units: US customary or SI, shown and saved (u undoes)", TD_A_UNITS,
 	  TD_CTX_TABLE, 3 },
@@ -135,6 +147,7 @@ const struct td_panel *const td_panels[] = {
 	&td_panel_sens,
 	&td_panel_plot,
 	&td_panel_goal,
+	&td_panel_cases,
 };
 
 const size_t td_npanels = sizeof(td_panels) / sizeof(td_panels[0]);

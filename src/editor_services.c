@@ -27,7 +27,9 @@ td_editor_modified(const struct td_editor *ed)
 {
 	return !ed->saved_known || ed->d.units != ed->saved.units ||
 	    memcmp(ed->d.v, ed->saved.v, sizeof(ed->d.v)) != 0 ||
-	    memcmp(ed->d.lim, ed->saved.lim, sizeof(ed->d.lim)) != 0;
+	    memcmp(ed->d.has, ed->saved.has, sizeof(ed->d.has)) != 0 ||
+	    memcmp(ed->d.lim, ed->saved.lim, sizeof(ed->d.lim)) != 0 ||
+	    memcmp(&ed->d.cases, &ed->saved.cases, sizeof(ed->d.cases)) != 0;
 }
 
 const char *
@@ -39,14 +41,14 @@ td_editor_filename(const struct td_editor *ed)
 double
 td_row_value(const struct td_design *d, int row)
 {
-	return row < TD_NPARAM ? d->v[row] : d->lim[row - TD_NPARAM];
+	return row < TD_NINPUT ? d->v[row] : d->lim[row - TD_NINPUT];
 }
 
 enum td_dim
 td_row_dim(int row)
 {
-	return row < TD_NPARAM ? td_params[row].dim :
-	    td_limits[row - TD_NPARAM].dim;
+	return row < TD_NINPUT ? td_params[row].dim :
+	    td_limits[row - TD_NINPUT].dim;
 }
 
 double
@@ -58,10 +60,10 @@ td_row_value_in(const struct td_design *d, int row)
 const char *
 td_row_unit(int row, enum td_units u)
 {
-	if (row < TD_NPARAM)
+	if (row < TD_NINPUT)
 		return td_param_unit(row, u);
-	return u == TD_UNITS_SI ? td_limits[row - TD_NPARAM].si_unit :
-	    td_limits[row - TD_NPARAM].unit;
+	return u == TD_UNITS_SI ? td_limits[row - TD_NINPUT].si_unit :
+	    td_limits[row - TD_NINPUT].unit;
 }
 
 void
@@ -73,14 +75,14 @@ td_row_format(const struct td_design *d, int row, char *buf)
 double *
 td_row_slot(struct td_design *d, int row)
 {
-	return row < TD_NPARAM ? &d->v[row] : &d->lim[row - TD_NPARAM];
+	return row < TD_NINPUT ? &d->v[row] : &d->lim[row - TD_NINPUT];
 }
 
 const char *
 td_row_key(int row)
 {
-	return row < TD_NPARAM ? td_params[row].key :
-	    td_limits[row - TD_NPARAM].key;
+	return row < TD_NINPUT ? td_params[row].key :
+	    td_limits[row - TD_NINPUT].key;
 }
 
 int
@@ -104,7 +106,8 @@ showing_preview(const struct td_editor *ed)
 		return 0;
 	a = td_row_value(&ed->pd, ed->row);
 	b = td_row_value(&ed->d, ed->row);
-	return memcmp(&a, &b, sizeof(a)) != 0;
+	return memcmp(&a, &b, sizeof(a)) != 0 ||
+	    memcmp(ed->pd.has, ed->d.has, sizeof(ed->d.has)) != 0;
 }
 
 const struct td_results *
@@ -121,26 +124,6 @@ const struct td_design *
 td_editor_shown(const struct td_editor *ed)
 {
 	return showing_preview(ed) ? &ed->pd : &ed->d;
-}
-
-/* Replaces one committed value (an input or a limit), recording the
- * step for undo; the caller has checked the design it makes. */
-void
-td_editor_set_row(struct td_editor *ed, int row, double v)
-{
-	double *slot = td_row_slot(&ed->d, row), old = *slot;
-
-	if (memcmp(&old, &v, sizeof(v)) == 0)
-		return;
-	if (td_undo_push(&ed->undo, row, old, v) != 0)
-		td_editor_msg(ed, 1, "out of memory: this edit cannot be undone");
-	*slot = v;
-	td_compute(&ed->d, &ed->r);
-	if (!ed->msg_error) {
-		char num[TD_NUM_BUF];
-		td_row_format(&ed->d, row, num);
-		td_editor_msg(ed, 0, "%s = %s", td_row_key(row), num);
-	}
 }
 
 int

@@ -159,14 +159,14 @@ draw_title(const struct td_editor *ed)
 static void
 row_text(int i, const char **label, const char **unit, int *item)
 {
-	if (i < TD_NPARAM) {
+	if (i < TD_NINPUT) {
 		*label = td_params[i].label;
 		*unit = td_row_unit(i, units);
-		*item = td_params[i].item;
+		*item = i < TD_NPARAM ? td_params[i].item : 100 + i - TD_NPARAM + 1;
 	} else {
-		*label = td_limits[i - TD_NPARAM].label;
+		*label = td_limits[i - TD_NINPUT].label;
 		*unit = td_row_unit(i, units);
-		*item = -(i - TD_NPARAM + 1);
+		*item = -(i - TD_NINPUT + 1);
 	}
 }
 
@@ -180,10 +180,15 @@ draw_row(struct td_editor *ed, int i, int y)
 	int vx = 4 + lay.labw + 1, item;
 
 	row_text(i, &label, &unit, &item);
-	if (item > 0)
+	if (item > 100)
+		snprintf(buf, sizeof(buf), "O%d.", item - 100);
+	else if (item > 0)
 		snprintf(buf, sizeof(buf), "%2d.", item);
 	else
 		snprintf(buf, sizeof(buf), "L%d.", -item);
+	if (i < TD_NINPUT && td_input_derived(&ed->d, i))
+		label = i == TD_P_YAW_SPRING_RATE ? "Yaw spring rate (derived)" :
+		    "Yaw damper (derived)";
 	td_tui_put(y, 0, 4, buf, role, 1);
 	/* An input that differs from the reference design is marked. */
 	if (td_editor_ref_differs(ed, i))
@@ -203,6 +208,12 @@ draw_row(struct td_editor *ed, int i, int y)
 		int w;
 		td_row_format(&ed->d, i, num);
 		w = (int)strlen(num);
+		/* an optional input not given: a dash */
+		if (i < TD_NINPUT && !td_input_present(&ed->d, i)) {
+			snprintf(num, sizeof(num), "%s", td_tui_utf8() ?
+			    "\xe2\x80\x93" : "-");
+			w = 1;
+		}
 		if (w < lay.vw)
 			td_tui_put(y, vx, lay.vw - w, "", role, 1);
 		td_tui_put(y, vx + (w < lay.vw ? lay.vw - w : 0),
@@ -252,6 +263,7 @@ draw_results(struct td_editor *ed)
 	p.r = r;
 	p.ref = ed->has_ref ? &ed->ref_r : NULL;
 	p.ref_word = "reference";
+	p.cases = td_editor_cases(ed);
 	snprintf(head, sizeof(head), "%s%s", preview ? "Results (preview)" :
 	    "Results", ed->has_ref ? (td_tui_utf8() ? ", \xce\x94 from reference" :
 	    ", change from reference") : "");
@@ -286,26 +298,31 @@ draw_info(const struct td_editor *ed)
 		td_row_format(&rd, row, num);
 		snprintf(ref, sizeof(ref), ", reference %s", num);
 	}
-	if (row < TD_NPARAM) {
+	if (row < TD_NINPUT) {
 		const struct td_param *p = &td_params[row];
 		const char *unit = td_row_unit(row, units);
-		char range[128];
+		char range[192];
 		if (p->kind == TD_INT || units == TD_UNITS_US)
 			td_param_range(row, range, sizeof(range));
 		else
 			snprintf(range, sizeof(range), "%s up to %.4g %s",
 			    p->kind == TD_GE0 ? "0 or more," : "greater than 0,",
 			    td_to_units(p->max, p->dim, units), unit);
+		if (td_row_state(&ed->d, row))
+			snprintf(range, sizeof(range), "%s", td_row_state(&ed->d, row));
+		else if (row >= TD_NPARAM)
+			snprintf(range + strlen(range), sizeof(range) - strlen(range),
+			    "; x removes it");
 		snprintf(buf, sizeof(buf), " %s%s (%s, %s): %s", p->key, ref,
 		    p->symbol, unit, range);
 	} else {
-		const struct td_limit *l = &td_limits[row - TD_NPARAM];
+		const struct td_limit *l = &td_limits[row - TD_NINPUT];
 		const char *unit = td_row_unit(row, units);
 		char lo[TD_NUM_BUF], hi[TD_NUM_BUF];
 		td_format_in(l->min, l->dim, units, lo);
 		td_format_in(l->max, l->dim, units, hi);
 		snprintf(buf, sizeof(buf), " %s%s (design limit, %s): greater "
-		    "than %s, up to %s %s", td_limit_name(row - TD_NPARAM, units),
+		    "than %s, up to %s %s", td_limit_name(row - TD_NINPUT, units),
 		    ref, unit, lo, hi, unit);
 	}
 	td_tui_put(lay.info_y, 0, COLS, buf, TD_R_NORMAL, 1);

@@ -111,6 +111,7 @@ goal_results(struct td_editor *ed, const struct td_rect *r)
 	p.y1 = r->y + r->h;
 	p.units = ed->d.units;
 	p.ref_word = "now";
+	p.cases = NULL;
 	if (g->solved && g->s.status == TD_SOLVE_OK) {
 		p.d = &g->d;
 		p.r = &g->r;

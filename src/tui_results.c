@@ -158,6 +158,39 @@ value_text(const struct td_results *r, int o, char *buf, size_t size)
 	}
 }
 
+/* The worst load case of output o: "worst 29.489 ▼, crush + worn" (named:
+ * with the case's name); 0 when there are no cases or o has no band. */
+static int
+worst_text(const struct td_tui_pane *p, int o, int named, char *buf,
+    size_t size, enum td_role *role)
+{
+	static const int field[O_COUNT] = { TD_RF_VERTICAL_HZ, TD_RF_ROLL_HZ, -1,
+		TD_RF_HUNTING_MPH, TD_RF_HUNTING_MARGIN, -1 };
+	const struct td_worst *w = p->cases && field[o] >= 0 ?
+	    td_case_worst(p->cases, p->d, field[o]) : NULL;
+	char name[TD_CASE_NAME_MAX] = ", ";
+
+	if (!w)
+		return 0;
+	*role = w->index >= 0 && w->band != TD_BAND_OK ? TD_R_BAND : TD_R_NORMAL;
+	if (w->index < 0) {
+		snprintf(buf, size, "%s", o >= O_HUNT ?
+		    "every case stable at all speeds" : "no valid case");
+		return 1;
+	}
+	if (named)
+		td_case_name(p->d, w->index, name + 2, sizeof(name) - 2);
+	else
+		name[0] = '\0';
+	if (w->band == TD_BAND_UNSTABLE)
+		snprintf(buf, size, "worst unstable in roll%.60s", name);
+	else
+		snprintf(buf, size, "worst %.3f%s%.60s", o == O_HUNT ?
+		    td_to_units(w->value, TD_DIM_SPEED, units) : w->value,
+		    marker(w->band), name);
+	return 1;
+}
+
 static const char *const out_label[O_COUNT] = {
 	"Vertical natural frequency", "Roll natural frequency",
 	"Distance to roll centre", "Hunting speed", "Hunting margin",
@@ -176,9 +209,11 @@ full_lines(const struct td_tui_pane *p, int onset)
 	int n = 1 + 2 * 5 + 1 + onset;
 
 	if (p->r->hunting_status == TD_HUNT_CRITICAL && p->r->has_restabilize)
-		n++;
+		n += 2 * td_unstable_bands(p->r) - 1;
 	if (p->ref)
 		n += 5;
+	if (p->cases)
+		n += 4;
 	return n;
 }
 
@@ -203,13 +238,25 @@ draw_full(struct td_tui_pane *p, int gap, int onset)
 		if (o == O_MARGIN && !out_value(p->r, o, &v))
 			rest[0] = '\0';
 		out_line(p, val, role, rest);
+		if (worst_text(p, o, 1, val, sizeof(val), &role))
+			out_line(p, val, role, NULL);
 		if (o == O_HUNT && out_value(p->r, o, &v)) {
 			out_line(p, "linear critical speed", TD_R_NORMAL, NULL);
-			if (p->r->has_restabilize) {
-				snprintf(val, sizeof(val), "stable again above %.3f %s",
-				    td_to_units(p->r->restabilize_mph, TD_DIM_SPEED,
-				    units), td_dim_unit(TD_DIM_SPEED, units));
-				out_line(p, val, TD_R_NORMAL, NULL);
+			/* every edge of the unstable bands after the first */
+			for (int k = 0; k < td_unstable_bands(p->r); k++) {
+				const char *su = td_dim_unit(TD_DIM_SPEED, units);
+				double from, to;
+				int upper = td_unstable_band(p->r, k, &from, &to);
+				if (k > 0) {
+					snprintf(val, sizeof(val), "unstable above %.3f %s",
+					    td_to_units(from, TD_DIM_SPEED, units), su);
+					out_line(p, val, TD_R_BAND, NULL);
+				}
+				if (upper) {
+					snprintf(val, sizeof(val), "stable above %.3f %s",
+					    td_to_units(to, TD_DIM_SPEED, units), su);
+					out_line(p, val, TD_R_NORMAL, NULL);
+				}
 			}
 			snprintf(val, sizeof(val), "onset at %.3f Hz", p->r->onset_hz);
 			if (onset)
@@ -234,7 +281,7 @@ draw_compact(struct td_tui_pane *p, int brief)
 
 	for (int k = 0; k < n; k++) {
 		int o = list[k], used;
-		char lab[16], val[96], rest[64];
+		char lab[16], val[96], rest[128];
 		enum td_role role;
 		double v;
 		if (p->y >= p->y1)
@@ -252,6 +299,22 @@ draw_compact(struct td_tui_pane *p, int brief)
 		if (o == O_MARGIN && !out_value(p->r, o, &v) && !p->ref)
 			rest[0] = '\0';
 		used += td_tui_put(p->y, p->x + used, p->w - used, val, role, 0);
+		/* with load cases: the worst of them in the band's place, with
+		 * its name when that fits */
+		if (!p->ref && worst_text(p, o, 1, rest + 2, sizeof(rest) - 3,
+		    &role)) {
+			int cols = 0;
+			for (const char *c = rest + 2; *c; c++)
+				cols += ((unsigned char)*c & 0xc0) != 0x80;
+			if (cols + 3 > p->w - used)
+				worst_text(p, o, 0, rest + 2, sizeof(rest) - 3, &role);
+			rest[0] = ' ';
+			rest[1] = '(';
+			strcat(rest, ")");
+			td_tui_put(p->y, p->x + used, p->w - used, rest, role, 0);
+			p->y++;
+			continue;
+		}
 		td_tui_put(p->y, p->x + used, p->w - used, rest, TD_R_NORMAL, 0);
 		p->y++;
 	}

@@ -30,6 +30,8 @@ static const struct {
 	[TD_R_QUESTION] = { COLOR_YELLOW, A_BOLD, A_BOLD | A_REVERSE },
 	[TD_R_LEVER] = { -1, A_BOLD, A_BOLD },
 	[TD_R_LEVER_SEL] = { -1, A_BOLD | A_REVERSE, A_BOLD | A_REVERSE },
+	/* the worst load case of a result, out of its band */
+	[TD_R_WORST] = { COLOR_RED, A_BOLD | A_REVERSE, A_BOLD | A_REVERSE },
 };
 
 static struct td_tui_look look;

@@ -72,7 +72,7 @@ t_limits() {
 	new_test limits
 	start "$RUN lightweight.truck"
 	wait_for "0.843 ▼ (≥1.00, 80 mph)" || { end_test; return; }
-	down 22
+	keys End Up
 	wait_for "max_speed_mph (design limit, mph)" && keys 60 Enter &&
 	    wait_for "1.124 (≥1.00, 60 mph)" && wait_for "L5. Maximum operating speed             60 mph" &&
 	    keys C-s && wait_for "Saved lightweight.truck" || { end_test; return; }
