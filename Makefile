@@ -240,7 +240,7 @@ bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_UNITS) $(BENCH_OPT) $(BENCH_ROBUST
 	$(BENCH_BIN)
 	$(BENCH_UNITS)
 	$(BENCH_OPT)
-	BENCH_ROBUST=$(CURDIR)/$(BENCH_ROBUST) sh tests/bench/robust.sh
+	BENCH_ROBUST=$(CURDIR)/$(BENCH_ROBUST) TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/robust.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/sweep.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/load.sh
 	BENCH_KEYS=$(CURDIR)/$(BENCH_KEYS) sh tests/bench/editor.sh

@@ -2,9 +2,13 @@
 # The editor's speed: instructions per keystroke (recalculation and
 # redraw at 120x40, counted by callgrind), with the sensitivity panel
 # closed and open, with the plot panel open (its damping view: one eigen
-# solve a point), and the time to the first full frame (best of five
-# runs).  With either panel open a keystroke must stay under 3 million
-# instructions; above that the script fails.  Usage: editor.sh [EDITS];
+# solve a point), with the cases panel open on a 3 x 3 grid of load
+# cases, and the time to the first full frame (best of five runs).  With
+# any of these panels open a keystroke must stay under 3 million
+# instructions; above that the script fails.  Then the cases panel's
+# tolerance view (two tolerances on the 3 x 3 grid): the time a keystroke
+# takes, typing (fewer samples) and committing (all of them) averaged,
+# median of five runs; over 50 ms fails.  Usage: editor.sh [EDITS];
 # BENCH_KEYS names the benchmark binary (default build/bench-keys).
 set -u
 BIN=${BENCH_KEYS:-build/bench-keys}
@@ -64,8 +68,28 @@ if command -v valgrind >/dev/null 2>&1; then
 		echo "editor.sh: over $LIMIT instructions per keystroke with the plot panel open" >&2
 		rc=1
 	fi
+	count " with the cases panel open (3 x 3 load cases)" cases
+	if [ -n "$per" ] && [ "$per" -ge $LIMIT ]; then
+		echo "editor.sh: over $LIMIT instructions per keystroke with the cases panel open" >&2
+		rc=1
+	fi
 else
 	echo "instructions per keystroke: not measured (no valgrind)"
 fi
 echo "first frame: $best ms"
+
+# The tolerance view: milliseconds a keystroke, median of five runs.
+TOLEDITS=$((EDITS / 4 > 0 ? EDITS / 4 : 1))
+for i in 1 2 3 4 5; do
+	"$BIN" "$TOLEDITS" tolerance | sed -n 's/^per keystroke: \([0-9.]*\) us$/\1/p'
+done | sort -n >"$T/tol"
+med=$(sed -n 3p "$T/tol")
+if [ -n "$med" ]; then
+	awk -v m="$med" 'BEGIN { printf "a keystroke with the tolerance view open (3 x 3 cases, 2 tolerances): %.1f ms (median of 5)\n", m / 1000 }'
+	awk -v m="$med" 'BEGIN { exit !(m >= 50000) }' &&
+	    { echo "editor.sh: the tolerance view takes over 50 ms a keystroke" >&2; rc=1; }
+else
+	echo "a keystroke with the tolerance view open: unknown" >&2
+	rc=1
+fi
 exit $rc

@@ -2,12 +2,17 @@
  * headless 120x40 screen (newterm on /dev/null) through the real key
  * translation, recalculation and drawing code, output included.
  *
- *   bench-keys [EDITS] [panel|plot|undo]  prints keystrokes, first frame
- *                                (ms), us/key; "panel": with the
- *                                sensitivity panel (Table 2) open,
- *                                recomputed on every keystroke that changes
- *                                the design shown; "plot": with the plot
- *                                panel's damping view open, likewise
+ *   bench-keys [EDITS] [panel|plot|undo|cases|tolerance]
+ *                                prints keystrokes, first frame (ms),
+ *                                us/key; "panel": with the sensitivity
+ *                                panel (Table 2) open, recomputed on every
+ *                                keystroke that changes the design shown;
+ *                                "plot": with the plot panel's damping view
+ *                                open, likewise; "cases": with the cases
+ *                                panel open on a 3 x 3 grid of load cases
+ *                                (empty, seated, crush; new, part worn,
+ *                                worn), likewise; "tolerance": the same
+ *                                with the tolerance view (two tolerances)
  *
  * Run under valgrind --tool=callgrind --toggle-collect='run_session*' to
  * count the instructions of the keystrokes alone (tests/bench/editor.sh). */
@@ -108,6 +113,8 @@ main(int argc, char **argv)
 	int plot = argc > 2 && strcmp(argv[2], "plot") == 0;
 	/* "undo": the session starts with 10 000 edits on the undo stack */
 	int undo = argc > 2 && strcmp(argv[2], "undo") == 0;
+	int tol = argc > 2 && strcmp(argv[2], "tolerance") == 0;
+	int cases = tol || (argc > 2 && strcmp(argv[2], "cases") == 0);
 	double first, keys_ms;
 	long n;
 
@@ -119,7 +126,38 @@ main(int argc, char **argv)
 		return 1;
 	}
 	td_design_default(&d);
+	if (cases) {
+		char msg[256];
+		if (td_cases_arg(&d.cases, "car_weight=71820,85000,98000",
+		    TD_UNITS_US, msg, sizeof(msg)) != 0 || td_cases_arg(&d.cases,
+		    "coning_ratio=0.05,0.15,0.25", TD_UNITS_US, msg,
+		    sizeof(msg)) != 0) {
+			fprintf(stderr, "bench-keys: %s\n", msg);
+			return 1;
+		}
+	}
 	td_editor_init(&ed, &d, NULL, 0);
+	if (cases)
+		td_tui_feed(&ed, 0, 'C');
+	if (tol) {
+		/* +-10 % on the vertical springs, sigma 5 % on the lateral ones */
+		static const struct { int row; const char *text; } t[] = {
+			{ TD_P_VERTICAL_SPRING_RATE, "10" },
+			{ TD_P_LATERAL_SPRING_RATE, "\x15~5" },
+		};
+		for (size_t i = 0; i < sizeof(t) / sizeof(t[0]); i++) {
+			ed.row = t[i].row;
+			td_tui_feed(&ed, 0, '~');
+			for (const char *c = t[i].text; *c; c++)
+				td_tui_feed(&ed, 0, (unsigned char)*c);
+			td_tui_feed(&ed, 0, '\r');
+		}
+		if (ed.cases.tol.n != 2) {
+			fprintf(stderr, "bench-keys: the tolerances were not set\n");
+			return 1;
+		}
+		ed.row = 0;
+	}
 	if (panel)
 		td_tui_feed(&ed, 0, 't');
 	if (plot)

@@ -8,7 +8,11 @@
 # - 10^6 tolerance samples with their statistics: best and median of five
 #   runs on every core, and on one; the median on every core must stay
 #   under 1 s.  And the instructions per sample (callgrind, 10^5).
-# BENCH_ROBUST names the benchmark binary (default build/bench-robust).
+# - The command line: truckdyn --tolerance with 10^6 samples and three
+#   tolerances, into /dev/null, median of three runs (under 2 s, or the
+#   script fails), and --cases on the 3 x 3 grid.
+# BENCH_ROBUST names the benchmark binary (default build/bench-robust),
+# TRUCKDYN the program (default ./truckdyn).
 set -u
 BIN=${BENCH_ROBUST:-build/bench-robust}
 T=$(mktemp -d /tmp/truckdyn-bench.XXXXXX)
@@ -55,6 +59,37 @@ echo "10^6 tolerance samples with statistics, one thread: best $(sed -n 's/^best
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)"
 if [ -n "$median" ] && awk -v m="$median" 'BEGIN { exit !(m >= 1) }'; then
 	echo "robust.sh: 10^6 samples took $median s (median), over 1 s" >&2
+	rc=1
+fi
+
+# seconds of one command line, to the millisecond
+secs() {
+	s0=$(date +%s.%N)
+	"$@" >/dev/null 2>"$T/err" || { cat "$T/err" >&2; rc=1; }
+	s1=$(date +%s.%N)
+	awk -v a="$s0" -v b="$s1" 'BEGIN { printf "%.3f\n", b - a }'
+}
+TD=${TRUCKDYN:-./truckdyn}
+if [ -x "$TD" ]; then
+	for i in 1 2 3; do
+		secs "$TD" --tolerance vertical_spring_rate=+-10 --tolerance car_weight=~5 \
+		    --tolerance lateral_spring_rate=~8 --samples 1000000
+	done | sort -n >"$T/cli"
+	cli=$(sed -n 2p "$T/cli")
+	echo "truckdyn --tolerance, 10^6 samples, 3 tolerances: median $cli s (of $(tr '\n' ' ' <"$T/cli"| sed 's/ $//'))"
+	awk -v m="$cli" 'BEGIN { exit !(m >= 2) }' &&
+	    { echo "robust.sh: --tolerance with 10^6 samples took $cli s, over 2 s" >&2; rc=1; }
+	for i in 1 2 3; do
+		secs "$TD" --tolerance vertical_spring_rate=+-10 --samples 1000000 --format csv
+	done | sort -n >"$T/csv"
+	echo "truckdyn --tolerance --format csv, 10^6 sample rows: median $(sed -n 2p "$T/csv") s"
+	for i in 1 2 3; do
+		secs "$TD" --cases --case car_weight=71820,85000,98000 \
+		    --case coning_ratio=0.05,0.15,0.25
+	done | sort -n >"$T/cases"
+	echo "truckdyn --cases, 3 x 3 cases: median $(sed -n 2p "$T/cases") s"
+else
+	echo "robust.sh: $TD not built: the command line is not measured" >&2
 	rc=1
 fi
 exit $rc
