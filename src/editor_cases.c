@@ -161,9 +161,7 @@ commit_case(struct td_editor *ed, const char *text, size_t n)
 {
 	struct td_cases c = ed->d.cases;
 	const char *key = td_params[ed->row].key;
-	char line[TD_LE_MAX * 4 + 64], why[512];
 	long before, after;
-	int id;
 
 	if (strspn(text, " \t") == n) {
 		if (td_cases_remove(&c, ed->row) != 0) {
@@ -172,6 +170,8 @@ commit_case(struct td_editor *ed, const char *text, size_t n)
 			return 0;
 		}
 	} else {
+		char line[TD_LE_MAX * 4 + 64], why[512];
+		int id;
 		snprintf(line, sizeof(line), "%s = %.*s", key, (int)n, text);
 		if (td_cases_line(&c, line, strlen(line), ed->d.units, &id, why,
 		    sizeof(why)) != 0) {
@@ -204,7 +204,6 @@ commit_tolerance(struct td_editor *ed, const char *text, size_t n)
 	struct td_cases_panel *p = &ed->cases;
 	struct td_tol_spec s = p->tol;
 	const char *key = td_params[ed->row].key;
-	char arg[TD_LE_MAX * 4 + 64], why[512];
 	int t = tol_index(&s, ed->row);
 
 	if (strspn(text, " \t") == n) {
@@ -213,6 +212,7 @@ commit_tolerance(struct td_editor *ed, const char *text, size_t n)
 			s.n--;
 		}
 	} else {
+		char arg[TD_LE_MAX * 4 + 64], why[512];
 		snprintf(arg, sizeof(arg), "%s=%.*s", key, (int)n, text);
 		if (td_tol_arg(&s, arg, why, sizeof(why)) != 0) {
 			/* "--tolerance KEY: ...": the editor has no option */
