@@ -41,6 +41,9 @@ td_row_edit(const struct td_design *d, int row, double v,
 		*td_row_slot(out, row) = v;
 		return;
 	}
+	/* a derived value committed as it is keeps the side bearers */
+	if (td_input_derived(d, row) && d->v[row] == v)
+		return;
 	td_design_set(out, row, v);
 	if ((row == P(SIDEBEARER_STIFFNESS) || row == P(SIDEBEARER_DAMPING)) &&
 	    !HAS(out, SIDEBEARER_SPACING))

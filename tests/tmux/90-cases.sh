@@ -136,7 +136,11 @@ t_bands_in_results() {
 	cp "$SRC/tests/data/bands3.truck" "$T/work/"
 	start "$RUN bands3.truck"
 	wait_for "31.244 mph" && wait_for "stable above 353.705 mph" &&
-	    wait_for "unstable above 2063.188 mph"
+	    wait_for "unstable above 2063.188 mph" || { end_test; return; }
+	# the damping plot marks each band's edges, and the bands along zero
+	keys p
+	wait_for "critical 31.2 mph, │ stable above 353.7" &&
+	    wait_for "0│││━⢀│"
 	end_test
 }
 

@@ -345,8 +345,12 @@ test_optional_rows(void **state)
 	td_editor_key(&ed, TD_CTRL('r'));
 	assert_true(ed.d.v[ROW(YAW_SPRING_RATE)] == 500000);
 	assert_true(td_input_present(&ed.d, ROW(SIDEBEARER_SPACING)));
-	/* a yaw rate typed replaces the side bearers; the spacing goes too */
+	/* Enter, Enter on the derived yaw rate changes nothing */
 	go_row(&ed, ROW(YAW_SPRING_RATE));
+	keys(&ed, "\n\n");
+	assert_true(td_input_derived(&ed.d, ROW(YAW_SPRING_RATE)) != 0);
+	assert_true(td_input_present(&ed.d, ROW(SIDEBEARER_STIFFNESS)));
+	/* a yaw rate typed replaces the side bearers; the spacing goes too */
 	keys(&ed, "600000\n");
 	assert_false(td_input_present(&ed.d, ROW(SIDEBEARER_STIFFNESS)));
 	assert_false(td_input_present(&ed.d, ROW(SIDEBEARER_SPACING)));
