@@ -323,7 +323,9 @@ static void
 draw_cases(struct td_editor *ed, const struct td_rect *r)
 {
 	const struct td_case_run *run = td_editor_cases(ed);
-	int y = r->y, y1 = r->y + r->h, ncol = r->w >= 16 + 4 * CELL_W ? 4 : 3;
+	int y = r->y, y1 = r->y + r->h;
+	int ncol = r->w >= 16 + 4 * CELL_W ? 4 : r->w >= 16 + 3 * CELL_W ? 3 :
+	    r->w >= 16 + 2 * CELL_W ? 2 : 1;
 	int tol = ed->cases.tol.n > 0, rows, trows, avail;
 	char buf[256];
 

@@ -45,7 +45,16 @@ t_cases_panel() {
 	    wait_for "1 empty + new      1.178   0.619   98.63" &&
 	    wait_for "Margin 1.233 (worst 0.534 ▼, crush + worn)" &&
 	    keys Escape && wait_for "1 empty + new      1.178   0.539   67.44▼" &&
-	    keys C && wait_gone "Load cases:" && wait_for "Hunting margin"
+	    keys C && wait_gone "Load cases:" && wait_for "Hunting margin" ||
+	    { end_test; return; }
+	# any size: narrow, the smallest, wide
+	keys C
+	tmux -L "$S" set-option -g window-size manual >/dev/null
+	for sz in 60x16 61x30 100x20 120x40 200x60 80x24; do
+		tmux -L "$S" resize-window -t t -x "${sz%x*}" -y "${sz#*x}"
+		wait_for "Load cases: 6; 6 out of" || break
+	done
+	wait_for "6 crush + worn     1.009   0.440▼  29.49▼"
 	end_test
 }
 
