@@ -293,7 +293,7 @@ bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_UNITS) $(BENCH_OPT) $(BENCH_ROBUST
 	$(BENCH_BIN)
 	$(BENCH_UNITS)
 	$(BENCH_OPT)
-	BENCH_ROBUST=$(CURDIR)/$(BENCH_ROBUST) sh tests/bench/robust.sh
+	BENCH_ROBUST=$(CURDIR)/$(BENCH_ROBUST) TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/robust.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/throughput.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/instructions.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/load.sh

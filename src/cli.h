@@ -16,7 +16,8 @@
 enum cli_opt {
 	CLI_O_SET, CLI_O_FORMAT, CLI_O_WRITE, CLI_O_STEP, CLI_O_UNITS,
 	CLI_O_TARGET, CLI_O_PLOT_INPUT, CLI_O_PLOT_OUTPUT, CLI_O_COLUMNS,
-	CLI_O_JOBS, CLI_O_NO_COLOR, CLI_O_NO_MOUSE, CLI_O_HELP, CLI_O_VERSION,
+	CLI_O_JOBS, CLI_O_CASE, CLI_O_SAMPLES, CLI_O_SEED, CLI_O_NO_COLOR,
+	CLI_O_NO_MOUSE, CLI_O_HELP, CLI_O_VERSION,
 	CLI_O_NAME, CLI_O_DESCRIPTION, CLI_O_FORCE,
 	CLI_NOPT
 };
@@ -41,6 +42,8 @@ struct options {
 	const struct cli_mode *mode;
 	int mode_set;
 	const char *arg;       /* the mode's own argument: --table FILE... */
+	const char *args[MAX_SETS]; /* each time it was given (--tolerance) */
+	int nargs;
 	unsigned given;        /* CLI_OPT() of each option given */
 	enum td_format format;
 	int format_set;
@@ -57,6 +60,9 @@ struct options {
 	int nsets;
 	const char *name, *description; /* --name, --description */
 	int force;
+	const char *case_lines[MAX_SETS]; /* --case */
+	int ncase_lines;
+	const char *samples, *seed;       /* --samples, --seed */
 	int no_color, no_mouse;
 	enum td_units units;  /* of output, and of bare numbers on the line */
 	int units_set;
@@ -89,6 +95,8 @@ struct cli_mode {
 	const char *arg;       /* its argument (options.arg); NULL: none */
 	unsigned takes;        /* CLI_OPT() of the options it takes */
 	unsigned formats;      /* CLI_FMT() of the --format values it writes */
+	unsigned implied_by;   /* CLI_OPT() of options that, given without a
+	                        * mode, choose this one (--case: --cases) */
 	const char *writes;    /* what it writes, when only one kind */
 	int presets;           /* PRESET arguments, at most */
 	int terminal;          /* leaves standard output to the terminal */
@@ -160,5 +168,11 @@ const struct td_columns *cli_columns(const struct options *o,
 /* --write, in --units or else the preset's own units. */
 int cli_write_design(const struct options *o, const struct td_design *shown,
     enum td_units file_units);
+
+/* ---- cmd_cases.c ---- */
+
+/* The --case lines added to the design's cases, bare numbers in
+ * --units; exits with 64 or 65 on a bad one. */
+void cli_apply_cases(const struct options *o, struct td_design *d);
 
 #endif

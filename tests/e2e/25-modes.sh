@@ -19,6 +19,7 @@ while read -r mode; do
 	--locus) set -- --locus 60:70:2 ;;
 	--plot) set -- --plot "$T/p" ;;
 	--completion) set -- --completion bash ;;
+	--tolerance) set -- --tolerance car_weight=+-5 ;;
 	*) set -- "$mode" ;;
 	esac
 	run "$@" --step 5
@@ -31,4 +32,4 @@ done <"$T/modes"
 run --write "$T/x.truck"
 check "--write in the editor" 64 "--write goes with --batch or --solve"
 run --format json
-check "--format in the editor" 64 "--format goes with --batch, --table, --sweep, --sensitivity, --solve, --compare or --locus"
+check "--format in the editor" 64 "--format goes with --batch, --table, --sweep, --sensitivity, --cases, --tolerance, --solve, --compare or --locus"
