@@ -205,7 +205,7 @@ struct td_opt_result {
 };
 
 /* Optimises design d for problem p, the texts in units u (usually
- * d->units).  hint, when not NULL, is an earlier result for a similar
+ * d->units), each new value rounded to the fewest digits in those units.  hint, when not NULL, is an earlier result for a similar
  * problem (the editor's previous solve): its design is one more starting
  * point.  Returns res->status. */
 enum td_opt_status td_optimize(const struct td_design *d,

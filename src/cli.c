@@ -1,6 +1,7 @@
 /* What the command line's modes share: the program's name in messages,
  * usage errors, the base design (PRESET, then --set), the units results
- * are shown in, --write, CSV rows, and the end of the output. */
+ * are shown in, --write, CSV rows, the optimiser's problem, and the end
+ * of the output. */
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -9,6 +10,7 @@
 
 #include "td_args.h"
 #include "td_error.h"
+#include "td_optimize.h"
 #include "td_paths.h"
 #include "td_preset.h"
 
@@ -130,4 +132,29 @@ cli_write_row(const struct td_design *d, const struct td_results *r,
     const unsigned char *have)
 {
 	return cli_write_row_fixed(d, r, have, NULL);
+}
+
+void
+cli_opt_problem(const struct options *o, const char *objective,
+    struct td_opt_problem *p)
+{
+	char msg[512];
+
+	td_opt_problem_init(p);
+	if (objective &&
+	    td_opt_parse_objective(objective, &p->obj, msg, sizeof(msg)) != 0)
+		cli_usage_error("%s", msg);
+	for (int i = 0; i < o->nvaries; i++) {
+		struct td_opt_var v;
+		if (td_opt_parse_vary(o->varies[i], o->units, &v, msg,
+		    sizeof(msg)) != 0 || td_opt_add_var(p, &v, msg, sizeof(msg)) != 0)
+			cli_usage_error("%s", msg);
+	}
+	for (int i = 0; i < o->nrequires; i++) {
+		struct td_target t;
+		if (td_opt_parse_require(o->requires[i], &t, msg, sizeof(msg)) != 0 ||
+		    td_opt_add_require(p, &t, msg, sizeof(msg)) != 0)
+			cli_usage_error("%s", msg);
+	}
+	p->no_bands = o->no_bands;
 }

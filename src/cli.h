@@ -16,7 +16,8 @@
 enum cli_opt {
 	CLI_O_SET, CLI_O_FORMAT, CLI_O_WRITE, CLI_O_STEP, CLI_O_UNITS,
 	CLI_O_TARGET, CLI_O_PLOT_INPUT, CLI_O_PLOT_OUTPUT, CLI_O_NO_COLOR,
-	CLI_O_NO_MOUSE, CLI_O_HELP, CLI_O_VERSION, CLI_NOPT
+	CLI_O_NO_MOUSE, CLI_O_HELP, CLI_O_VERSION,
+	CLI_O_VARY, CLI_O_REQUIRE, CLI_O_NO_BANDS, CLI_O_PLOT_MAP, CLI_NOPT
 };
 #define CLI_OPT(o) (1u << (o))
 /* The options of every mode that starts from a design. */
@@ -27,6 +28,8 @@ enum cli_opt {
 	CLI_FMT(TD_FMT_JSON))
 
 #define MAX_SETS 256
+#define MAX_VARIES 64  /* --vary options; a key given again takes the last */
+#define MAX_REQUIRES 16 /* --require options: TD_OPT_MAX_REQ */
 
 struct cli_mode;
 
@@ -48,6 +51,13 @@ struct options {
 	const char *sets[MAX_SETS];
 	int nsets;
 	int no_color, no_mouse;
+	/* the optimiser's problem (--optimize, and the map of --plot) */
+	const char *varies[MAX_VARIES];
+	int nvaries;
+	const char *requires[MAX_REQUIRES];
+	int nrequires;
+	int no_bands;
+	const char *plot_map;
 	enum td_units units;  /* of output, and of bare numbers on the line */
 	int units_set;
 };
@@ -130,5 +140,11 @@ int cli_write_row(const struct td_design *d, const struct td_results *r,
     const unsigned char *have);
 int cli_write_row_fixed(const struct td_design *d, const struct td_results *r,
     const unsigned char *have, char (*fixed)[TD_NUM_BUF]);
+/* The optimiser's problem from --vary (bare numbers in --units),
+ * --require and --no-bands, with the objective given (NULL: the hunting
+ * speed, made as large as it can be); exits with 64 on a usage error. */
+struct td_opt_problem;
+void cli_opt_problem(const struct options *o, const char *objective,
+    struct td_opt_problem *p);
 
 #endif

@@ -24,6 +24,7 @@
 	X(sweep) \
 	X(sensitivity) \
 	X(solve) \
+	X(optimize) \
 	X(compare) \
 	X(locus) \
 	X(plot) \
@@ -79,6 +80,25 @@ read_units(struct options *o, const char *arg)
 	o->units_set = 1;
 }
 
+/* --vary and --require are read when the mode runs, once --units is
+ * known; here they are only kept. */
+static void
+read_vary(struct options *o, const char *arg)
+{
+	if (o->nvaries == MAX_VARIES)
+		cli_usage_error("too many --vary options (at most %d)", MAX_VARIES);
+	o->varies[o->nvaries++] = arg;
+}
+
+static void
+read_require(struct options *o, const char *arg)
+{
+	if (o->nrequires == MAX_REQUIRES)
+		cli_usage_error("too many --require options (at most %d)",
+		    MAX_REQUIRES);
+	o->requires[o->nrequires++] = arg;
+}
+
 static void print_help(void);
 
 static void
@@ -104,10 +124,10 @@ const struct cli_option cli_options[CLI_NOPT] = {
 	[CLI_O_SET] = { "set", NULL, 's', "KEY=VALUE",
 	  "override one input (repeatable)", 0, read_set, 0 },
 	[CLI_O_FORMAT] = { "format", NULL, 'f', "FMT",
-	  "text (default), csv, json; markdown for --batch", 0, read_format,
+	  "text, csv, json; markdown for --batch, --optimize", 0, read_format,
 	  0 },
 	[CLI_O_WRITE] = { "write", NULL, 'w', "FILE",
-	  "also save the design as a preset (--batch, --solve)", 0, NULL,
+	  "also save the design (--batch, --solve, --optimize)", 0, NULL,
 	  AT(write) },
 	[CLI_O_STEP] = { "step", NULL, 0, "PCT",
 	  "--sensitivity step, percent (default 10)", 0, read_step, 0 },
@@ -128,6 +148,16 @@ const struct cli_option cli_options[CLI_NOPT] = {
 	  read_help, 0 },
 	[CLI_O_VERSION] = { "version", NULL, 'V', NULL, "show the version", 1,
 	  read_version, 0 },
+	[CLI_O_VARY] = { "vary", NULL, 0, "KEY=LO:HI",
+	  "an input --optimize may change (repeatable)", 0, read_vary, 0 },
+	[CLI_O_REQUIRE] = { "require", NULL, 0, "RESULT>=V",
+	  "one more constraint (or <=V; repeatable)", 0, read_require, 0 },
+	[CLI_O_NO_BANDS] = { "no-bands", NULL, 0, NULL,
+	  "--optimize: the bands of [limits] are no constraints", 0, NULL,
+	  AT(no_bands) },
+	[CLI_O_PLOT_MAP] = { "plot-map", NULL, 0, "X,Y[,R]",
+	  "--plot: also the design map of R over inputs X, Y", 0, NULL,
+	  AT(plot_map) },
 };
 
 /* An option read with no function of its own: its argument stored in a
@@ -253,8 +283,9 @@ print_help(void)
 	printf("\n"
 	    "PRESET is a path, or a name looked up in ./presets, the user's preset\n"
 	    "folder and %s.\n"
-	    "Exit status: 0 ok, 1 self-test failure or unreachable target, 64 usage,\n"
-	    "65 bad data, 66 missing input, 73 cannot create output, 74 I/O error.\n"
+	    "Exit status: 0 ok, 1 self-test failure, unreachable target or no feasible\n"
+	    "design, 64 usage, 65 bad data, 66 missing input, 73 cannot create\n"
+	    "output, 74 I/O error.\n"
 	    "See truckdyn(1) and truckdyn-preset(5).\n", td_system_preset_dir());
 }
 

@@ -1,5 +1,6 @@
 /* --plot DIR: SVG plots of the damping against speed and of one result
- * against one input, each written atomically. */
+ * against one input, and with --plot-map the design map over two inputs,
+ * each written atomically. */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -7,15 +8,20 @@
 
 #include "td_args.h"
 #include "td_error.h"
+#include "td_map.h"
+#include "td_optimize.h"
 #include "td_paths.h"
 #include "td_plot.h"
 #include "td_preset.h"
+#include "td_report.h"
 
 #include "cli.h"
 
-/* Writes one plot as DIR/NAME.svg, atomically.  Returns the exit code. */
+/* Writes one plot (p) or map (m) as DIR/NAME.svg, atomically.  Returns
+ * the exit code. */
 static int
-write_plot(const char *dir, const char *name, const struct td_plot *p)
+write_svg(const char *dir, const char *name, const struct td_plot *p,
+    const struct td_map *m)
 {
 	char path[TD_PATH_MAX], *buf = NULL;
 	size_t len = 0;
@@ -33,7 +39,10 @@ write_plot(const char *dir, const char *name, const struct td_plot *p)
 		fprintf(stderr, "%s: out of memory\n", cli_progname);
 		return TD_EX_SOFTWARE;
 	}
-	td_plot_svg(f, p);
+	if (p)
+		td_plot_svg(f, p);
+	else
+		td_map_svg(f, m);
 	fclose(f);
 	rc = td_atomic_write(path, buf, len, &err);
 	free(buf);
@@ -45,14 +54,84 @@ write_plot(const char *dir, const char *name, const struct td_plot *p)
 	return 0;
 }
 
-/* --plot DIR: the damping plot and one result against one input. */
+/* One axis of --plot-map: an input other than level_valves, over its
+ * --vary bounds or else +-20 % of its value.  An empty name keeps the
+ * default. */
+static void
+map_axis(const char *name, size_t len, const struct td_design *d,
+    const struct td_opt_problem *p, int *id, double *lo, double *hi)
+{
+	struct td_opt_var v;
+
+	if (len == 0)
+		return;
+	*id = td_param_findn(name, len);
+	if (*id < 0) {
+		char msg[512];
+		td_unknown_key_msg("--plot-map: ", name, len, msg, sizeof(msg));
+		cli_usage_error("%s", msg);
+	}
+	if (td_params[*id].kind == TD_INT)
+		cli_usage_error("--plot-map: %s is a count; the map's axes are "
+		    "inputs that take any value", td_params[*id].key);
+	td_opt_default_var(d, *id, &v);
+	for (int i = 0; i < p->nvar; i++)
+		if (p->var[i].id == *id)
+			v = p->var[i];
+	*lo = v.lo;
+	*hi = v.hi;
+}
+
+/* --plot-map X,Y[,RESULT[=max|=min]]: the map of RESULT (hunting_mph)
+ * over X and Y, with the optimum of RESULT when --vary gives inputs. */
+static int
+compute_map(const struct options *o, const struct td_design *d,
+    struct td_map *m, char *name, size_t size)
+{
+	static struct td_opt_problem p;
+	static struct td_opt_result res;
+	const char *a = o->plot_map, *c1 = strchr(a, ','), *c2;
+	char msg[512];
+	int xid, yid;
+	double xlo, xhi, ylo, yhi;
+
+	if (!c1)
+		cli_usage_error("--plot-map expects X,Y[,RESULT], got '%.80s'", a);
+	c2 = strchr(c1 + 1, ',');
+	if (c2 && (td_opt_parse_objective(c2 + 1, &p.obj, msg, sizeof(msg)) != 0 ||
+	    p.obj.kind != TD_OPT_RESULT))
+		cli_usage_error("--plot-map: '%.80s' is not a numeric result such "
+		    "as hunting_mph or roll_hz (=max or =min may follow)", c2 + 1);
+	cli_opt_problem(o, c2 ? c2 + 1 : NULL, &p);
+	td_map_default_axes(d, &p, &xid, &xlo, &xhi, &yid, &ylo, &yhi);
+	map_axis(a, (size_t)(c1 - a), d, &p, &xid, &xlo, &xhi);
+	map_axis(c1 + 1, c2 ? (size_t)(c2 - c1 - 1) : strlen(c1 + 1), d, &p,
+	    &yid, &ylo, &yhi);
+	if (xid == yid)
+		cli_usage_error("--plot-map: X and Y are both %s",
+		    td_params[xid].key);
+	if (td_map_compute(m, d, &p, xid, xlo, xhi, yid, ylo, yhi, p.obj.id,
+	    321, 241, msg, sizeof(msg)) != 0) {
+		fprintf(stderr, "%s: --plot-map: %s\n", cli_progname, msg);
+		return TD_EX_SOFTWARE;
+	}
+	if (p.nvar > 0 && td_optimize(d, &p, NULL, d->units, &res) == TD_OPT_OK)
+		td_map_set_optimum(m, &res.design);
+	snprintf(name, size, "map-%s-%s", td_params[xid].key,
+	    td_params[yid].key);
+	return 0;
+}
+
+/* --plot DIR: the damping plot, one result against one input, and the
+ * map. */
 static int
 run_plot(const struct options *o)
 {
 	static struct td_plot p;
+	static struct td_map m;
 	struct td_design d;
 	struct td_results r;
-	char source[TD_PATH_MAX], name[128];
+	char source[TD_PATH_MAX], name[128], map_name[160];
 	const char *in = o->plot_input ? o->plot_input : "lateral_spring_rate";
 	const char *out = o->plot_output ? o->plot_output : "hunting_mph";
 	int id = td_param_find(in), field = td_result_findn(out, strlen(out)), rc;
@@ -69,29 +148,50 @@ run_plot(const struct options *o)
 	td_compute(&d, &r);
 	if (o->units_set)
 		d.units = o->units;
+	td_map_init(&m);
+	if (o->plot_map &&
+	    (rc = compute_map(o, &d, &m, map_name, sizeof(map_name))) != 0)
+		return rc;
 	if (td_mkdirs(o->arg) != 0) {
 		fprintf(stderr, "%s: %s: cannot create the folder: %s\n", cli_progname,
 		    o->arg, strerror(errno));
 		return TD_EX_CANTCREAT;
 	}
 	td_plot_damping(&d, &r, 241, &p);
-	if ((rc = write_plot(o->arg, "damping", &p)) != 0)
+	if ((rc = write_svg(o->arg, "damping", &p, NULL)) != 0)
 		return rc;
 	td_plot_output(&d, id, field, 241, &p);
 	snprintf(name, sizeof(name), "%s-vs-%s", out, in);
-	if ((rc = write_plot(o->arg, name, &p)) != 0)
+	if ((rc = write_svg(o->arg, name, &p, NULL)) != 0)
 		return rc;
+	if (o->plot_map) {
+		rc = write_svg(o->arg, map_name, NULL, &m);
+		td_map_free(&m);
+		if (rc != 0)
+			return rc;
+	}
 	return cli_finish_output();
+}
+
+static void
+check_plot(const struct options *o)
+{
+	if (!o->plot_map && (o->nvaries || o->nrequires || o->no_bands))
+		cli_usage_error("--vary, --require and --no-bands go with "
+		    "--optimize, or with --plot-map in --plot");
 }
 
 const struct cli_mode cmd_plot = {
 	.name = "plot",
 	.arg = "DIR",
 	.takes = CLI_DESIGN | CLI_OPT(CLI_O_PLOT_INPUT) |
-	    CLI_OPT(CLI_O_PLOT_OUTPUT),
+	    CLI_OPT(CLI_O_PLOT_OUTPUT) | CLI_OPT(CLI_O_PLOT_MAP) |
+	    CLI_OPT(CLI_O_VARY) | CLI_OPT(CLI_O_REQUIRE) |
+	    CLI_OPT(CLI_O_NO_BANDS),
 	.writes = "SVG files",
 	.presets = 1,
 	.usage = "--plot DIR [--plot-input KEY] [--plot-output RESULT] [PRESET]",
 	.help = "SVG plots: damping against speed, and\nRESULT against KEY",
+	.check = check_plot,
 	.run = run_plot,
 };

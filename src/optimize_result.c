@@ -51,6 +51,7 @@ struct round_ctx {
 	struct td_design d;         /* the design, rounded so far */
 	int id;
 	double lo, hi;
+	enum td_units u;            /* the digits are those of these units */
 	int feasible;               /* OK: keep every constraint and the objective */
 	struct td_opt_value target; /* the objective at the exact optimum */
 	double viol_max;            /* INFEASIBLE: no more violation than this */
@@ -87,24 +88,32 @@ design_ok(struct round_ctx *k, const struct td_design *d)
 	return viol <= k->viol_max;
 }
 
+/* Whether the design with value v (thesis units) does. */
 static int
-round_ok(double v, void *data)
+value_ok(struct round_ctx *k, double v)
 {
-	struct round_ctx *k = data;
-
 	if (!(v >= k->lo && v <= k->hi))
 		return 0;
 	k->d.v[k->id] = v;
 	return design_ok(k, &k->d);
 }
 
-/* Rounds each varied input of *d in turn to the fewest digits the
- * problem allows (the count of valves is a whole number already). */
+/* The same for v in the units the values are shown in. */
+static int
+round_ok(double v, void *data)
+{
+	struct round_ctx *k = data;
+
+	return value_ok(k, td_from_units(v, td_params[k->id].dim, k->u));
+}
+
+/* Rounds each varied input of *d in turn to the fewest digits, in units
+ * u, the problem allows (the count of valves is a whole number already). */
 static void
 round_design(struct opt_ctx *c, struct td_design *d, int feasible,
-    struct td_opt_result *res)
+    enum td_units u, struct td_opt_result *res)
 {
-	struct round_ctx k = { .c = c, .d = *d, .feasible = feasible };
+	struct round_ctx k = { .c = c, .d = *d, .feasible = feasible, .u = u };
 	struct td_results r;
 
 	td_compute(d, &r);
@@ -125,12 +134,19 @@ round_design(struct opt_ctx *c, struct td_design *d, int feasible,
 		/* An input the optimum does not need to move (the objective
 		 * does not depend on it, and no constraint is at stake) stays
 		 * as it was. */
-		if (x != old && round_ok(old, &k)) {
-			res->change[i].digits = td_round_digits(old);
+		if (x != old && value_ok(&k, old)) {
+			res->change[i].digits = td_round_digits(td_to_units(old,
+			    td_params[v->id].dim, u));
 			continue;
 		}
-		res->change[i].digits = td_round_fewest(x, PEOPLE_DIGITS, round_ok,
-		    &k, &x);
+		{
+			enum td_dim dim = td_params[v->id].dim;
+			double y;
+			res->change[i].digits = td_round_fewest(td_to_units(x, dim, u),
+			    PEOPLE_DIGITS, round_ok, &k, &y);
+			if (res->change[i].digits > 0)
+				x = td_from_units(y, dim, u);
+		}
 		k.d.v[v->id] = x;
 	}
 	/* every check again on the whole rounded design */
@@ -318,7 +334,7 @@ td_optimize(const struct td_design *d, const struct td_opt_problem *p,
 	}
 	if (found)
 		describe_active(&c, &best, u, res);
-	round_design(&c, &best, found, res);
+	round_design(&c, &best, found, u, res);
 	for (int i = 0; i < p->nvar; i++)
 		res->change[i].new_value = best.v[p->var[i].id];
 	res->design = best;
