@@ -91,7 +91,7 @@ print_text(const struct td_opt_problem *p, const struct td_opt_result *res,
 		printf("No design within the bounds meets every constraint:\n");
 		for (int i = 0; i < res->nunmet; i++)
 			printf("  %s\n", res->unmet[i].text);
-		printf("The least-violating design within the bounds (%s: %s -> "
+		printf("\nThe least-violating design within the bounds (%s: %s -> "
 		    "%s):\n\n", obj, from, to);
 	}
 	for (int i = 0; i < res->nchange; i++) {

@@ -15,6 +15,7 @@ while read -r mode; do
 	--table) set -- --table - ;;
 	--sweep) set -- --sweep wheel_base=70:80:2 ;;
 	--solve) set -- --solve wheel_base --target roll_hz=0.6 ;;
+	--optimize) set -- --optimize hunting_mph --vary wheel_base=70:80 ;;
 	--compare) set -- --compare lightweight lightweight ;;
 	--locus) set -- --locus 60:70:2 ;;
 	--plot) set -- --plot "$T/p" ;;
@@ -28,6 +29,6 @@ while read -r mode; do
 	fi
 done <"$T/modes"
 run --write "$T/x.truck"
-check "--write in the editor" 64 "--write goes with --batch or --solve"
+check "--write in the editor" 64 "--write goes with --batch, --solve or --optimize"
 run --format json
-check "--format in the editor" 64 "--format goes with --batch, --table, --sweep, --sensitivity, --solve, --compare, --locus or --self-test"
+check "--format in the editor" 64 "--format goes with --batch, --table, --sweep, --sensitivity, --solve, --optimize, --compare, --locus or --self-test"
