@@ -12,6 +12,8 @@
 
 #include "td_error.h"
 #include "td_lineedit.h"
+#include "td_map.h"
+#include "td_optimize.h"
 #include "td_params.h"
 #include "td_paths.h"
 #include "td_physics.h"
@@ -74,7 +76,9 @@ enum td_action {
 	TD_A_SENS, TD_A_SENS_SORT, TD_A_SENS_STEP, TD_A_GOAL, TD_A_REF,
 	TD_A_REPORT, TD_A_NEXT_FIELD, TD_A_PREV_FIELD,
 	TD_A_PLOT, TD_A_PLOT_VIEW, TD_A_PLOT_NEXT_OUT, TD_A_PLOT_PREV_OUT,
-	TD_A_PLOT_FASTER, TD_A_PLOT_SLOWER, TD_A_UNITS
+	TD_A_PLOT_FASTER, TD_A_PLOT_SLOWER, TD_A_UNITS,
+	TD_A_OPT, TD_A_OPT_VARY, TD_A_OPT_BOUNDS, TD_A_OPT_OBJECTIVE,
+	TD_A_OPT_REQUIRE, TD_A_OPT_APPLY
 };
 
 /* One binding: up to four keys, their names as shown to the user, the
@@ -115,7 +119,7 @@ struct td_file_id {
 };
 
 enum td_ask_kind { TD_ASK_SAVE_CHANGES, TD_ASK_OVERWRITE, TD_ASK_RESTORE };
-enum td_prompt_kind { TD_PROMPT_SAVE_AS, TD_PROMPT_STEP };
+enum td_prompt_kind { TD_PROMPT_SAVE_AS, TD_PROMPT_STEP, TD_PROMPT_OPT };
 
 /* The outputs a goal can be set on, in the order the dialog offers. */
 #define TD_GOAL_NOUT 5
@@ -161,7 +165,8 @@ struct td_sens_panel {
 };
 /* The plot panel (editor_plot.c): its view and the plot it shows,
  * kept until the design shown, the view or the size changes. */
-enum td_plot_view { TD_PV_DAMPING, TD_PV_OUTPUT, TD_PV_MODES, TD_PV_COUNT };
+enum td_plot_view { TD_PV_DAMPING, TD_PV_OUTPUT, TD_PV_MODES, TD_PV_MAP,
+	TD_PV_COUNT };
 #define TD_PLOT_NOUT 6
 extern const int td_plot_outputs[TD_PLOT_NOUT]; /* td_rfield numbers */
 /* The step of [ and ] in the modes view, in the design's speed unit. */
@@ -179,6 +184,36 @@ struct td_plot_panel {
 	int of_input, of_output, of_n;
 	long computed;               /* plots computed, for tests */
 	struct td_plot plot;
+	/* The map view's map (td_editor_map), kept until the design shown,
+	 * the optimiser's set-up or its size changes. */
+	int map_valid, map_nx, map_ny, map_output;
+	long map_setup;              /* the optimiser's set-up it was of */
+	struct td_design map_of;
+	long maps;                   /* maps computed, for tests */
+	struct td_map map;
+};
+
+/* The optimiser panel (editor_optimize.c): the problem set up in the
+ * editor (the objective, the inputs varied with their bounds, the
+ * requirements; the bands are the design's own), and its optimum for
+ * the design shown, solved again, from the last optimum, whenever the
+ * design or the set-up changed. */
+enum td_opt_prompt { TD_OPTP_BOUNDS, TD_OPTP_OBJECTIVE, TD_OPTP_REQUIRE };
+struct td_opt_panel {
+	int open;
+	struct td_opt_problem p;
+	long setup;                  /* counts the changes of p */
+	enum td_opt_prompt prompt;   /* what the prompt is typing */
+	int prompt_input;            /* TD_OPTP_BOUNDS: of this input */
+	char label[160];             /* the prompt's label */
+	/* The optimum, for the design in "of" and the set-up of_setup. */
+	int valid;
+	struct td_design of;
+	long of_setup;
+	long solved;                 /* solves, for tests and the benchmark */
+	struct td_opt_result res;
+	int have_last;
+	struct td_opt_result last;   /* the previous optimum: the next hint */
 };
 
 enum td_pending { TD_PEND_NONE, TD_PEND_QUIT, TD_PEND_OPEN };
@@ -236,6 +271,7 @@ struct td_editor {
 	struct td_goal goal;         /* TD_ED_GOAL */
 	struct td_sens_panel sens;
 	struct td_plot_panel plot;
+	struct td_opt_panel opt;
 
 	/* The reference design the outputs are compared with. */
 	int has_ref;
@@ -281,6 +317,7 @@ extern const size_t td_npanels;
 extern const struct td_panel td_panel_sens;      /* editor_sens.c */
 extern const struct td_panel td_panel_plot;      /* editor_plot.c */
 extern const struct td_panel td_panel_goal;      /* editor_goal.c */
+extern const struct td_panel td_panel_opt;       /* editor_optimize.c */
 
 /* ---- the dispatcher (editor.c) ---- */
 
@@ -323,6 +360,10 @@ const struct td_design *td_editor_shown(const struct td_editor *ed);
 int td_editor_ref_differs(const struct td_editor *ed, int row);
 /* Applies one committed value to a row, as one undoable edit. */
 void td_editor_set_row(struct td_editor *ed, int row, double v);
+/* Applies n values v to rows as one undoable edit; returns how many
+ * changed. */
+int td_editor_set_rows(struct td_editor *ed, int n, const int *rows,
+    const double *v);
 /* The value of a row (an input or a limit) in a design, and where it is
  * kept. */
 double td_row_value(const struct td_design *d, int row);
@@ -412,5 +453,26 @@ double td_editor_plot_speed(const struct td_editor *ed);
 /* The modes of the design shown at that speed; returns their count, or
  * -1 when the eigen solver failed. */
 int td_editor_modes(const struct td_editor *ed, struct td_mode modes[4]);
+/* The design map of the map view for the design shown, on nx by ny grid
+ * nodes: the plot panel's output (td_plot_outputs) as contours over the
+ * optimiser's first two varied inputs (else truck_weight across and
+ * lateral_spring_rate up), its regions, the optimum when there is one.
+ * Computed again only when the design shown, the output, the set-up or
+ * the size changed.  NULL (msg set) when it cannot be computed. */
+const struct td_map *td_editor_map(struct td_editor *ed, int nx, int ny);
+/* Frees what the plot panel holds (td_editor_free). */
+void td_editor_plot_free(struct td_editor *ed);
+
+/* ---- the optimiser panel (editor_optimize.c) ---- */
+
+/* The index in ed->opt.p.var of input id, or -1 when it is not varied. */
+int td_editor_opt_varied(const struct td_editor *ed, int id);
+/* The optimum of the set-up for the design shown; NULL when no input is
+ * varied.  Solved again only when the design shown or the set-up
+ * changed. */
+const struct td_opt_result *td_editor_opt(struct td_editor *ed);
+/* The prompts of the panel: bounds, objective, requirements. */
+int td_editor_key_opt_prompt(struct td_editor *ed, enum td_action a,
+    int key);
 
 #endif

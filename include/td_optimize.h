@@ -144,6 +144,10 @@ int td_opt_better(const struct td_opt_objective *o, struct td_opt_value a,
  * unstable)". */
 void td_opt_value_text(const struct td_opt_objective *o,
     struct td_opt_value v, enum td_units u, char *buf, size_t size);
+/* The same with a result to three decimals, as the reports show it:
+ * "90.238 mph"; an input as above. */
+void td_opt_value_report(const struct td_opt_objective *o,
+    struct td_opt_value v, enum td_units u, char *buf, size_t size);
 
 /* "roll_hz <= 0.65 Hz (roll band)", "hunting_mph >= 90 mph (required)" */
 void td_opt_cons_text(const struct td_opt_cons *c, enum td_units u,

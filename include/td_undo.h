@@ -2,7 +2,9 @@
  *
  * A step records one input's value before and after an edit; 24 bytes a
  * step, so ten thousand steps cost a quarter of a megabyte and undoing
- * one is constant time.  Loading another design starts a new history. */
+ * one is constant time.  An edit of several values at once (an optimum
+ * applied) is several steps joined: undone and redone together.  Loading
+ * another design starts a new history. */
 #ifndef TD_UNDO_H
 #define TD_UNDO_H
 
@@ -10,6 +12,7 @@
 
 struct td_undo_step {
 	int id;        /* the input, enum td_param_id */
+	int joined;    /* part of the same edit as the step before it */
 	double before;
 	double after;
 };
@@ -28,6 +31,14 @@ void td_undo_clear(struct td_undo *u);
 /* Records an edit; the steps that were undone are dropped, as in every
  * editor.  Returns 0, or -1 when out of memory (nothing recorded). */
 int td_undo_push(struct td_undo *u, int id, double before, double after);
+/* The same for one more value of the edit whose step was recorded last
+ * (joined to it). */
+int td_undo_push_joined(struct td_undo *u, int id, double before,
+    double after);
+/* The steps of the edit the next td_undo_back() calls revert (redo 0),
+ * or the next td_undo_forward() calls apply again (redo 1): 0 when there
+ * is none. */
+size_t td_undo_edit_steps(const struct td_undo *u, int redo);
 /* The step to revert, moving back one; NULL at the start of history. */
 const struct td_undo_step *td_undo_back(struct td_undo *u);
 /* The step to apply again, moving forward one; NULL when none. */

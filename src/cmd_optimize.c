@@ -52,28 +52,6 @@ input_exact(const struct td_design *shown, int id, double v, char *buf)
 	td_format_in(v, td_params[id].dim, shown->units, buf);
 }
 
-/* The objective's value in words: a result to three decimals as the
- * report shows it, an input as the report writes it. */
-static void
-objective_value(const struct td_opt_objective *o, struct td_opt_value v,
-    const struct td_design *shown, char *buf, size_t size)
-{
-	enum td_units u = shown->units;
-	const char *unit;
-
-	if (v.kind != TD_OPT_NUMBER) {
-		td_opt_value_text(o, v, u, buf, size);
-	} else if (o->kind == TD_OPT_INPUT) {
-		char num[TD_NUM_BUF];
-		input_text(shown, o->id, v.v, num);
-		snprintf(buf, size, "%s %s", num, td_param_unit(o->id, u));
-	} else {
-		unit = td_rfield_unit(o->id, u);
-		snprintf(buf, size, "%.3f%s%s", td_to_units(v.v,
-		    td_rfields[o->id].dim, u), unit[0] ? " " : "", unit);
-	}
-}
-
 /* Each varied input old -> new, the objective, and what holds it. */
 static void
 print_text(const struct td_opt_problem *p, const struct td_opt_result *res,
@@ -83,8 +61,8 @@ print_text(const struct td_opt_problem *p, const struct td_opt_result *res,
 	char obj[96], from[96], to[96];
 
 	td_opt_objective_text(&p->obj, u, obj, sizeof(obj));
-	objective_value(&p->obj, res->obj_old, shown, from, sizeof(from));
-	objective_value(&p->obj, res->obj_new, shown, to, sizeof(to));
+	td_opt_value_report(&p->obj, res->obj_old, u, from, sizeof(from));
+	td_opt_value_report(&p->obj, res->obj_new, u, to, sizeof(to));
 	if (res->status == TD_OPT_OK) {
 		printf("Optimum of %s: %s -> %s\n\n", obj, from, to);
 	} else {
@@ -165,8 +143,8 @@ print_markdown(const struct td_opt_problem *p, const struct td_opt_result *res,
 	char obj[96], from[96], to[96];
 
 	td_opt_objective_text(&p->obj, u, obj, sizeof(obj));
-	objective_value(&p->obj, res->obj_old, shown, from, sizeof(from));
-	objective_value(&p->obj, res->obj_new, shown, to, sizeof(to));
+	td_opt_value_report(&p->obj, res->obj_old, u, from, sizeof(from));
+	td_opt_value_report(&p->obj, res->obj_new, u, to, sizeof(to));
 	printf("\n## Optimisation\n\n");
 	if (res->status == TD_OPT_OK)
 		printf("The optimum of `%s`: %s → %s.\n\n", obj, from, to);

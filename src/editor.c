@@ -4,8 +4,9 @@
  * stepping, undo, the reference design, units, the help screen's
  * scrolling); value editing is in editor_edit.c, the file actions in
  * editor_files.c, recovery files in editor_recover.c, and the panels in
- * editor_sens.c, editor_plot.c and editor_goal.c.  They all use the
- * services of editor_services.c; none of them calls back here. */
+ * editor_sens.c, editor_plot.c, editor_goal.c and editor_optimize.c.
+ * They all use the services of editor_services.c; none of them calls
+ * back here. */
 #include <stdio.h>
 #include <string.h>
 
@@ -38,6 +39,7 @@ td_editor_free(struct td_editor *ed)
 {
 	td_undo_free(&ed->undo);
 	td_editor_close_picker(ed);
+	td_editor_plot_free(ed);
 }
 
 static void
@@ -57,8 +59,9 @@ step_valves(struct td_editor *ed, int dir)
 static void
 undo_redo(struct td_editor *ed, int redo)
 {
-	const struct td_undo_step *s = redo ? td_undo_forward(&ed->undo) :
-	    td_undo_back(&ed->undo);
+	size_t n = td_undo_edit_steps(&ed->undo, redo);
+	const struct td_undo_step *s = n == 0 ? NULL : redo ?
+	    td_undo_forward(&ed->undo) : td_undo_back(&ed->undo);
 	char num[TD_NUM_BUF];
 
 	if (!s) {
@@ -76,10 +79,18 @@ undo_redo(struct td_editor *ed, int redo)
 	}
 	*td_row_slot(&ed->d, s->id) = redo ? s->after : s->before;
 	ed->row = s->id;
-	td_compute(&ed->d, &ed->r);
 	td_row_format(&ed->d, s->id, num);
 	td_editor_msg(ed, 0, "%s: %s = %s", redo ? "Redo" : "Undo",
 	    td_row_key(s->id), num);
+	/* the other values of an edit of several at once */
+	for (size_t k = 1; k < n; k++) {
+		s = redo ? td_undo_forward(&ed->undo) : td_undo_back(&ed->undo);
+		*td_row_slot(&ed->d, s->id) = redo ? s->after : s->before;
+	}
+	if (n > 1)
+		td_editor_msg(ed, 0, "%s: %zu values at once (%s = %s, ...)",
+		    redo ? "Redo" : "Undo", n, td_row_key(ed->row), num);
+	td_compute(&ed->d, &ed->r);
 }
 
 static void
@@ -287,6 +298,8 @@ td_editor_key(struct td_editor *ed, int key)
 	case TD_ED_PROMPT:
 		f = ed->prompt_kind == TD_PROMPT_STEP ?
 		    td_editor_key_step(ed, a, key) :
+		    ed->prompt_kind == TD_PROMPT_OPT ?
+		    td_editor_key_opt_prompt(ed, a, key) :
 		    td_editor_key_prompt(ed, a, key);
 		break;
 	case TD_ED_ASK:

@@ -1,7 +1,8 @@
 /* The plot panel's state without a terminal: its views, the keys that
  * choose the output and the speed, and the plot itself, computed again
  * only when what it shows changed (the damping view costs one eigen
- * solve a point).  tui_plot.c draws it. */
+ * solve a point); the map view's design map likewise, over the
+ * optimiser's inputs.  tui_plot.c draws it. */
 #include <string.h>
 
 #include "td_editor.h"
@@ -13,7 +14,7 @@ const int td_plot_outputs[TD_PLOT_NOUT] = {
 };
 
 static const char *const view_names[TD_PV_COUNT] = {
-	"damping against speed", "output against input", "modes"
+	"damping against speed", "output against input", "modes", "design map"
 };
 
 int
@@ -93,17 +94,25 @@ plot_key(struct td_editor *ed, enum td_action a, int key)
 		pp->view = (enum td_plot_view)((pp->view + 1) % TD_PV_COUNT);
 		td_editor_msg(ed, 0, "Plot: %s%s", view_names[pp->view],
 		    pp->view == TD_PV_OUTPUT ? "; < and > choose the output" :
-		    pp->view == TD_PV_MODES ? "; [ and ] change the speed" : "");
+		    pp->view == TD_PV_MODES ? "; [ and ] change the speed" :
+		    pp->view == TD_PV_MAP ? "; < and > choose the output, v the "
+		    "inputs on the axes" : "");
 		break;
 	case TD_A_PLOT_NEXT_OUT:
 	case TD_A_PLOT_PREV_OUT:
+		/* the map keeps its view; any other goes to the output view */
+		if (!pp->open || pp->view != TD_PV_MAP)
+			pp->view = TD_PV_OUTPUT;
 		pp->open = 1;
-		pp->view = TD_PV_OUTPUT;
 		pp->output = (pp->output + (a == TD_A_PLOT_NEXT_OUT ? 1 :
 		    TD_PLOT_NOUT - 1)) % TD_PLOT_NOUT;
 		f = td_plot_outputs[pp->output];
-		td_editor_msg(ed, 0, "Plot: %s against %s",
-		    td_rfield_name(f, u), td_params[td_editor_plot_input(ed)].key);
+		if (pp->view == TD_PV_MAP)
+			td_editor_msg(ed, 0, "Map: contours of %s",
+			    td_rfield_name(f, u));
+		else
+			td_editor_msg(ed, 0, "Plot: %s against %s",
+			    td_rfield_name(f, u), td_params[td_editor_plot_input(ed)].key);
 		break;
 	case TD_A_PLOT_FASTER:
 	case TD_A_PLOT_SLOWER:
@@ -133,7 +142,7 @@ td_editor_plot(struct td_editor *ed, int n)
 	const struct td_design *d = td_editor_shown(ed);
 	int input = td_editor_plot_input(ed);
 
-	if (pp->view == TD_PV_MODES)
+	if (pp->view == TD_PV_MODES || pp->view == TD_PV_MAP)
 		return NULL;
 	if (n > TD_PLOT_MAX)
 		n = TD_PLOT_MAX;
@@ -159,4 +168,47 @@ td_editor_plot(struct td_editor *ed, int n)
 	pp->valid = 1;
 	pp->computed++;
 	return &pp->plot;
+}
+
+const struct td_map *
+td_editor_map(struct td_editor *ed, int nx, int ny)
+{
+	struct td_plot_panel *pp = &ed->plot;
+	const struct td_design *d = td_editor_shown(ed);
+	const struct td_opt_result *opt = td_editor_opt(ed);
+	int xid, yid;
+	double xlo, xhi, ylo, yhi;
+	char msg[256];
+
+	if (pp->map_valid && pp->map_nx == nx && pp->map_ny == ny &&
+	    pp->map_output == pp->output && pp->map_setup == ed->opt.setup &&
+	    pp->map_of.units == d->units &&
+	    memcmp(pp->map_of.v, d->v, sizeof(d->v)) == 0 &&
+	    memcmp(pp->map_of.lim, d->lim, sizeof(d->lim)) == 0)
+		return &pp->map;
+	pp->map_valid = 0;
+	td_map_default_axes(d, ed->opt.p.nvar ? &ed->opt.p : NULL, &xid, &xlo,
+	    &xhi, &yid, &ylo, &yhi);
+	if (td_map_compute(&pp->map, d, &ed->opt.p, xid, xlo, xhi, yid, ylo,
+	    yhi, td_plot_outputs[pp->output], nx, ny, msg, sizeof(msg)) != 0) {
+		td_editor_msg(ed, 1, "Map: %s", msg);
+		return NULL;
+	}
+	if (opt && opt->status == TD_OPT_OK)
+		td_map_set_optimum(&pp->map, &opt->design);
+	pp->map_of = *d;
+	pp->map_nx = nx;
+	pp->map_ny = ny;
+	pp->map_output = pp->output;
+	pp->map_setup = ed->opt.setup;
+	pp->map_valid = 1;
+	pp->maps++;
+	return &pp->map;
+}
+
+void
+td_editor_plot_free(struct td_editor *ed)
+{
+	td_map_free(&ed->plot.map);
+	ed->plot.map_valid = 0;
 }

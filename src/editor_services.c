@@ -143,6 +143,33 @@ td_editor_set_row(struct td_editor *ed, int row, double v)
 	}
 }
 
+/* Replaces several committed values as one undoable edit; the caller has
+ * checked the design they make.  Returns how many changed. */
+int
+td_editor_set_rows(struct td_editor *ed, int n, const int *rows,
+    const double *v)
+{
+	int changed = 0, lost = 0;
+
+	for (int i = 0; i < n; i++) {
+		double *slot = td_row_slot(&ed->d, rows[i]), old = *slot;
+		if (memcmp(&old, &v[i], sizeof(old)) == 0)
+			continue;
+		/* after a step that could not be recorded, none is: a joined
+		 * one would join an earlier edit */
+		if (!lost && (changed ? td_undo_push_joined(&ed->undo, rows[i], old,
+		    v[i]) : td_undo_push(&ed->undo, rows[i], old, v[i])) != 0)
+			lost = 1;
+		*slot = v[i];
+		changed++;
+	}
+	td_compute(&ed->d, &ed->r);
+	if (lost)
+		td_editor_msg(ed, 1, "out of memory: this edit cannot be undone "
+		    "in full");
+	return changed;
+}
+
 int
 td_editor_field_key(struct td_lineedit *le, enum td_action a, int key)
 {

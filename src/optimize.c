@@ -209,6 +209,21 @@ td_opt_value_text(const struct td_opt_objective *o, struct td_opt_value v,
 }
 
 void
+td_opt_value_report(const struct td_opt_objective *o, struct td_opt_value v,
+    enum td_units u, char *buf, size_t size)
+{
+	const char *unit;
+
+	if (v.kind != TD_OPT_NUMBER || o->kind == TD_OPT_INPUT) {
+		td_opt_value_text(o, v, u, buf, size);
+		return;
+	}
+	unit = td_rfield_unit(o->id, u);
+	snprintf(buf, size, "%.3f%s%s", td_to_units(v.v, td_rfields[o->id].dim,
+	    u), unit[0] ? " " : "", unit);
+}
+
+void
 td_opt_cons_text(const struct td_opt_cons *c, enum td_units u, char *buf,
     size_t size)
 {

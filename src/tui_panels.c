@@ -7,7 +7,8 @@
 #define PANELS(X) \
 	X(sens) \
 	X(plot) \
-	X(goal)
+	X(goal) \
+	X(opt)
 
 #define DECLARE(n) extern const struct td_tui_panel td_tui_panel_##n;
 PANELS(DECLARE)

@@ -1,7 +1,7 @@
 /* The plot panel on the screen: the damping of the least damped mode
  * against speed, or an output against an input, as braille or ASCII
- * text (td_plot_text), or the modes view at one speed.  Its state and
- * keys are in editor_plot.c. */
+ * text (td_plot_text), the modes view at one speed, or the design map
+ * (td_map_text).  Its state and keys are in editor_plot.c. */
 #include <stdio.h>
 #include <string.h>
 
@@ -10,7 +10,8 @@
 
 #define PLOT_MAXW 500
 #define PLOT_TALL 24
-static char plot_buf[PLOT_TALL * (PLOT_MAXW * 3 + 1) + 1];
+#define MAP_TALL 60  /* the map reads better nearly square: taller */
+static char plot_buf[MAP_TALL * (PLOT_MAXW * 3 + 1) + 1];
 static int plot_geo[4] = { -1, -1, 0, 0 };
 static unsigned long plot_frame; /* the frame plot_geo was set in */
 static enum td_units units;      /* of the design shown */
@@ -99,8 +100,59 @@ draw_modes(struct td_editor *ed, int x, int y, int y1, int w)
 	}
 }
 
+/* Lines of text from buf (td_plot_text, td_map_text) from line y, at
+ * most h of them. */
+static void
+put_lines(const char *buf, int y, int x, int w, int h)
+{
+	const char *line = buf;
+
+	for (int k = 0; k < h && *line; k++) {
+		const char *nl = strchr(line, '\n');
+		char row[PLOT_MAXW * 3 + 1];
+		size_t n = nl ? (size_t)(nl - line) : strlen(line);
+		if (n >= sizeof(row))
+			n = sizeof(row) - 1;
+		memcpy(row, line, n);
+		row[n] = '\0';
+		td_tui_put(y + k, x, w, row, TD_R_NORMAL, 0);
+		line = nl ? nl + 1 : line + n;
+	}
+}
+
+/* The map view: the design map over two inputs, one braille dot a grid
+ * node (2 x 4 a cell of the plot area, which td_map_text leaves after 10
+ * columns of y labels and 3 lines of legend and x axis). */
+static void
+draw_map(struct td_editor *ed, int x, int y0, int w, int h)
+{
+	const struct td_map *m;
+	char title[256];
+
+	m = td_editor_map(ed, 2 * (w - 10) + 1, 4 * (h - 3) + 1);
+	if (!m) {
+		td_tui_put(y0, x, w, "Design map", TD_R_HEADER, 1);
+		td_tui_put(y0 + 1, x, w, "no map: see the message line",
+		    TD_R_NORMAL, 0);
+		return;
+	}
+	snprintf(title, sizeof(title), "Map of %s %s now * optimum %s breaks",
+	    m->zlabel, td_tui_utf8() ? "\xe2\x97\x8f" : "o",
+	    td_tui_utf8() ? "\xe2\x96\x91" : "/");
+	td_tui_put(y0, x, w, title, TD_R_HEADER, 1);
+	if (td_map_text(m, w, h, td_tui_utf8(), plot_buf, sizeof(plot_buf)) == 0) {
+		td_tui_put(y0 + 1, x, w, "too small for the map", TD_R_NORMAL, 0);
+		return;
+	}
+	put_lines(plot_buf, y0 + 1, x, w, h);
+	plot_geo[0] = y0 + 1;
+	plot_geo[1] = x;
+	plot_geo[2] = w;
+	plot_geo[3] = h;
+}
+
 /* The plot panel in lines y0..y1-1 from column x, w wide: a title (the
- * y axis label), then the plot as text, or the modes. */
+ * y axis label), then the plot as text, the modes, or the map. */
 static void
 draw_plot(struct td_editor *ed, const struct td_rect *r)
 {
@@ -109,7 +161,6 @@ draw_plot(struct td_editor *ed, const struct td_rect *r)
 	const struct td_plot *p;
 	char title[192];
 	size_t len;
-	const char *line;
 
 	plot_geo[0] = plot_geo[1] = -1;
 	plot_frame = td_tui_frame();
@@ -118,8 +169,8 @@ draw_plot(struct td_editor *ed, const struct td_rect *r)
 		w = PLOT_MAXW;
 	/* Taller than this, a plot this narrow reads no better and costs
 	 * more to draw on every keystroke. */
-	if (h > PLOT_TALL)
-		h = PLOT_TALL;
+	if (h > (ed->plot.view == TD_PV_MAP ? MAP_TALL : PLOT_TALL))
+		h = ed->plot.view == TD_PV_MAP ? MAP_TALL : PLOT_TALL;
 	if (w < 1 || h < 0)
 		return;
 	if (ed->plot.view == TD_PV_MODES) {
@@ -129,6 +180,10 @@ draw_plot(struct td_editor *ed, const struct td_rect *r)
 	if (w < TD_PLOT_TEXT_MIN_W || h < TD_PLOT_TEXT_MIN_H) {
 		td_tui_put(y0, x, w, "Plot", TD_R_HEADER, 1);
 		td_tui_put(y0 + 1, x, w, "too small for the plot", TD_R_NORMAL, 0);
+		return;
+	}
+	if (ed->plot.view == TD_PV_MAP) {
+		draw_map(ed, x, y0, w, h);
 		return;
 	}
 	/* About one point a braille column: two a cell of the plot area,
@@ -146,18 +201,7 @@ draw_plot(struct td_editor *ed, const struct td_rect *r)
 		td_tui_put(y0 + 1, x, w, "no values to plot", TD_R_NORMAL, 0);
 		return;
 	}
-	line = plot_buf;
-	for (int k = 0; k < h && *line; k++) {
-		const char *nl = strchr(line, '\n');
-		char row[PLOT_MAXW * 3 + 1];
-		size_t n = nl ? (size_t)(nl - line) : strlen(line);
-		if (n >= sizeof(row))
-			n = sizeof(row) - 1;
-		memcpy(row, line, n);
-		row[n] = '\0';
-		td_tui_put(y0 + 1 + k, x, w, row, TD_R_NORMAL, 0);
-		line = nl ? nl + 1 : line + n;
-	}
+	put_lines(plot_buf, y0 + 1, x, w, h);
 	plot_geo[0] = y0 + 1;
 	plot_geo[1] = x;
 	plot_geo[2] = w;

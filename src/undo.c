@@ -23,8 +23,8 @@ td_undo_clear(struct td_undo *u)
 	u->len = u->pos = 0;
 }
 
-int
-td_undo_push(struct td_undo *u, int id, double before, double after)
+static int
+push(struct td_undo *u, int id, double before, double after, int joined)
 {
 	if (u->pos == u->cap) {
 		size_t cap = u->cap ? u->cap * 2 : 64;
@@ -38,10 +38,42 @@ td_undo_push(struct td_undo *u, int id, double before, double after)
 		u->cap = cap;
 	}
 	u->steps[u->pos].id = id;
+	u->steps[u->pos].joined = joined && u->pos > 0;
 	u->steps[u->pos].before = before;
 	u->steps[u->pos].after = after;
 	u->len = ++u->pos;
 	return 0;
+}
+
+int
+td_undo_push(struct td_undo *u, int id, double before, double after)
+{
+	return push(u, id, before, after, 0);
+}
+
+int
+td_undo_push_joined(struct td_undo *u, int id, double before, double after)
+{
+	return push(u, id, before, after, 1);
+}
+
+size_t
+td_undo_edit_steps(const struct td_undo *u, int redo)
+{
+	size_t n = 1;
+
+	if (redo) {
+		if (u->pos == u->len)
+			return 0;
+		while (u->pos + n < u->len && u->steps[u->pos + n].joined)
+			n++;
+	} else {
+		if (u->pos == 0)
+			return 0;
+		while (n < u->pos && u->steps[u->pos - n].joined)
+			n++;
+	}
+	return n;
 }
 
 const struct td_undo_step *

@@ -34,6 +34,10 @@ main(int argc, char **argv)
 		const struct td_keybind *k = &td_keytable[i];
 		if (!(k->ctx & TD_CTX_TABLE) || !k->names || !k->help)
 			continue;
+		/* a cell of = or _ alone is a rule to tbl, and . or ' at the
+		 * start of a line a request to troff: \& keeps them text */
+		if (strchr("=_.'", k->names[0]))
+			fputs("\\&", stdout);
 		troff(k->names);
 		putchar('\t');
 		troff(k->help);

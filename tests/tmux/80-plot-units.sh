@@ -18,8 +18,9 @@ t_plot_panel() {
 	    { end_test; return; }
 	keys ']'
 	wait_for "Modes at 85 mph" || { end_test; return; }
-	# Typing previews in the plot too.
-	keys p P Home 2
+	# Typing previews in the plot too (P passes the map view on its way
+	# back to the damping view).
+	keys p P P Home 2
 	wait_for "critical" && keys Escape
 	capture | grep -qF "[modified]" && bad "the plot panel modified the design"
 	keys q

@@ -1,0 +1,420 @@
+/* The optimiser panel's state without a terminal (O): the design study
+ * set up in the editor and solved live.  v varies the selected input
+ * within +-20 % (again: fixes it), V types its bounds, = the objective,
+ * R the requirements; the constraints are the design's own bands and
+ * those requirements.  The optimum (td_optimize.h) is solved again, from
+ * the last one, whenever the design shown or the set-up changes, and A
+ * applies it as one undoable edit.  The keys work with the panel hidden
+ * too, so that the plot panel's map view, which draws the same set-up,
+ * can stay open.  tui_optimize.c draws it. */
+#include <stdio.h>
+#include <string.h>
+
+#include "td_editor.h"
+#include "td_num.h"
+#include "td_report.h"
+#include "td_round.h"
+
+int
+td_editor_opt_varied(const struct td_editor *ed, int id)
+{
+	for (int i = 0; i < ed->opt.p.nvar; i++)
+		if (ed->opt.p.var[i].id == id)
+			return i;
+	return -1;
+}
+
+const struct td_opt_result *
+td_editor_opt(struct td_editor *ed)
+{
+	struct td_opt_panel *op = &ed->opt;
+	const struct td_design *d = td_editor_shown(ed);
+
+	if (op->p.nvar == 0)
+		return NULL;
+	if (op->valid && op->of_setup == op->setup && op->of.units == d->units &&
+	    memcmp(op->of.v, d->v, sizeof(d->v)) == 0 &&
+	    memcmp(op->of.lim, d->lim, sizeof(d->lim)) == 0)
+		return &op->res;
+	/* the last optimum is one more starting point: a small edit moves
+	 * the optimum a little */
+	if (op->valid && op->res.status != TD_OPT_INVALID) {
+		op->last = op->res;
+		op->have_last = 1;
+	}
+	td_optimize(d, &op->p, op->have_last ? &op->last : NULL, d->units,
+	    &op->res);
+	op->of = *d;
+	op->of_setup = op->setup;
+	op->valid = 1;
+	op->solved++;
+	return &op->res;
+}
+
+/* The message of a parser without the option it names ("--vary: "). */
+static const char *
+without_option(const char *msg, const char *opt)
+{
+	size_t n = strlen(opt);
+
+	if (strncmp(msg, opt, n) == 0 && (msg[n] == ':' || msg[n] == ' '))
+		return msg + n + (msg[n] == ':' ? 2 : 1);
+	return msg;
+}
+
+/* A bound rounded to six digits in the units shown, as people type it:
+ * the double that text reads back as. */
+static double
+round_bound(const struct td_design *d, int id, double x)
+{
+	enum td_dim dim = td_params[id].dim;
+	char num[TD_NUM_BUF], why[256];
+	double v;
+
+	td_round_format(td_to_units(x, dim, d->units), 6, num);
+	if (td_units_read(num, strlen(num), dim, d->units, &v) != TD_NUM_OK ||
+	    td_param_check(id, v, why, sizeof(why)) != 0)
+		return x;
+	return v;
+}
+
+/* The default bounds of input id: 20 % either side of its value
+ * (td_opt_default_var), rounded. */
+static void
+default_bounds(const struct td_design *d, int id, struct td_opt_var *v)
+{
+	double lo, hi;
+
+	td_opt_default_var(d, id, v);
+	lo = round_bound(d, id, v->lo);
+	hi = round_bound(d, id, v->hi);
+	if (lo < hi) {
+		v->lo = lo;
+		v->hi = hi;
+	}
+}
+
+/* "9600:14400", the bounds in the design's units. */
+static void
+bounds_text(const struct td_design *d, const struct td_opt_var *v, char *buf,
+    size_t size)
+{
+	char lo[TD_NUM_BUF], hi[TD_NUM_BUF];
+
+	td_format_in(v->lo, td_params[v->id].dim, d->units, lo);
+	td_format_in(v->hi, td_params[v->id].dim, d->units, hi);
+	snprintf(buf, size, "%s:%s", lo, hi);
+}
+
+static void
+vary_msg(struct td_editor *ed, const struct td_opt_var *v)
+{
+	char b[2 * TD_NUM_BUF + 2], *colon;
+
+	bounds_text(&ed->d, v, b, sizeof(b));
+	colon = strchr(b, ':');
+	*colon = '\0';
+	td_editor_msg(ed, 0, "%s varies from %s to %s %s; V types the bounds, "
+	    "A applies the optimum", td_params[v->id].key, b, colon + 1,
+	    td_param_unit(v->id, ed->d.units));
+}
+
+/* v: the selected input varied within +-20 % of its value, or fixed
+ * again. */
+static void
+toggle_vary(struct td_editor *ed)
+{
+	struct td_opt_problem *p = &ed->opt.p;
+	int i = td_editor_opt_varied(ed, ed->row);
+	struct td_opt_var v;
+	char msg[256];
+
+	if (ed->row >= TD_NPARAM) {
+		td_editor_msg(ed, 0, "v varies an input (rows 1 to %d); the "
+		    "design limits are the bands", TD_NPARAM);
+		return;
+	}
+	ed->opt.setup++;
+	if (i >= 0) {
+		memmove(&p->var[i], &p->var[i + 1], sizeof(p->var[0]) *
+		    (size_t)(p->nvar - i - 1));
+		p->nvar--;
+		td_editor_msg(ed, 0, "%s is fixed again%s", td_params[ed->row].key,
+		    p->nvar ? "" : "; nothing is varied");
+		return;
+	}
+	default_bounds(&ed->d, ed->row, &v);
+	if (td_opt_add_var(p, &v, msg, sizeof(msg)) != 0) {
+		td_editor_msg(ed, 1, "%s", msg);
+		return;
+	}
+	vary_msg(ed, &v);
+}
+
+static void
+prompt(struct td_editor *ed, enum td_opt_prompt kind, const char *text)
+{
+	ed->opt.prompt = kind;
+	ed->mode = TD_ED_PROMPT;
+	ed->prompt_kind = TD_PROMPT_OPT;
+	ed->prompt_label = ed->opt.label;
+	ed->prompt_first = 0;
+	td_le_set(&ed->prompt, text);
+}
+
+/* V: the bounds of the selected input, as typed. */
+static void
+ask_bounds(struct td_editor *ed)
+{
+	int id = ed->row, i = td_editor_opt_varied(ed, id);
+	struct td_opt_var v;
+	char text[2 * TD_NUM_BUF + 2];
+
+	if (id >= TD_NPARAM) {
+		td_editor_msg(ed, 0, "V sets the bounds of an input (rows 1 to %d)",
+		    TD_NPARAM);
+		return;
+	}
+	if (i >= 0)
+		v = ed->opt.p.var[i];
+	else
+		default_bounds(&ed->d, id, &v);
+	bounds_text(&ed->d, &v, text, sizeof(text));
+	ed->opt.prompt_input = id;
+	snprintf(ed->opt.label, sizeof(ed->opt.label), "Bounds of %s (%s), "
+	    "LO:HI: ", td_params[id].key, td_param_unit(id, ed->d.units));
+	prompt(ed, TD_OPTP_BOUNDS, text);
+}
+
+static void
+ask_objective(struct td_editor *ed)
+{
+	char text[96];
+
+	td_opt_objective_text(&ed->opt.p.obj, ed->d.units, text, sizeof(text));
+	snprintf(ed->opt.label, sizeof(ed->opt.label), "Objective (a result or "
+	    "an input key, =max or =min): ");
+	prompt(ed, TD_OPTP_OBJECTIVE, text);
+}
+
+/* R: every requirement on one line, in the design's units. */
+static void
+ask_require(struct td_editor *ed)
+{
+	const struct td_opt_problem *p = &ed->opt.p;
+	enum td_units u = ed->d.units;
+	char text[TD_LE_MAX * 4 + 1];
+	size_t n = 0;
+
+	text[0] = '\0';
+	for (int i = 0; i < p->nreq && n < sizeof(text); i++) {
+		const struct td_target *t = &p->req[i];
+		char num[TD_NUM_BUF];
+		td_num_format(td_to_units(t->value, td_rfields[t->field].dim, u), num);
+		n += (size_t)snprintf(text + n, sizeof(text) - n, "%s%s%s%s",
+		    i ? ", " : "", td_rfield_name(t->field, u),
+		    t->op == TD_TGT_GE ? ">=" : "<=", num);
+	}
+	snprintf(ed->opt.label, sizeof(ed->opt.label), "Requirements (RESULT>=V "
+	    "or <=V, by commas; none: empty): ");
+	prompt(ed, TD_OPTP_REQUIRE, text);
+}
+
+/* The requirements of text, all or none: 0, or -1 with msg. */
+static int
+read_requirements(const char *text, struct td_opt_problem *p, char *msg,
+    size_t size)
+{
+	struct td_opt_problem q = *p;
+	const char *s = text;
+
+	q.nreq = 0;
+	while (*s) {
+		size_t len = strcspn(s, ",;"), k = 0;
+		char one[TD_LE_MAX * 4 + 1];
+		struct td_target t;
+		for (size_t j = 0; j < len && k + 1 < sizeof(one); j++)
+			if (s[j] != ' ' && s[j] != '\t')
+				one[k++] = s[j];
+		one[k] = '\0';
+		s += len + (s[len] != '\0');
+		if (k == 0)
+			continue;
+		if (td_opt_parse_require(one, &t, msg, size) != 0 ||
+		    td_opt_add_require(&q, &t, msg, size) != 0)
+			return -1;
+	}
+	p->nreq = q.nreq;
+	memcpy(p->req, q.req, sizeof(p->req));
+	return 0;
+}
+
+/* Enter at the prompt: the set-up changes only when all of it reads. */
+static void
+commit_prompt(struct td_editor *ed, const char *text)
+{
+	struct td_opt_panel *op = &ed->opt;
+	char msg[512], arg[TD_LE_MAX * 4 + 64];
+	struct td_opt_objective o;
+	struct td_opt_var v;
+
+	msg[0] = '\0';
+	switch (op->prompt) {
+	case TD_OPTP_BOUNDS:
+		snprintf(arg, sizeof(arg), "%s=%s", td_params[op->prompt_input].key,
+		    text);
+		if (td_opt_parse_vary(arg, ed->d.units, &v, msg, sizeof(msg)) != 0 ||
+		    td_opt_add_var(&op->p, &v, msg, sizeof(msg)) != 0) {
+			td_editor_msg(ed, 1, "%s", without_option(msg, "--vary"));
+			return;
+		}
+		ed->mode = TD_ED_TABLE;
+		op->setup++;
+		vary_msg(ed, &v);
+		return;
+	case TD_OPTP_OBJECTIVE:
+		if (td_opt_parse_objective(text, &o, msg, sizeof(msg)) != 0) {
+			td_editor_msg(ed, 1, "%s", without_option(msg, "--optimize"));
+			return;
+		}
+		op->p.obj = o;
+		td_opt_objective_text(&o, ed->d.units, arg, sizeof(arg));
+		td_editor_msg(ed, 0, "Objective: %s", arg);
+		break;
+	default:
+		if (read_requirements(text, &op->p, msg, sizeof(msg)) != 0) {
+			td_editor_msg(ed, 1, "%s", without_option(msg, "--require"));
+			return;
+		}
+		td_editor_msg(ed, 0, op->p.nreq ? "%d requirement%s besides the "
+		    "bands" : "No requirement besides the bands", op->p.nreq,
+		    op->p.nreq == 1 ? "" : "s");
+		break;
+	}
+	ed->mode = TD_ED_TABLE;
+	op->setup++;
+}
+
+int
+td_editor_key_opt_prompt(struct td_editor *ed, enum td_action a, int key)
+{
+	char text[TD_LE_MAX * 4 + 1];
+	int n;
+
+	switch (a) {
+	case TD_A_CANCEL:
+		ed->mode = TD_ED_TABLE;
+		td_editor_msg(ed, 0, "The optimiser's set-up is unchanged");
+		return TD_F_HANDLED | TD_F_REDRAW;
+	case TD_A_COMMIT:
+		n = td_le_text(&ed->prompt, text, sizeof(text));
+		if (n < 0) {
+			td_editor_msg(ed, 1, "the text is too long");
+			return TD_F_HANDLED | TD_F_REDRAW;
+		}
+		commit_prompt(ed, text);
+		return TD_F_HANDLED | TD_F_REDRAW;
+	default:
+		n = td_editor_field_key(&ed->prompt, a, key);
+		return n < 0 ? 0 : TD_F_HANDLED | TD_F_REDRAW;
+	}
+}
+
+/* A: the optimum of the committed design, as one undoable edit. */
+static void
+apply(struct td_editor *ed)
+{
+	const struct td_opt_result *res = td_editor_opt(ed);
+	int rows[TD_NPARAM];
+	double v[TD_NPARAM];
+	char why[256], num[TD_NUM_BUF];
+	size_t len = 0;
+
+	if (!res) {
+		td_editor_msg(ed, 0, "Nothing to apply: vary an input first (v on "
+		    "its row)");
+		return;
+	}
+	if (res->status != TD_OPT_OK) {
+		td_editor_msg(ed, 1, "Nothing to apply: %s", res->msg);
+		return;
+	}
+	if (td_design_check(&res->design, why, sizeof(why)) != 0) {
+		td_editor_msg(ed, 1, "Not applied: the optimum is not valid: %s", why);
+		return;
+	}
+	for (int i = 0; i < res->nchange; i++) {
+		rows[i] = res->change[i].id;
+		v[i] = res->change[i].new_value;
+	}
+	if (td_editor_set_rows(ed, res->nchange, rows, v) == 0) {
+		td_editor_msg(ed, 0, "The design is the optimum already; nothing "
+		    "changed");
+		return;
+	}
+	if (ed->msg_error)
+		return;
+	for (int i = 0; i < res->nchange && len < sizeof(ed->msg); i++) {
+		int id = res->change[i].id;
+		td_format_in(ed->d.v[id], td_params[id].dim, ed->d.units, num);
+		len += (size_t)snprintf(ed->msg + len, sizeof(ed->msg) - len,
+		    "%s%s = %s", i ? ", " : "Optimum applied: ", td_params[id].key,
+		    num);
+	}
+	if (len < sizeof(ed->msg))
+		snprintf(ed->msg + len, sizeof(ed->msg) - len, " (u undoes it)");
+	ed->msg_error = 0;
+}
+
+static int *
+opt_open(struct td_editor *ed)
+{
+	return &ed->opt.open;
+}
+
+static void
+opt_init(struct td_editor *ed)
+{
+	td_opt_problem_init(&ed->opt.p);
+}
+
+static int
+opt_key(struct td_editor *ed, enum td_action a, int key)
+{
+	(void)key;
+	switch (a) {
+	case TD_A_OPT:
+		ed->opt.open = !ed->opt.open;
+		if (ed->opt.open)
+			td_editor_msg(ed, 0, "Optimiser: v varies an input, V its "
+			    "bounds, = the objective, R requirements, A applies");
+		break;
+	case TD_A_OPT_VARY:
+		toggle_vary(ed);
+		break;
+	case TD_A_OPT_BOUNDS:
+		ask_bounds(ed);
+		break;
+	case TD_A_OPT_OBJECTIVE:
+		ask_objective(ed);
+		break;
+	case TD_A_OPT_REQUIRE:
+		ask_require(ed);
+		break;
+	case TD_A_OPT_APPLY:
+		apply(ed);
+		break;
+	default:
+		return 0;
+	}
+	return TD_F_HANDLED | TD_F_REDRAW;
+}
+
+const struct td_panel td_panel_opt = {
+	.name = "optimiser",
+	.toggle = TD_A_OPT,
+	.mode = TD_ED_TABLE,
+	.init = opt_init,
+	.open = opt_open,
+	.key = opt_key,
+};
