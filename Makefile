@@ -244,6 +244,8 @@ bench: all $(BENCH_BIN) $(BENCH_KEYS) $(BENCH_UNITS) $(BENCH_OPT) $(BENCH_ROBUST
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/sweep.sh
 	TRUCKDYN=$(CURDIR)/$(BIN) sh tests/bench/load.sh
 	BENCH_KEYS=$(CURDIR)/$(BENCH_KEYS) sh tests/bench/editor.sh
+	$(BENCH_KEYS) 40 optimize
+	$(BENCH_KEYS) 40 map
 
 # Fuzzing with libFuzzer (clang): each target of tests/fuzz/ runs for
 # FUZZ_SECONDS; a crash, leak or sanitizer report fails.  The library is

@@ -8,6 +8,13 @@
  *                                recomputed on every keystroke that changes
  *                                the design shown; "plot": with the plot
  *                                panel's damping view open, likewise
+ *   bench-keys [EDITS] optimize|map  the time of each keystroke with the
+ *                                optimiser panel open on three varied
+ *                                inputs (solved again on each keystroke
+ *                                that changes the design shown), or with
+ *                                the map view of the same set-up; prints
+ *                                the median and fails over its budget
+ *                                (50 ms, 30 ms)
  *
  * Run under valgrind --tool=callgrind --toggle-collect='run_session*' to
  * count the instructions of the keystrokes alone (tests/bench/editor.sh). */
@@ -96,6 +103,106 @@ fill_undo(struct td_editor *ed, int n)
 	}
 }
 
+static int
+cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+
+	return x < y ? -1 : x > y;
+}
+
+/* Edits of the car weight, each keystroke timed; returns the median in
+ * ms of those after which the optimiser solved again (map: and the map
+ * was computed again), and their count in *n. */
+static double
+timed_session(struct td_editor *ed, int edits, int map, long *n)
+{
+	static double t[1 << 16];
+	struct timespec t0;
+	int k = 0;
+
+	for (int i = 0; i < edits; i++) {
+		char text[64], seq[80];
+		int len;
+		/* the car weight, typed again and again: each digit changes
+		 * the preview, and the panel solves for it */
+		snprintf(text, sizeof(text), "%d", 60000 + 1234 * (i % 17));
+		len = snprintf(seq, sizeof(seq), "\r\025%s\r", text);
+		for (int c = 0; c < len && k < (int)(sizeof(t) / sizeof(t[0]));
+		    c++) {
+			long solved = ed->opt.solved, maps = ed->plot.maps;
+			double ms;
+			clock_gettime(CLOCK_MONOTONIC, &t0);
+			key(ed, 0, (unsigned char)seq[c]);
+			ms = ms_since(&t0);
+			if (ed->opt.solved > solved && (!map || ed->plot.maps > maps))
+				t[k++] = ms;
+		}
+	}
+	*n = k;
+	if (k == 0)
+		return 0;
+	qsort(t, (size_t)k, sizeof(t[0]), cmp_double);
+	return k % 2 ? t[k / 2] : (t[k / 2 - 1] + t[k / 2]) / 2;
+}
+
+/* The optimiser's set-up of the benchmark: the thesis's study and the
+ * yaw stiffness, typed at the prompts. */
+static void
+three_inputs(struct td_editor *ed)
+{
+	static const struct { int row; const char *bounds; } v[] = {
+		{ TD_P_TRUCK_WEIGHT, "11500:12000" },
+		{ TD_P_LATERAL_SPRING_RATE, "2066:3600" },
+		{ TD_P_YAW_SPRING_RATE, "400000:700000" },
+	};
+
+	for (size_t i = 0; i < sizeof(v) / sizeof(v[0]); i++) {
+		td_tui_feed(ed, 1, KEY_HOME);
+		for (int r = 0; r < v[i].row; r++)
+			td_tui_feed(ed, 1, KEY_DOWN);
+		td_tui_feed(ed, 0, 'V');
+		td_tui_feed(ed, 0, TD_CTRL('u'));
+		for (const char *c = v[i].bounds; *c; c++)
+			td_tui_feed(ed, 0, (unsigned char)*c);
+		td_tui_feed(ed, 0, '\r');
+	}
+	td_tui_feed(ed, 1, KEY_HOME);
+	if (ed->opt.p.nvar != 3) {
+		fprintf(stderr, "bench-keys: %d inputs varied, not 3\n",
+		    ed->opt.p.nvar);
+		exit(1);
+	}
+}
+
+/* "optimize" and "map": the median time of a keystroke against its
+ * budget. */
+static int
+timed(struct td_editor *ed, int edits, int map)
+{
+	const double budget = map ? 30 : 50;
+	long n;
+	double med;
+
+	three_inputs(ed);
+	if (map)
+		for (const char *c = "pPPP"; *c; c++)
+			td_tui_feed(ed, 0, *c);
+	else
+		td_tui_feed(ed, 0, 'O');
+	frame(ed);
+	med = timed_session(ed, edits, map, &n);
+	if (n < edits) {
+		fprintf(stderr, "bench-keys: only %ld keystrokes solved again\n", n);
+		return 1;
+	}
+	printf("%s at 120x40, 3 inputs varied: %.2f ms a keystroke, solved "
+	    "again%s and redrawn (median of %ld; budget %g ms)%s\n",
+	    map ? "map view" : "optimiser panel", med, map ? ", the map computed" :
+	    "", n, budget, med > budget ? "  OVER BUDGET" : "");
+	return med > budget;
+}
+
 int
 main(int argc, char **argv)
 {
@@ -108,6 +215,8 @@ main(int argc, char **argv)
 	int plot = argc > 2 && strcmp(argv[2], "plot") == 0;
 	/* "undo": the session starts with 10 000 edits on the undo stack */
 	int undo = argc > 2 && strcmp(argv[2], "undo") == 0;
+	int optimize = argc > 2 && strcmp(argv[2], "optimize") == 0;
+	int map = argc > 2 && strcmp(argv[2], "map") == 0;
 	double first, keys_ms;
 	long n;
 
@@ -120,6 +229,12 @@ main(int argc, char **argv)
 	}
 	td_design_default(&d);
 	td_editor_init(&ed, &d, NULL, 0);
+	if (optimize || map) {
+		int rc = timed(&ed, edits < 1 ? 1 : edits, map);
+		td_editor_free(&ed);
+		td_tui_headless_close();
+		return rc;
+	}
 	if (panel)
 		td_tui_feed(&ed, 0, 't');
 	if (plot)
