@@ -17,11 +17,23 @@
 
 #include "cli.h"
 
-/* Writes one plot (p) or map (m) as DIR/NAME.svg, atomically.  Returns
- * the exit code. */
+static void
+plot_svg(FILE *f, const void *what)
+{
+	td_plot_svg(f, what);
+}
+
+static void
+map_svg(FILE *f, const void *what)
+{
+	td_map_svg(f, what);
+}
+
+/* Writes one plot or map, as svg() draws it, as DIR/NAME.svg,
+ * atomically.  Returns the exit code. */
 static int
-write_svg(const char *dir, const char *name, const struct td_plot *p,
-    const struct td_map *m)
+write_svg(const char *dir, const char *name,
+    void (*svg)(FILE *f, const void *what), const void *what)
 {
 	char path[TD_PATH_MAX], *buf = NULL;
 	size_t len = 0;
@@ -39,10 +51,7 @@ write_svg(const char *dir, const char *name, const struct td_plot *p,
 		fprintf(stderr, "%s: out of memory\n", cli_progname);
 		return TD_EX_SOFTWARE;
 	}
-	if (p)
-		td_plot_svg(f, p);
-	else
-		td_map_svg(f, m);
+	svg(f, what);
 	fclose(f);
 	rc = td_atomic_write(path, buf, len, &err);
 	free(buf);
@@ -158,14 +167,14 @@ run_plot(const struct options *o)
 		return TD_EX_CANTCREAT;
 	}
 	td_plot_damping(&d, &r, 241, &p);
-	if ((rc = write_svg(o->arg, "damping", &p, NULL)) != 0)
+	if ((rc = write_svg(o->arg, "damping", plot_svg, &p)) != 0)
 		return rc;
 	td_plot_output(&d, id, field, 241, &p);
 	snprintf(name, sizeof(name), "%s-vs-%s", out, in);
-	if ((rc = write_svg(o->arg, name, &p, NULL)) != 0)
+	if ((rc = write_svg(o->arg, name, plot_svg, &p)) != 0)
 		return rc;
 	if (o->plot_map) {
-		rc = write_svg(o->arg, map_name, NULL, &m);
+		rc = write_svg(o->arg, map_name, map_svg, &m);
 		td_map_free(&m);
 		if (rc != 0)
 			return rc;

@@ -210,7 +210,9 @@ ask_require(struct td_editor *ed)
 	for (int i = 0; i < p->nreq && n < sizeof(text); i++) {
 		const struct td_target *t = &p->req[i];
 		char num[TD_NUM_BUF];
-		td_num_format(td_to_units(t->value, td_rfields[t->field].dim, u), num);
+		/* twelve digits: an SI value reads as typed */
+		td_round_format(td_to_units(t->value, td_rfields[t->field].dim, u),
+		    12, num);
 		n += (size_t)snprintf(text + n, sizeof(text) - n, "%s%s%s%s",
 		    i ? ", " : "", td_rfield_name(t->field, u),
 		    t->op == TD_TGT_GE ? ">=" : "<=", num);

@@ -548,6 +548,11 @@ test_si_mode(void **state)
 	shot(0);
 	assert_non_null(strstr(screen, "Onset 1.169 Hz at 108.530 km/h"));
 	assert_non_null(strstr(screen, "Hunting wavelength 25.79 m"));
+	/* the design map, then round to the damping view */
+	feed_text("P");
+	shot(0);
+	assert_non_null(strstr(screen, "Map of hunting_kmh (km/h)"));
+	assert_non_null(strstr(screen, "truck_weight (kg/truck)"));
 	feed_text("P");
 	shot(0);
 	assert_non_null(strstr(screen, "critical 108.5 km/h"));
