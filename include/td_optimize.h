@@ -144,6 +144,10 @@ int td_opt_better(const struct td_opt_objective *o, struct td_opt_value a,
  * unstable)". */
 void td_opt_value_text(const struct td_opt_objective *o,
     struct td_opt_value v, enum td_units u, char *buf, size_t size);
+/* The same with a result to three decimals, as the reports show it:
+ * "90.238 mph"; an input as above. */
+void td_opt_value_report(const struct td_opt_objective *o,
+    struct td_opt_value v, enum td_units u, char *buf, size_t size);
 
 /* "roll_hz <= 0.65 Hz (roll band)", "hunting_mph >= 90 mph (required)" */
 void td_opt_cons_text(const struct td_opt_cons *c, enum td_units u,
@@ -205,7 +209,7 @@ struct td_opt_result {
 };
 
 /* Optimises design d for problem p, the texts in units u (usually
- * d->units).  hint, when not NULL, is an earlier result for a similar
+ * d->units), each new value rounded to the fewest digits in those units.  hint, when not NULL, is an earlier result for a similar
  * problem (the editor's previous solve): its design is one more starting
  * point.  Returns res->status. */
 enum td_opt_status td_optimize(const struct td_design *d,

@@ -19,6 +19,7 @@ enum cli_opt {
 	CLI_O_JOBS, CLI_O_CASE, CLI_O_SAMPLES, CLI_O_SEED, CLI_O_NO_COLOR,
 	CLI_O_NO_MOUSE, CLI_O_HELP, CLI_O_VERSION,
 	CLI_O_NAME, CLI_O_DESCRIPTION, CLI_O_FORCE,
+	CLI_O_VARY, CLI_O_REQUIRE, CLI_O_NO_BANDS, CLI_O_PLOT_MAP,
 	CLI_NOPT
 };
 #define CLI_OPT(o) (1u << (o))
@@ -34,6 +35,8 @@ enum cli_opt {
 	CLI_FMT(TD_FMT_JSON))
 
 #define MAX_SETS 256
+#define MAX_VARIES 64  /* --vary options; a key given again takes the last */
+#define MAX_REQUIRES 16 /* --require options: TD_OPT_MAX_REQ */
 
 struct cli_mode;
 
@@ -64,6 +67,13 @@ struct options {
 	int ncase_lines;
 	const char *samples, *seed;       /* --samples, --seed */
 	int no_color, no_mouse;
+	/* the optimiser's problem (--optimize, and the map of --plot) */
+	const char *varies[MAX_VARIES];
+	int nvaries;
+	const char *requires[MAX_REQUIRES];
+	int nrequires;
+	int no_bands;
+	const char *plot_map;
 	enum td_units units;  /* of output, and of bare numbers on the line */
 	int units_set;
 };
@@ -174,5 +184,12 @@ int cli_write_design(const struct options *o, const struct td_design *shown,
 /* The --case lines added to the design's cases, bare numbers in
  * --units; exits with 64 or 65 on a bad one. */
 void cli_apply_cases(const struct options *o, struct td_design *d);
+
+/* The optimiser's problem from --vary (bare numbers in --units),
+ * --require and --no-bands, with the objective given (NULL: the hunting
+ * speed, made as large as it can be); exits with 64 on a usage error. */
+struct td_opt_problem;
+void cli_opt_problem(const struct options *o, const char *objective,
+    struct td_opt_problem *p);
 
 #endif

@@ -29,6 +29,7 @@
 	X(cases) \
 	X(tolerance) \
 	X(solve) \
+	X(optimize) \
 	X(compare) \
 	X(locus) \
 	X(plot) \
@@ -124,6 +125,25 @@ read_jobs(struct options *o, const char *arg)
 	o->jobs = (int)n;
 }
 
+/* --vary and --require are read when the mode runs, once --units is
+ * known; here they are only kept. */
+static void
+read_vary(struct options *o, const char *arg)
+{
+	if (o->nvaries == MAX_VARIES)
+		cli_usage_error("too many --vary options (at most %d)", MAX_VARIES);
+	o->varies[o->nvaries++] = arg;
+}
+
+static void
+read_require(struct options *o, const char *arg)
+{
+	if (o->nrequires == MAX_REQUIRES)
+		cli_usage_error("too many --require options (at most %d)",
+		    MAX_REQUIRES);
+	o->requires[o->nrequires++] = arg;
+}
+
 static void print_help(void);
 
 static void
@@ -151,7 +171,7 @@ const struct cli_option cli_options[CLI_NOPT] = {
 	[CLI_O_FORMAT] = { "format", NULL, 'f', "FMT",
 	  "text (default), csv, json or markdown", 0, read_format, 0 },
 	[CLI_O_WRITE] = { "write", NULL, 'w', "FILE",
-	  "also save the design as a preset (--batch, --solve)", 0, NULL,
+	  "also save the design (--batch, --solve, --optimize)", 0, NULL,
 	  AT(write) },
 	[CLI_O_STEP] = { "step", NULL, 0, "PCT",
 	  "--sensitivity step, percent (default 10)", 0, read_step, 0 },
@@ -193,6 +213,16 @@ const struct cli_option cli_options[CLI_NOPT] = {
 	[CLI_O_FORCE] = { "force", NULL, 0, NULL,
 	  "--write over a read-only file or one with other links", 0, NULL,
 	  AT(force) },
+	[CLI_O_VARY] = { "vary", NULL, 0, "KEY=LO:HI",
+	  "an input --optimize may change (repeatable)", 0, read_vary, 0 },
+	[CLI_O_REQUIRE] = { "require", NULL, 0, "RESULT>=V",
+	  "one more constraint (or <=V; repeatable)", 0, read_require, 0 },
+	[CLI_O_NO_BANDS] = { "no-bands", NULL, 0, NULL,
+	  "--optimize: the bands of [limits] are no constraints", 0, NULL,
+	  AT(no_bands) },
+	[CLI_O_PLOT_MAP] = { "plot-map", NULL, 0, "X,Y[,R]",
+	  "--plot: also the design map of R over inputs X, Y", 0, NULL,
+	  AT(plot_map) },
 };
 
 /* An option read with no function of its own: its argument stored in a
@@ -332,9 +362,9 @@ print_help(void)
 	printf("\n"
 	    "PRESET is a path, or a name looked up in ./presets, the user's preset\n"
 	    "folder and %s.\n"
-	    "Exit status: 0 ok, 1 self-test failure, unreachable target or a load\n"
-	    "case out of its bands, 64 usage, 65 bad data, 66 missing input, 70\n"
-	    "internal error, 73 cannot create output, 74 I/O error.\n"
+	    "Exit status: 0 ok, 1 self-test failure, unreachable target, a load case\n"
+	    "out of its bands or no feasible design, 64 usage, 65 bad data, 66\n"
+	    "missing input, 70 internal error, 73 cannot create output, 74 I/O error.\n"
 	    "See truckdyn(1) and truckdyn-preset(5).\n", td_system_preset_dir());
 }
 

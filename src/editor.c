@@ -4,8 +4,9 @@
  * stepping, undo, the reference design, units, the help screen's
  * scrolling); value editing is in editor_edit.c, the file actions in
  * editor_files.c, recovery files in editor_recover.c, and the panels in
- * editor_sens.c, editor_plot.c and editor_goal.c.  They all use the
- * services of editor_services.c; none of them calls back here. */
+ * editor_sens.c, editor_plot.c, editor_goal.c and editor_optimize.c.
+ * They all use the services of editor_services.c; none of them calls
+ * back here. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -44,6 +45,7 @@ td_editor_free(struct td_editor *ed)
 	td_editor_close_picker(ed);
 	free(ed->rec_list);
 	ed->rec_list = NULL;
+	td_editor_plot_free(ed);
 }
 
 static void
@@ -63,8 +65,9 @@ step_valves(struct td_editor *ed, int dir)
 static void
 undo_redo(struct td_editor *ed, int redo)
 {
-	const struct td_undo_step *s = redo ? td_undo_forward(&ed->undo) :
-	    td_undo_back(&ed->undo);
+	size_t n = td_undo_edit_steps(&ed->undo, redo);
+	const struct td_undo_step *s = n == 0 ? NULL : redo ?
+	    td_undo_forward(&ed->undo) : td_undo_back(&ed->undo);
 	char num[TD_NUM_BUF];
 
 	if (!s) {
@@ -74,10 +77,10 @@ undo_redo(struct td_editor *ed, int redo)
 	}
 	if (s->id == TD_UNDO_CASES) {
 		td_editor_cases_restore(ed, (size_t)(redo ? s->after : s->before));
-		long n = td_cases_count(&ed->d.cases);
-		if (n)
+		long nc = td_cases_count(&ed->d.cases);
+		if (nc)
 			td_editor_msg(ed, 0, "%s: %ld load case%s", redo ? "Redo" :
-			    "Undo", n, n == 1 ? "" : "s");
+			    "Undo", nc, nc == 1 ? "" : "s");
 		else
 			td_editor_msg(ed, 0, "%s: no load cases", redo ? "Redo" :
 			    "Undo");
@@ -91,15 +94,19 @@ undo_redo(struct td_editor *ed, int redo)
 		    u == TD_UNITS_SI ? "SI" : "US customary");
 		return;
 	}
-	ed->row = td_editor_undo_rows(ed, s, redo);
+	ed->row = td_editor_undo_rows(ed, s, n, redo);
 	if (ed->row < TD_NINPUT && !td_input_present(&ed->d, ed->row)) {
 		td_editor_msg(ed, 0, "%s: %s removed", redo ? "Redo" : "Undo",
 		    td_row_key(ed->row));
 		return;
 	}
 	td_row_format(&ed->d, ed->row, num);
-	td_editor_msg(ed, 0, "%s: %s = %s", redo ? "Redo" : "Undo",
-	    td_row_key(ed->row), num);
+	if (n > 1)
+		td_editor_msg(ed, 0, "%s: %zu values at once (%s = %s, ...)",
+		    redo ? "Redo" : "Undo", n, td_row_key(ed->row), num);
+	else
+		td_editor_msg(ed, 0, "%s: %s = %s", redo ? "Redo" : "Undo",
+		    td_row_key(ed->row), num);
 }
 
 static void
@@ -308,11 +315,20 @@ td_editor_key(struct td_editor *ed, int key)
 		}
 		break;
 	case TD_ED_PROMPT:
-		f = ed->prompt_kind == TD_PROMPT_STEP ?
-		    td_editor_key_step(ed, a, key) :
-		    ed->prompt_kind == TD_PROMPT_SAVE_AS ?
-		    td_editor_key_prompt(ed, a, key) :
-		    td_editor_key_cases_prompt(ed, a, key);
+		switch (ed->prompt_kind) {
+		case TD_PROMPT_STEP:
+			f = td_editor_key_step(ed, a, key);
+			break;
+		case TD_PROMPT_SAVE_AS:
+			f = td_editor_key_prompt(ed, a, key);
+			break;
+		case TD_PROMPT_OPT:
+			f = td_editor_key_opt_prompt(ed, a, key);
+			break;
+		default: /* TD_PROMPT_CASE, TD_PROMPT_TOLERANCE */
+			f = td_editor_key_cases_prompt(ed, a, key);
+			break;
+		}
 		break;
 	case TD_ED_ASK:
 		if (ed->ask != TD_ASK_RESTORE) {

@@ -13,8 +13,6 @@
 
 #define P(id) TD_P_##id
 #define HAS(d, id) td_input_present(d, TD_P_##id)
-/* A step of a group after its first (never a units or cases step). */
-#define JOINED(id) ((id) >= 0 && ((id) & TD_UNDO_JOINED))
 
 /* v rounded to 12 significant digits: a value derived for people to read
  * and save (423.2, not 423.19999999999999). */
@@ -107,7 +105,8 @@ push_change(struct td_editor *ed, const struct td_design *a,
 
 	if (memcmp(&x, &y, sizeof(x)) == 0)
 		return 0;
-	if (td_undo_push(&ed->undo, first ? row : row | TD_UNDO_JOINED, x, y))
+	if ((first ? td_undo_push(&ed->undo, row, x, y) :
+	    td_undo_push_joined(&ed->undo, row, x, y)) != 0)
 		td_editor_msg(ed, 1, "out of memory: this edit cannot be undone");
 	return 1;
 }
@@ -187,28 +186,40 @@ td_editor_remove_row(struct td_editor *ed)
 
 int
 td_editor_undo_rows(struct td_editor *ed, const struct td_undo_step *s,
-    int redo)
+    size_t n, int redo)
 {
-	int row;
+	int row = s->id;
 
-	if (redo) {
-		row = s->id;
-		restore(&ed->d, row, s->after);
-		while (ed->undo.pos < ed->undo.len &&
-		    JOINED(ed->undo.steps[ed->undo.pos].id)) {
-			s = td_undo_forward(&ed->undo);
-			restore(&ed->d, s->id & ~TD_UNDO_JOINED, s->after);
-		}
-	} else {
-		for (;;) {
-			row = s->id & ~TD_UNDO_JOINED;
-			restore(&ed->d, row, s->before);
-			if (!JOINED(s->id) || !(s = td_undo_back(&ed->undo)))
-				break;
-		}
+	/* s, then the rest of its edit (td_undo_edit_steps counted them) */
+	for (size_t k = 0; k < n; k++) {
+		if (k > 0)
+			s = redo ? td_undo_forward(&ed->undo) : td_undo_back(&ed->undo);
+		restore(&ed->d, s->id, redo ? s->after : s->before);
+		/* backwards, the edit's first step comes last: its row */
+		if (!redo)
+			row = s->id;
 	}
 	td_compute(&ed->d, &ed->r);
 	return row;
+}
+
+int
+td_editor_set_rows(struct td_editor *ed, int n, const int *rows,
+    const double *v)
+{
+	struct td_design nd = ed->d;
+	int changed = 0;
+
+	for (int i = 0; i < n; i++) {
+		double *slot = td_row_slot(&nd, rows[i]);
+		if (memcmp(slot, &v[i], sizeof(v[i])) != 0) {
+			*slot = v[i];
+			changed++;
+		}
+	}
+	if (changed)
+		td_editor_apply(ed, &nd, rows[0]);
+	return changed;
 }
 
 const char *

@@ -8,7 +8,8 @@
 	X(sens) \
 	X(plot) \
 	X(goal) \
-	X(cases)
+	X(cases) \
+	X(opt)
 
 #define DECLARE(n) extern const struct td_tui_panel td_tui_panel_##n;
 PANELS(DECLARE)
