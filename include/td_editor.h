@@ -74,7 +74,11 @@ enum td_action {
 	TD_A_SENS, TD_A_SENS_SORT, TD_A_SENS_STEP, TD_A_GOAL, TD_A_REF,
 	TD_A_REPORT, TD_A_NEXT_FIELD, TD_A_PREV_FIELD,
 	TD_A_PLOT, TD_A_PLOT_VIEW, TD_A_PLOT_NEXT_OUT, TD_A_PLOT_PREV_OUT,
-	TD_A_PLOT_FASTER, TD_A_PLOT_SLOWER, TD_A_UNITS
+	TD_A_PLOT_FASTER, TD_A_PLOT_SLOWER, TD_A_UNITS,
+	/* Moving and editing as in a spreadsheet, files and the design's
+	 * name (editor_find.c, editor_save.c, editor_name.c). */
+	TD_A_COMMIT_NEXT, TD_A_COMMIT_PREV, TD_A_FIND, TD_A_FIND_NEXT,
+	TD_A_FIND_PREV, TD_A_JUMP, TD_A_COMPLETE, TD_A_DESCRIBE
 };
 
 /* One binding: up to four keys, their names as shown to the user, the
@@ -114,8 +118,10 @@ struct td_file_id {
 	struct timespec mtime;
 };
 
-enum td_ask_kind { TD_ASK_SAVE_CHANGES, TD_ASK_OVERWRITE, TD_ASK_RESTORE };
-enum td_prompt_kind { TD_PROMPT_SAVE_AS, TD_PROMPT_STEP };
+enum td_ask_kind { TD_ASK_SAVE_CHANGES, TD_ASK_OVERWRITE, TD_ASK_RESTORE,
+	TD_ASK_NAME, TD_ASK_REPORT };
+enum td_prompt_kind { TD_PROMPT_SAVE_AS, TD_PROMPT_STEP, TD_PROMPT_FIND,
+	TD_PROMPT_JUMP, TD_PROMPT_NAME, TD_PROMPT_DESC };
 
 /* The outputs a goal can be set on, in the order the dialog offers. */
 #define TD_GOAL_NOUT 5
@@ -211,11 +217,29 @@ struct td_editor {
 	size_t prompt_first;
 	const char *prompt_label;
 	enum td_prompt_kind prompt_kind;
+	int prompt_fresh;            /* the text was filled in: a first / or ~
+	                              * replaces it */
+
+	/* / and : (editor_find.c): the text searched for last, and the row
+	 * the search started from (Esc goes back there). */
+	char find[128];
+	int find_origin;
+	/* d (editor_name.c): the name typed, while the description is. */
+	char new_name[TD_NAME_MAX];
 
 	/* TD_ED_ASK */
 	enum td_ask_kind ask;
 	char ask_path[TD_PATH_MAX];  /* the file the question is about */
-	char ask_text[TD_PATH_MAX + 128];
+	char ask_text[TD_PATH_MAX + TD_NAME_MAX + 256];
+	int ask_flags;               /* TD_SAVE_FORCE for a yes */
+
+	/* A save in progress (editor_save.c): from the Save as prompt (an
+	 * error goes back to it), the name the design takes with it, and a
+	 * shipped preset the user agreed to save over. */
+	int save_from_prompt;
+	int save_rename;
+	char save_name[TD_NAME_MAX];
+	int shipped_ok;
 
 	/* What to do after a save or a "no" succeeds. */
 	enum td_pending pending;
@@ -293,6 +317,9 @@ void td_editor_free(struct td_editor *ed);
 int td_editor_key(struct td_editor *ed, int key);
 /* Selects an input row (a mouse click); ignored outside the table. */
 int td_editor_select(struct td_editor *ed, int row);
+/* The mouse wheel: scrolls the table (the selection stays in view) or
+ * the help by n rows (negative: up). */
+int td_editor_scroll(struct td_editor *ed, int n);
 
 /* ---- the key table (editor_keys.c) ---- */
 
@@ -336,8 +363,15 @@ const char *td_row_unit(int row, enum td_units u);
 /* The text of a row's value in the design's units: the shortest decimal
  * that reads back as the value; buf holds TD_NUM_BUF bytes. */
 void td_row_format(const struct td_design *d, int row, char *buf);
-/* An undo step that switched the units, not a row's value. */
-#define TD_UNDO_UNITS (-1)
+/* The same for a message: at most 6 significant digits. */
+void td_row_short(const struct td_design *d, int row, char *buf);
+/* Opens the design read into pend_design from pend_path: the file the
+ * editor is on from now, its history cleared, the picker closed. */
+void td_editor_apply_open(struct td_editor *ed);
+/* Records what a file looks like on disk now. */
+void td_file_id_read(const char *path, struct td_file_id *id);
+/* Non-zero when the file on disk is no longer the one recorded. */
+int td_file_id_changed(const char *path, const struct td_file_id *id);
 
 /* ---- typing a value (editor_edit.c) ---- */
 
@@ -346,9 +380,11 @@ void td_row_format(const struct td_design *d, int row, char *buf);
 void td_editor_edit_start(struct td_editor *ed, int first);
 int td_editor_key_edit(struct td_editor *ed, enum td_action a, int key);
 
-/* ---- the file actions (editor_files.c) ---- */
+/* ---- the file actions (editor_files.c: open; editor_save.c: save) ---- */
 
 void td_editor_save(struct td_editor *ed);
+/* Save as: the prompt, filled in with the file's own path, or the
+ * current folder for the built-in design. */
 void td_editor_save_as(struct td_editor *ed);
 void td_editor_open(struct td_editor *ed);
 void td_editor_quit(struct td_editor *ed);
@@ -356,6 +392,18 @@ void td_editor_close_picker(struct td_editor *ed);
 int td_editor_key_prompt(struct td_editor *ed, enum td_action a, int key);
 int td_editor_key_ask(struct td_editor *ed, enum td_action a);
 int td_editor_key_picker(struct td_editor *ed, enum td_action a, int key);
+/* The picker's reading (editor_files.c): opens the preset at path, asking
+ * first about unsaved changes. */
+void td_editor_open_path(struct td_editor *ed, const char *path);
+/* The first line of a library error on the message line. */
+void td_editor_error(struct td_editor *ed, const struct td_error *err);
+/* The question on the message line about path (editor_save.c). */
+void td_editor_ask(struct td_editor *ed, enum td_ask_kind kind,
+    const char *path);
+/* Non-zero when path is a preset shipped with truckdyn, in its source
+ * tree (a presets/ folder beside man/truckdyn.1) or its installed
+ * folder. */
+int td_editor_shipped(const char *path);
 /* Selects a picker entry (a mouse click). */
 int td_editor_pick_select(struct td_editor *ed, int i);
 /* The Markdown report (w): written atomically to td_editor_report_path. */
@@ -364,10 +412,40 @@ void td_editor_report(struct td_editor *ed);
  * in the current folder.  Returns 0, or -1 when the path is too long. */
 int td_editor_report_path(const struct td_editor *ed, char *buf,
     size_t size);
-/* Records what a file looks like on disk now. */
-void td_file_id_read(const char *path, struct td_file_id *id);
-/* Non-zero when the file on disk is no longer the one recorded. */
-int td_file_id_changed(const char *path, const struct td_file_id *id);
+
+/* ---- paths typed at a prompt (editor_path.c) ---- */
+
+/* The path as typed, with ~ and ~user at its start expanded and the
+ * preset suffix added to a name without an extension.  Returns 0, or -1
+ * with why when it cannot be had (too long, an unknown user, a folder
+ * name). */
+int td_path_typed(const char *text, int add_suffix, char *out, size_t size,
+    char *why, size_t wsize);
+/* Tab on a path field: completes the last component as far as the
+ * entries of its folder agree, a folder with a '/'.  Returns the number
+ * of entries that match; with several, list holds the first few. */
+int td_path_complete(struct td_lineedit *le, char *list, size_t lsize);
+/* The folder of a path, with its '/': "dir/" for "dir/a.truck", "" for
+ * "a.truck". */
+void td_path_folder(const char *path, char *buf, size_t size);
+
+/* ---- search and jump (editor_find.c) ---- */
+
+/* / and : start their prompts, n and N repeat the search. */
+void td_editor_find_start(struct td_editor *ed, enum td_prompt_kind kind);
+void td_editor_find_again(struct td_editor *ed, int dir);
+int td_editor_key_find(struct td_editor *ed, enum td_action a, int key);
+/* The first row from row from on (dir 1) or back (dir -1), wrapping,
+ * whose key, label or symbol contains text (any case); -1 when none. */
+int td_row_find(const char *text, int from, int dir);
+/* The row a jump names: "15", "L5", a key or its unique start, a symbol;
+ * -1 with why when none or several. */
+int td_row_jump(const char *text, char *why, size_t size);
+
+/* ---- the design's name and description (editor_name.c) ---- */
+
+void td_editor_describe(struct td_editor *ed);
+int td_editor_key_name(struct td_editor *ed, enum td_action a, int key);
 
 /* ---- recovery files (editor_recover.c) ---- */
 

@@ -16,6 +16,9 @@ struct td_lineedit {
 	wchar_t buf[TD_LE_MAX + 1]; /* always NUL-terminated */
 	size_t len;                 /* characters in buf */
 	size_t cur;                 /* cursor, 0..len */
+	int sel;                    /* the whole text is selected: typing
+	                             * replaces it, a deletion empties the
+	                             * field, a movement deselects */
 };
 
 enum td_le_op {
@@ -33,11 +36,17 @@ enum td_le_op {
  * characters is dropped. */
 void td_le_set(struct td_lineedit *le, const char *text);
 void td_le_clear(struct td_lineedit *le);
-/* Inserts one printable character at the cursor.  Returns 0, or -1 when
- * it is not printable or the field is full. */
+/* Selects the whole text (as a spreadsheet's Enter does); nothing when
+ * the field is empty. */
+void td_le_select_all(struct td_lineedit *le);
+/* Inserts one printable character at the cursor, in place of the text
+ * when it is selected.  Returns 0, or -1 when it is not printable or the
+ * field is full. */
 int td_le_insert(struct td_lineedit *le, wchar_t c);
 /* Applies an editing key.  Returns 1 when the text changed, 0 when only
- * the cursor moved or nothing happened. */
+ * the cursor moved or nothing happened.  With the text selected, Left
+ * and Home go to its start, Right and End to its end, and Backspace,
+ * Delete and Ctrl-U delete all of it. */
 int td_le_apply(struct td_lineedit *le, enum td_le_op op);
 /* Writes the text as a NUL-terminated multibyte string.  Returns its
  * length in bytes, or -1 when it does not fit (out is then cut at a

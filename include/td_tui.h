@@ -5,7 +5,8 @@
  * self-test; none of it needs <curses.h> to be included.  The screen
  * files call downwards only: tui.c (the terminal) -> tui_draw.c (the
  * frame) -> tui_panels.c -> the panels (tui_sens.c, tui_plot.c,
- * tui_goal.c) and tui_screens.c -> tui_results.c -> tui_text.c. */
+ * tui_goal.c), tui_table.c and tui_screens.c -> tui_results.c ->
+ * tui_text.c. */
 #ifndef TD_TUI_H
 #define TD_TUI_H
 
@@ -90,13 +91,44 @@ struct td_tui_pane {
 void td_tui_results(struct td_tui_pane *p, const char *head,
     enum td_role hrole, int compact);
 
+/* ---- the input table and the info line (tui_table.c) ---- */
+
+/* The table's place and columns. */
+struct td_tui_table {
+	int w;            /* width, from column 0 */
+	int y, h;         /* first screen row of the rows, rows shown */
+	int labw, vw, uw; /* label, value and unit columns; uw 0: none */
+	int short_units;  /* rates without their "/truck" or "/spring" */
+};
+/* The columns of a table at most avail columns wide: the label, value
+ * and unit columns in full when they fit (the table is then no wider
+ * than its content), else the rates' units in their short form, then a
+ * narrower value column and shorter labels, then no unit column.  Sets
+ * every field but y and h. */
+void td_tui_table_fit(struct td_tui_table *t, int avail, enum td_units u);
+/* The table's heading and rows from ed->top, and the marks of rows
+ * above and below those shown (in column t->w, the rule's). */
+void td_tui_draw_table(struct td_editor *ed, const struct td_tui_table *t);
+/* The info line at line y: the selected row's key, symbol, unit (with
+ * "per truck" or "per spring" when the table shows the short form) and
+ * allowed range, after the mark ! and the warning of a value outside
+ * its typical range. */
+void td_tui_draw_info(const struct td_editor *ed, int y, int short_units);
+
 /* ---- the main screen (tui_draw.c) and its panels ---- */
 
 /* Draws the whole screen for the editor's state into stdscr (no
  * refresh); keeps ed->top and ed->page in step with the layout. */
 void td_tui_draw(struct td_editor *ed);
-/* A mouse click at a cell: selects a row or a preset. */
+/* A mouse click at a cell: selects a row or a preset, or acts as the key
+ * of the key-bar item under it. */
 int td_tui_click(struct td_editor *ed, int y, int x);
+/* A mouse event of the terminal: a press of the first button (a second
+ * on the same cell soon after starts an edit), or the wheel (dir -1 up,
+ * 1 down).  now_ms: a monotonic time in milliseconds. */
+#define TD_TUI_DOUBLE_MS 400
+#define TD_TUI_WHEEL_ROWS 3
+int td_tui_mouse(struct td_editor *ed, int y, int x, int wheel, long now_ms);
 
 /* A rectangle of the screen: lines y..y+h-1, columns x..x+w-1. */
 struct td_rect {

@@ -1,8 +1,10 @@
 /* --batch: the report of one design, as text, CSV, JSON or Markdown, and
- * --write. */
+ * --write.  A value outside its typical range is warned about on standard
+ * error; the run still succeeds. */
 #include <stdio.h>
 
 #include "td_paths.h"
+#include "td_typical.h"
 
 #include "cli.h"
 
@@ -19,6 +21,12 @@ run_batch(const struct options *o)
 	file_units = d.units;
 	td_compute(&d, &r);
 	cli_show_units(o, &d);
+	{
+		struct td_warning w[TD_NPARAM + 4];
+		int n = td_design_warnings(&d, w, TD_NPARAM + 4);
+		for (int i = 0; i < n && i < TD_NPARAM + 4; i++)
+			fprintf(stderr, "%s: warning: %s\n", cli_progname, w[i].text);
+	}
 	switch (o->format) {
 	case TD_FMT_JSON:
 		td_report_json(stdout, &d, &r, NULL);

@@ -1,11 +1,13 @@
 /* The editor without a terminal: the key dispatcher.  A key becomes an
  * action through the key table (editor_keys.c) and goes to the mode the
- * editor is in: the table's own actions are here (moving, level-valve
- * stepping, undo, the reference design, units, the help screen's
- * scrolling); value editing is in editor_edit.c, the file actions in
- * editor_files.c, recovery files in editor_recover.c, and the panels in
- * editor_sens.c, editor_plot.c and editor_goal.c.  They all use the
- * services of editor_services.c; none of them calls back here. */
+ * editor is in: the table's own actions are here (moving, scrolling,
+ * level-valve stepping, undo, the reference design, units, the help
+ * screen's scrolling); value editing is in editor_edit.c, search and
+ * jump in editor_find.c, opening in editor_files.c, saving in
+ * editor_save.c, the design's name in editor_name.c, recovery files in
+ * editor_recover.c, and the panels in editor_sens.c, editor_plot.c and
+ * editor_goal.c.  They all use the services of editor_services.c; none
+ * of them calls back here. */
 #include <stdio.h>
 #include <string.h>
 
@@ -24,6 +26,11 @@ td_editor_init(struct td_editor *ed, const struct td_design *d,
 	if (path) {
 		snprintf(ed->path, sizeof(ed->path), "%s", path);
 		td_file_id_read(path, &ed->fid);
+		/* A path that names no file yet (truckdyn new.truck): the
+		 * first save creates it. */
+		if (!ed->fid.known)
+			td_editor_msg(ed, 0, "%s is a new file: the first save "
+			    "creates it", path);
 	}
 	td_undo_init(&ed->undo);
 	ed->mode = TD_ED_TABLE;
@@ -47,7 +54,7 @@ step_valves(struct td_editor *ed, int dir)
 	double v = ed->d.v[TD_P_LEVEL_VALVES] + dir;
 
 	if (v < p->min || v > p->max) {
-		td_editor_msg(ed, 0, "%s: %g, %g or %g", p->key, p->min,
+		td_editor_msg(ed, 0, "%s: %.0f, %.0f or %.0f", p->key, p->min,
 		    p->min + 1, p->max);
 		return;
 	}
@@ -66,18 +73,10 @@ undo_redo(struct td_editor *ed, int redo)
 		    "Nothing to undo");
 		return;
 	}
-	if (s->id == TD_UNDO_UNITS) {
-		enum td_units u = (enum td_units)(redo ? s->after : s->before);
-		td_design_set_units(&ed->d, u);
-		td_compute(&ed->d, &ed->r);
-		td_editor_msg(ed, 0, "%s: units %s", redo ? "Redo" : "Undo",
-		    u == TD_UNITS_SI ? "SI" : "US customary");
-		return;
-	}
 	*td_row_slot(&ed->d, s->id) = redo ? s->after : s->before;
 	ed->row = s->id;
 	td_compute(&ed->d, &ed->r);
-	td_row_format(&ed->d, s->id, num);
+	td_row_short(&ed->d, s->id, num);
 	td_editor_msg(ed, 0, "%s: %s = %s", redo ? "Redo" : "Undo",
 	    td_row_key(s->id), num);
 }
@@ -92,21 +91,18 @@ move_row(struct td_editor *ed, int to)
 	ed->row = to;
 }
 
-/* U: the units the design is shown and saved in, as one undoable edit.
- * The values are rounded to 12 significant digits in the new units. */
+/* U: the units the design is shown in, typed in and saved in.  A way
+ * of looking at the design, not a change of it: no value changes, the
+ * design is not marked modified, and it is not an edit to undo. */
 static void
 toggle_units(struct td_editor *ed)
 {
-	enum td_units old = ed->d.units, u = old == TD_UNITS_SI ?
-	    TD_UNITS_US : TD_UNITS_SI;
+	enum td_units u = ed->d.units == TD_UNITS_SI ? TD_UNITS_US :
+	    TD_UNITS_SI;
 
-	if (td_undo_push(&ed->undo, TD_UNDO_UNITS, old, u) != 0)
-		td_editor_msg(ed, 1, "out of memory: this edit cannot be undone");
 	td_design_set_units(&ed->d, u);
-	td_compute(&ed->d, &ed->r);
-	if (!ed->msg_error)
-		td_editor_msg(ed, 0, "Units: %s; saving writes them (u undoes)",
-		    u == TD_UNITS_SI ? "SI" : "US customary");
+	td_editor_msg(ed, 0, "Units: %s; a save writes the file in them",
+	    u == TD_UNITS_SI ? "SI" : "US customary");
 }
 
 /* r: marks the design as the reference, or clears the reference. */
@@ -220,6 +216,19 @@ key_table(struct td_editor *ed, enum td_action a, int key)
 	case TD_A_UNITS:
 		toggle_units(ed);
 		break;
+	case TD_A_FIND:
+		td_editor_find_start(ed, TD_PROMPT_FIND);
+		break;
+	case TD_A_JUMP:
+		td_editor_find_start(ed, TD_PROMPT_JUMP);
+		break;
+	case TD_A_FIND_NEXT:
+	case TD_A_FIND_PREV:
+		td_editor_find_again(ed, a == TD_A_FIND_NEXT ? 1 : -1);
+		break;
+	case TD_A_DESCRIBE:
+		td_editor_describe(ed);
+		break;
 	default:
 		if ((f = panel_key(ed, a, key)) != 0)
 			return f;
@@ -249,6 +258,13 @@ key_help(struct td_editor *ed, enum td_action a)
 	case TD_A_PGDN:
 		ed->help_top += page;
 		break;
+	case TD_A_FIRST:
+		ed->help_top = 0;
+		break;
+	case TD_A_LAST:
+		/* The screen brings it back to the last page. */
+		ed->help_top = 1 << 20;
+		break;
 	default:
 		/* Any other key closes, as in ncdu. */
 		ed->mode = ed->help_back;
@@ -271,6 +287,13 @@ td_editor_key(struct td_editor *ed, int key)
 		return TD_F_HANDLED | TD_F_SUSPEND | TD_F_REDRAW;
 	if (a == TD_A_REPAINT)
 		return TD_F_HANDLED | TD_F_REPAINT | TD_F_REDRAW;
+	/* F1 from a field, a question or a dialog: back there after it. */
+	if (a == TD_A_HELP && ed->mode != TD_ED_TABLE) {
+		ed->help_back = ed->mode;
+		ed->help_top = 0;
+		ed->mode = TD_ED_HELP;
+		return TD_F_HANDLED | TD_F_REDRAW;
+	}
 	switch (ed->mode) {
 	case TD_ED_EDIT:
 		if (a == TD_A_QUIT) {
@@ -285,9 +308,22 @@ td_editor_key(struct td_editor *ed, int key)
 		}
 		break;
 	case TD_ED_PROMPT:
-		f = ed->prompt_kind == TD_PROMPT_STEP ?
-		    td_editor_key_step(ed, a, key) :
-		    td_editor_key_prompt(ed, a, key);
+		switch (ed->prompt_kind) {
+		case TD_PROMPT_STEP:
+			f = td_editor_key_step(ed, a, key);
+			break;
+		case TD_PROMPT_FIND:
+		case TD_PROMPT_JUMP:
+			f = td_editor_key_find(ed, a, key);
+			break;
+		case TD_PROMPT_NAME:
+		case TD_PROMPT_DESC:
+			f = td_editor_key_name(ed, a, key);
+			break;
+		default:
+			f = td_editor_key_prompt(ed, a, key);
+			break;
+		}
 		break;
 	case TD_ED_ASK:
 		f = ed->ask == TD_ASK_RESTORE ? td_editor_key_restore(ed, a) :
@@ -308,6 +344,43 @@ td_editor_key(struct td_editor *ed, int key)
 		break;
 	}
 	return f | (ed->quit ? TD_F_QUIT : 0);
+}
+
+int
+td_editor_scroll(struct td_editor *ed, int n)
+{
+	int page = ed->page > 0 ? ed->page : 1, top;
+
+	switch (ed->mode) {
+	case TD_ED_HELP:
+		ed->help_top += n;
+		if (ed->help_top < 0)
+			ed->help_top = 0;
+		return TD_F_HANDLED | TD_F_REDRAW;
+	case TD_ED_PICKER:
+		ed->pick_sel += n;
+		if (ed->pick_sel >= ed->npicks)
+			ed->pick_sel = ed->npicks - 1;
+		if (ed->pick_sel < 0)
+			ed->pick_sel = 0;
+		return TD_F_HANDLED | TD_F_REDRAW;
+	case TD_ED_TABLE:
+		break;
+	default:
+		return 0;
+	}
+	top = ed->top + n;
+	if (top > TD_NROWS - page)
+		top = TD_NROWS - page;
+	if (top < 0)
+		top = 0;
+	ed->top = top;
+	/* The selection stays among the rows shown. */
+	if (ed->row < top)
+		ed->row = top;
+	if (ed->row >= top + page)
+		ed->row = top + page - 1;
+	return TD_F_HANDLED | TD_F_REDRAW;
 }
 
 int

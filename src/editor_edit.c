@@ -1,29 +1,14 @@
-/* Typing a value into a row: the text is checked as it is typed, a valid
- * value is previewed at once (the outputs show the design it would
- * make), Enter commits it as one undoable edit and Esc drops it.  Ctrl-C
- * (cancel, then quit) is the dispatcher's. */
+/* Typing a value into a row: Enter starts with the old value selected,
+ * so that typing replaces it (as in a spreadsheet); the text is checked
+ * as it is typed, a valid value is previewed at once (the outputs show
+ * the design it would make), Enter commits it as one undoable edit, Tab,
+ * Shift-Tab, Up and Down commit it and move to the next or previous row,
+ * and Esc drops it.  Ctrl-C (cancel, then quit) is the dispatcher's. */
 #include <stdio.h>
 #include <string.h>
 
 #include "td_editor.h"
 #include "td_num.h"
-
-/* A value typed with a unit suffix, rounded to 12 significant digits in
- * the design's units, as td_design_set_units() rounds: "711.2 mm" in a
- * US design is 28 in, not 28.000000000000004. */
-static double
-round_typed(const struct td_design *d, int row, double v)
-{
-	char buf[40];
-	double r;
-	int n = snprintf(buf, sizeof(buf), "%.12g",
-	    td_to_units(v, td_row_dim(row), d->units));
-	if (n <= 0 || (size_t)n >= sizeof(buf) ||
-	    td_num_parse(buf, (size_t)n, &r) != TD_NUM_OK)
-		return v;
-	r = td_from_units(r, td_row_dim(row), d->units);
-	return r > 0 || v <= 0 ? r : v;
-}
 
 /* Checks the text being typed; a valid value is previewed at once. */
 static void
@@ -49,14 +34,6 @@ update_preview(struct td_editor *ed)
 		ed->msg_error = 1;
 		return;
 	}
-	/* Any letter: a unit suffix (or an exponent, which has few digits
-	 * as typed and comes through the rounding unchanged). */
-	for (int i = 0; i < n; i++)
-		if ((text[i] >= 'a' && text[i] <= 'z') ||
-		    (text[i] >= 'A' && text[i] <= 'Z')) {
-			v = round_typed(&ed->d, ed->row, v);
-			break;
-		}
 	ed->pd = ed->d;
 	*td_row_slot(&ed->pd, ed->row) = v;
 	if (td_design_check(&ed->pd, ed->msg, sizeof(ed->msg)) != 0) {
@@ -79,13 +56,17 @@ td_editor_edit_start(struct td_editor *ed, int first)
 		char num[TD_NUM_BUF];
 		td_row_format(&ed->d, ed->row, num);
 		td_le_set(&ed->le, num);
+		td_le_select_all(&ed->le);
 	}
 	update_preview(ed);
 }
 
+/* Commits the value, then moves by dir rows (0: stays). */
 static void
-commit(struct td_editor *ed)
+commit(struct td_editor *ed, int dir)
 {
+	int to = ed->row + dir;
+
 	if (!ed->preview_ok) {
 		/* Enter is refused; the reason stays on the message line. */
 		if (!ed->msg[0])
@@ -97,6 +78,8 @@ commit(struct td_editor *ed)
 	ed->msg[0] = '\0';
 	ed->msg_error = 0;
 	td_editor_set_row(ed, ed->row, td_row_value(&ed->pd, ed->row));
+	if (to >= 0 && to < TD_NROWS)
+		ed->row = to;
 }
 
 int
@@ -106,7 +89,10 @@ td_editor_key_edit(struct td_editor *ed, enum td_action a, int key)
 
 	switch (a) {
 	case TD_A_COMMIT:
-		commit(ed);
+	case TD_A_COMMIT_NEXT:
+	case TD_A_COMMIT_PREV:
+		commit(ed, a == TD_A_COMMIT_NEXT ? 1 : a == TD_A_COMMIT_PREV ?
+		    -1 : 0);
 		return TD_F_HANDLED | TD_F_REDRAW;
 	case TD_A_CANCEL:
 		ed->mode = TD_ED_TABLE;

@@ -1,14 +1,99 @@
 /* The goal-seek dialog (g): one input, one output, a condition and a
- * target; the library's td_solve() finds the value and the dialog shows
- * the solved design before Enter applies it as one undoable edit.  A
+ * target; the library's td_solve() finds the value, which is rounded to
+ * the fewest significant digits (at most 6) that still meet the target,
+ * and the dialog shows that value and its design before Enter applies
+ * the same value as one undoable edit.  A
  * panel with a mode of its own: it takes the table's place and the keys
  * while it is open.  tui_goal.c draws it. */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "td_editor.h"
+#include "td_human.h"
 #include "td_num.h"
 #include "td_report.h"
+#include "td_round.h"
+
+/* Digits of a goal's value at most: as many as a person reads. */
+#define GOAL_DIGITS 6
+/* A rounded value must still meet the target, and the result must stay
+ * within this of it, as the results column's three decimals show it: a
+ * value that overshoots a bound by more is not the answer, however few
+ * digits it has. */
+#define GOAL_TOL 5e-4
+
+struct goal_ctx {
+	const struct td_design *d;
+	int input;
+	const struct td_target *t;
+	int near;   /* the result within GOAL_TOL of the target too */
+};
+
+/* The value in the thesis's units of x in the design's units, read as
+ * its shortest decimal is: the value a person would type. */
+static double
+from_shown(const struct goal_ctx *c, double x)
+{
+	char buf[TD_NUM_BUF];
+	size_t n = td_num_format(x, buf);
+	double v;
+
+	if (td_units_read(buf, n, td_params[c->input].dim, c->d->units,
+	    &v) != TD_NUM_OK)
+		return NAN;
+	return v;
+}
+
+/* Whether value x of the input (in the design's units) still meets the
+ * target. */
+static int
+goal_ok(double x, void *ctx)
+{
+	const struct goal_ctx *c = ctx;
+	char msg[8];
+	double f, v = from_shown(c, x);
+
+	if (isnan(v) || td_param_check(c->input, v, msg, sizeof(msg)) != 0)
+		return 0;
+	f = td_field_at(c->d, c->input, v, c->t->field);
+	if (isnan(f) || (c->near && !(fabs(f - c->t->value) <= GOAL_TOL)))
+		return 0;
+	switch (c->t->op) {
+	case TD_TGT_GE:
+		return f >= c->t->value;
+	case TD_TGT_LE:
+		return f <= c->t->value;
+	default:
+		return 1;
+	}
+}
+
+/* The solved value x (thesis units) rounded: the fewest digits that
+ * meet the target and stay near it, else six digits that meet it, else
+ * x as it is. */
+static double
+goal_round(const struct td_design *d, int input, const struct td_target *t,
+    double x)
+{
+	struct goal_ctx c = { d, input, t, 1 };
+	double xs = td_to_units(x, td_params[input].dim, d->units), r;
+
+	if (td_params[input].kind == TD_INT)
+		return x;
+	if (td_round_fewest(xs, GOAL_DIGITS, goal_ok, &c, &r) > 0)
+		return from_shown(&c, r);
+	c.near = 0;
+	for (int dir = 0; dir <= 1; dir++) {
+		r = td_round_sig(xs, GOAL_DIGITS, dir ? (x > 0 ? 1 : -1) : 0);
+		if (goal_ok(r, &c))
+			return from_shown(&c, r);
+		r = td_round_sig(xs, GOAL_DIGITS, dir ? (x > 0 ? -1 : 1) : 0);
+		if (goal_ok(r, &c))
+			return from_shown(&c, r);
+	}
+	return x;
+}
 
 const int td_goal_outputs[TD_GOAL_NOUT] = {
 	TD_RF_VERTICAL_HZ, TD_RF_ROLL_HZ, TD_RF_HUNTING_MPH, TD_RF_ROLL_CENTER_IN,
@@ -42,6 +127,8 @@ goal_update(struct td_editor *ed)
 	g->t.value = v;
 	g->have_target = 1;
 	td_solve(&ed->d, g->input, &g->t, &g->s);
+	if (g->s.status == TD_SOLVE_OK)
+		g->s.value = goal_round(&ed->d, g->input, &g->t, g->s.value);
 	if (g->s.status == TD_SOLVE_OK || g->s.status == TD_SOLVE_ALREADY) {
 		g->d = ed->d;
 		g->d.v[g->input] = g->s.value;
@@ -111,7 +198,7 @@ goal_apply(struct td_editor *ed)
 	td_editor_set_row(ed, g->input, g->s.value);
 	if (!ed->msg_error) {
 		char num[TD_NUM_BUF];
-		td_num_format(g->s.value, num);
+		td_row_short(&ed->d, g->input, num);
 		td_editor_msg(ed, 0, "Goal %s: %s = %s (u undoes it)", tt,
 		    td_params[g->input].key, num);
 	}

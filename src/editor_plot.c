@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "td_editor.h"
+#include "td_human.h"
 #include "td_report.h"
 
 const int td_plot_outputs[TD_PLOT_NOUT] = {
@@ -58,7 +59,12 @@ step_speed(struct td_editor *ed, int dir)
 	if (v > 1e4)
 		v = 1e4;
 	ed->plot.speed_mph = td_from_units(v, TD_DIM_SPEED, u);
-	td_editor_msg(ed, 0, "Modes at %.4g %s", v, td_dim_unit(TD_DIM_SPEED, u));
+	{
+		char num[TD_NUM_BUF];
+		td_num_short(v, num);
+		td_editor_msg(ed, 0, "Modes at %s %s", num,
+		    td_dim_unit(TD_DIM_SPEED, u));
+	}
 }
 
 static void

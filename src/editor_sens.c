@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "td_editor.h"
+#include "td_human.h"
 #include "td_num.h"
 
 static const char *const sort_names[] = { "thesis order", "vertical",
@@ -38,8 +39,8 @@ sens_key(struct td_editor *ed, enum td_action a, int key)
 			td_editor_msg(ed, 0, "Table 2: T sorts, %% sets the step");
 		break;
 	case TD_A_SENS_SORT:
-		ed->sens.sort = ed->sens.sort + 1 < TD_NOUT ? ed->sens.sort + 1 :
-		    -1;
+		/* Hunting first, then roll and vertical, then thesis order. */
+		ed->sens.sort = ed->sens.sort < 0 ? TD_NOUT - 1 : ed->sens.sort - 1;
 		ed->sens.open = 1;
 		ed->sens.top = 0;
 		ed->sens.top_for = ed->row;
@@ -82,7 +83,8 @@ td_editor_key_step(struct td_editor *ed, enum td_action a, int key)
 	switch (a) {
 	case TD_A_CANCEL:
 		ed->mode = TD_ED_TABLE;
-		td_editor_msg(ed, 0, "Step kept at %g %%", ed->sens.step);
+		td_num_short(ed->sens.step, text);
+		td_editor_msg(ed, 0, "Step kept at %s %%", text);
 		return TD_F_HANDLED | TD_F_REDRAW;
 	case TD_A_COMMIT:
 		n = td_le_text(&ed->prompt, text, sizeof(text));
@@ -94,7 +96,8 @@ td_editor_key_step(struct td_editor *ed, enum td_action a, int key)
 		}
 		ed->sens.step = v;
 		ed->mode = TD_ED_TABLE;
-		td_editor_msg(ed, 0, "Table 2 step: %g %%", v);
+		td_num_short(v, text);
+		td_editor_msg(ed, 0, "Table 2 step: %s %%", text);
 		return TD_F_HANDLED | TD_F_REDRAW;
 	default:
 		n = td_editor_field_key(&ed->prompt, a, key);

@@ -1,14 +1,18 @@
 /* What every part of the editor uses: the message line, the field
  * editor, the modified flag, the rows' values and their text, one value
- * set as one undoable edit, the file's name, and the design shown (the
- * preview while a valid value is typed).  The key dispatcher (editor.c)
+ * set as one undoable edit, the file's name, the design shown (the
+ * preview while a valid value is typed), what a file looks like on disk,
+ * and a design read from a file becoming the one edited.  The key dispatcher (editor.c)
  * and the modes and panels (editor_*.c) call these; these call neither. */
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <wctype.h>
 
 #include "td_editor.h"
+#include "td_human.h"
 #include "td_num.h"
 
 void
@@ -22,12 +26,72 @@ td_editor_msg(struct td_editor *ed, int error, const char *fmt, ...)
 	ed->msg_error = error;
 }
 
+/* The units a design is shown in are not a change of it: only its
+ * values, its name and its description are. */
 int
 td_editor_modified(const struct td_editor *ed)
 {
-	return !ed->saved_known || ed->d.units != ed->saved.units ||
+	return !ed->saved_known ||
 	    memcmp(ed->d.v, ed->saved.v, sizeof(ed->d.v)) != 0 ||
-	    memcmp(ed->d.lim, ed->saved.lim, sizeof(ed->d.lim)) != 0;
+	    memcmp(ed->d.lim, ed->saved.lim, sizeof(ed->d.lim)) != 0 ||
+	    strcmp(ed->d.name, ed->saved.name) != 0 ||
+	    strcmp(ed->d.description, ed->saved.description) != 0;
+}
+
+void
+td_file_id_read(const char *path, struct td_file_id *id)
+{
+	struct stat st;
+
+	memset(id, 0, sizeof(*id));
+	if (stat(path, &st) != 0)
+		return;
+	id->known = 1;
+	id->dev = st.st_dev;
+	id->ino = st.st_ino;
+	id->size = st.st_size;
+	id->mtime = st.st_mtim;
+}
+
+int
+td_file_id_changed(const char *path, const struct td_file_id *id)
+{
+	struct td_file_id now;
+
+	td_file_id_read(path, &now);
+	if (!now.known)
+		return 0; /* gone: nothing to overwrite */
+	if (!id->known)
+		return 1; /* appeared since */
+	return now.dev != id->dev || now.ino != id->ino ||
+	    now.size != id->size || now.mtime.tv_sec != id->mtime.tv_sec ||
+	    now.mtime.tv_nsec != id->mtime.tv_nsec;
+}
+
+void
+td_editor_close_picker(struct td_editor *ed)
+{
+	free(ed->picks);
+	ed->picks = NULL;
+	ed->npicks = ed->pick_sel = ed->pick_top = 0;
+}
+
+void
+td_editor_apply_open(struct td_editor *ed)
+{
+	ed->d = ed->pend_design;
+	ed->saved = ed->d;
+	ed->saved_known = 1;
+	td_compute(&ed->d, &ed->r);
+	memcpy(ed->path, ed->pend_path, sizeof(ed->path));
+	ed->fid = ed->pend_fid;
+	ed->shipped_ok = 0;
+	td_undo_clear(&ed->undo);
+	ed->row = ed->top = 0;
+	ed->mode = TD_ED_TABLE;
+	ed->pending = TD_PEND_NONE;
+	td_editor_close_picker(ed);
+	td_editor_msg(ed, 0, "Opened %s", ed->path);
 }
 
 const char *
@@ -68,6 +132,12 @@ void
 td_row_format(const struct td_design *d, int row, char *buf)
 {
 	td_format_in(td_row_value(d, row), td_row_dim(row), d->units, buf);
+}
+
+void
+td_row_short(const struct td_design *d, int row, char *buf)
+{
+	td_num_short(td_row_value_in(d, row), buf);
 }
 
 double *
@@ -138,7 +208,7 @@ td_editor_set_row(struct td_editor *ed, int row, double v)
 	td_compute(&ed->d, &ed->r);
 	if (!ed->msg_error) {
 		char num[TD_NUM_BUF];
-		td_row_format(&ed->d, row, num);
+		td_row_short(&ed->d, row, num);
 		td_editor_msg(ed, 0, "%s = %s", td_row_key(row), num);
 	}
 }

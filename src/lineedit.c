@@ -9,7 +9,14 @@ void
 td_le_clear(struct td_lineedit *le)
 {
 	le->len = le->cur = 0;
+	le->sel = 0;
 	le->buf[0] = L'\0';
+}
+
+void
+td_le_select_all(struct td_lineedit *le)
+{
+	le->sel = le->len > 0;
 }
 
 void
@@ -42,7 +49,11 @@ td_le_set(struct td_lineedit *le, const char *text)
 int
 td_le_insert(struct td_lineedit *le, wchar_t c)
 {
-	if (le->len >= TD_LE_MAX || c == L'\0' || !iswprint((wint_t)c))
+	if (c == L'\0' || !iswprint((wint_t)c))
+		return -1;
+	if (le->sel)
+		td_le_clear(le);
+	if (le->len >= TD_LE_MAX)
 		return -1;
 	memmove(&le->buf[le->cur + 1], &le->buf[le->cur],
 	    (le->len - le->cur + 1) * sizeof(wchar_t));
@@ -63,6 +74,22 @@ cut(struct td_lineedit *le, size_t from, size_t to)
 int
 td_le_apply(struct td_lineedit *le, enum td_le_op op)
 {
+	if (le->sel) {
+		le->sel = 0;
+		switch (op) {
+		case TD_LE_LEFT:
+		case TD_LE_HOME:
+			le->cur = 0;
+			return 0;
+		case TD_LE_RIGHT:
+		case TD_LE_END:
+			le->cur = le->len;
+			return 0;
+		default:
+			td_le_clear(le);
+			return 1;
+		}
+	}
 	switch (op) {
 	case TD_LE_LEFT:
 		if (le->cur > 0)

@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 #include <wchar.h>
 
@@ -92,9 +93,20 @@ dispatch(struct td_editor *ed, int r, wint_t ch)
 		return TD_F_REDRAW;
 	if (r == KEY_CODE_YES && ch == KEY_MOUSE) {
 		MEVENT ev;
-		if (getmouse(&ev) == OK &&
-		    (ev.bstate & (BUTTON1_PRESSED | BUTTON1_CLICKED)))
-			return td_tui_click(ed, ev.y, ev.x);
+		struct timespec t;
+		long ms;
+		if (getmouse(&ev) != OK)
+			return 0;
+		clock_gettime(CLOCK_MONOTONIC, &t);
+		ms = (long)t.tv_sec * 1000 + t.tv_nsec / 1000000;
+		if (ev.bstate & BUTTON4_PRESSED)
+			return td_tui_mouse(ed, ev.y, ev.x, -1, ms);
+#ifdef BUTTON5_PRESSED
+		if (ev.bstate & BUTTON5_PRESSED)
+			return td_tui_mouse(ed, ev.y, ev.x, 1, ms);
+#endif
+		if (ev.bstate & (BUTTON1_PRESSED | BUTTON1_CLICKED))
+			return td_tui_mouse(ed, ev.y, ev.x, 0, ms);
 		return 0;
 	}
 	if ((k = translate(r, ch)) < 0)
@@ -298,7 +310,11 @@ td_tui_run(struct td_design *d, const struct td_tui_options *o)
 	lk.mouse = !o->no_mouse;
 	td_tui_theme(&lk);
 	if (lk.mouse) {
-		mousemask(BUTTON1_PRESSED | BUTTON1_CLICKED, NULL);
+		mousemask(BUTTON1_PRESSED | BUTTON1_CLICKED | BUTTON4_PRESSED
+#ifdef BUTTON5_PRESSED
+		    | BUTTON5_PRESSED
+#endif
+		    , NULL);
 		mouseinterval(0);
 	}
 

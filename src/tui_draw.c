@@ -1,10 +1,12 @@
-/* The main screen's frame: the title, the input table with the design
- * limits, the results column, the info, message and key bar lines, and
- * the layout that gives the panel shown (tui_panels.c) its rectangle.
- * Values are shown in the design's units (US customary or SI).  The
- * other screens are in tui_screens.c. */
+/* The main screen's frame: the title, the results column, the message
+ * and key bar lines, the layout that gives the input table (tui_table.c)
+ * and the panel shown (tui_panels.c) their rectangles, and the mouse.
+ * The table is no wider than its content: the rest of a wide screen goes
+ * to the results and the panel.  Values are shown in the design's units
+ * (US customary or SI).  The other screens are in tui_screens.c. */
 #include <curses.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "td_editor.h"
@@ -24,9 +26,9 @@ enum at {
 
 /* The layout of the main screen for the current size. */
 struct layout {
-	int lw;      /* input table width, from column 0 */
+	struct td_tui_table t; /* the input table, from column 0 */
+	int lw;      /* its width: the rule is in column lw */
 	int rx, rw;  /* results column */
-	int vw, uw, labw; /* value, unit and label columns */
 	int ty, th;  /* table rows: first screen row and how many */
 	int info_y, msg_y, bar_y;
 	const struct td_tui_panel *panel; /* the panel shown, or NULL */
@@ -36,22 +38,20 @@ struct layout {
 };
 static struct layout lay;
 
-/* The table's columns for a table lw wide. */
-static void
-table_columns(void)
-{
-	lay.vw = lay.lw >= 70 ? 14 : 10;
-	lay.uw = lay.lw - 4 - 28 - 1 - lay.vw - 1;
-	if (lay.uw > 19)
-		lay.uw = 19;
-	if (lay.uw < 8) {
-		lay.uw = lay.lw - 4 - 16 - 1 - lay.vw - 1;
-		lay.uw = lay.uw > 8 ? 8 : lay.uw < 5 ? 0 : lay.uw;
-	}
-	lay.labw = lay.lw - 4 - lay.vw - 1 - (lay.uw ? lay.uw + 1 : 0);
-	if (lay.labw > 28)
-		lay.labw = 28;
-}
+/* The results column at least (a leading blank, then "none — stable at
+ * all speeds"), beside a panel, and the side panel at least. */
+#define RESULTS_MIN 28
+#define RESULTS_BESIDE 30
+#define RESULTS_MAX 40
+#define PANEL_MIN 42
+
+/* The key bar's items as drawn: where each is and the key it stands
+ * for, so that a click on one acts as its key. */
+#define BAR_MAX 40
+static struct {
+	int x0, x1, key;
+} bar[BAR_MAX];
+static int nbar;
 
 /* The panel to show: the one whose mode the editor is in, else the side
  * panel that is open. */
@@ -76,28 +76,36 @@ compute_layout(struct td_editor *ed)
 
 	lay.panel = tp;
 	lay.at = AT_NONE;
-	lay.rw = COLS * 3 / 10 > 28 ? COLS * 3 / 10 : 28;
-	lay.lw = COLS - lay.rw - 1;
 	if (tp && tp->panel->mode != TD_ED_TABLE) {
 		lay.at = AT_TABLE;
+		td_tui_table_fit(&lay.t, COLS - 1 - RESULTS_MIN, units);
 	} else if (tp && COLS >= TD_TUI_WIDE_COLS) {
-		/* Wide: table | results | the panel. */
+		/* Wide: table | results | the panel; what the table and the
+		 * results do not need goes to the panel. */
+		int extra;
 		lay.at = AT_BESIDE;
-		lay.rw = 30;
-		lay.pw = 42 + (COLS - TD_TUI_WIDE_COLS) / 2;
-		lay.lw = COLS - lay.rw - lay.pw - 2;
-		lay.px = lay.lw + 1 + lay.rw + 1;
+		td_tui_table_fit(&lay.t, COLS - 2 - RESULTS_BESIDE - PANEL_MIN,
+		    units);
+		extra = COLS - 2 - lay.t.w - RESULTS_BESIDE - PANEL_MIN;
+		lay.rw = RESULTS_BESIDE + (extra / 4 < RESULTS_MAX - RESULTS_BESIDE ?
+		    extra / 4 : RESULTS_MAX - RESULTS_BESIDE);
+		lay.pw = COLS - 2 - lay.t.w - lay.rw;
+		lay.px = lay.t.w + 1 + lay.rw + 1;
 	} else if (tp && tp->narrow == TD_TUI_UNDER_TABLE) {
 		lay.at = AT_UNDER_TABLE;
+		td_tui_table_fit(&lay.t, COLS - 1 - RESULTS_MIN, units);
 	} else if (tp) {
 		/* Narrow: a slimmer table, the panel under one-line results. */
+		int w = COLS - 44;
 		lay.at = AT_UNDER_RESULTS;
-		lay.lw = COLS - 44;
-		lay.lw = lay.lw > 36 ? 36 : lay.lw < 29 ? 29 : lay.lw;
-		lay.rw = COLS - lay.lw - 1;
+		td_tui_table_fit(&lay.t, w > 36 ? 36 : w < 29 ? 29 : w, units);
+	} else {
+		td_tui_table_fit(&lay.t, COLS - 1 - RESULTS_MIN, units);
 	}
+	lay.lw = lay.t.w;
 	lay.rx = lay.lw + 1;
-	table_columns();
+	if (lay.at != AT_BESIDE)
+		lay.rw = COLS - lay.rx;
 	lay.ty = 2;
 	lay.th = LINES - 5;
 	lay.info_y = LINES - 3;
@@ -115,6 +123,8 @@ compute_layout(struct td_editor *ed)
 		lay.py = lay.ty + rows;
 	}
 
+	lay.t.y = lay.ty;
+	lay.t.h = lay.th;
 	ed->page = lay.th;
 	if (ed->row < ed->top)
 		ed->top = ed->row;
@@ -157,85 +167,6 @@ draw_title(const struct td_editor *ed)
 }
 
 static void
-row_text(int i, const char **label, const char **unit, int *item)
-{
-	if (i < TD_NPARAM) {
-		*label = td_params[i].label;
-		*unit = td_row_unit(i, units);
-		*item = td_params[i].item;
-	} else {
-		*label = td_limits[i - TD_NPARAM].label;
-		*unit = td_row_unit(i, units);
-		*item = -(i - TD_NPARAM + 1);
-	}
-}
-
-static void
-draw_row(struct td_editor *ed, int i, int y)
-{
-	int sel = i == ed->row;
-	enum td_role role = sel ? TD_R_SELECTED : TD_R_NORMAL;
-	char buf[64];
-	const char *label, *unit;
-	int vx = 4 + lay.labw + 1, item;
-
-	row_text(i, &label, &unit, &item);
-	if (item > 0)
-		snprintf(buf, sizeof(buf), "%2d.", item);
-	else
-		snprintf(buf, sizeof(buf), "L%d.", -item);
-	td_tui_put(y, 0, 4, buf, role, 1);
-	/* An input that differs from the reference design is marked. */
-	if (td_editor_ref_differs(ed, i))
-		td_tui_put(y, 3, 1, td_tui_utf8() ? "\xe2\x80\xa2" : "*", role, 0);
-	td_tui_put(y, 4, lay.labw + 1, label, role, 1);
-	if (sel && ed->mode == TD_ED_EDIT) {
-		/* The field: typed text, scrolled to keep the cursor shown. */
-		char text[TD_LE_MAX * 4 + 1];
-		size_t first = td_le_scroll(&ed->le, lay.vw, ed->le_first);
-		ed->le_first = first;
-		td_le_text_from(&ed->le, first, text, sizeof(text));
-		td_tui_put(y, vx, lay.vw, text, TD_R_EDIT, 1);
-		td_tui_set_cursor(y, vx + td_le_width(&ed->le, first,
-		    ed->le.cur));
-	} else {
-		char num[TD_NUM_BUF];
-		int w;
-		td_row_format(&ed->d, i, num);
-		w = (int)strlen(num);
-		if (w < lay.vw)
-			td_tui_put(y, vx, lay.vw - w, "", role, 1);
-		td_tui_put(y, vx + (w < lay.vw ? lay.vw - w : 0),
-		    w < lay.vw ? w : lay.vw, num, role, 0);
-	}
-	if (lay.uw) {
-		td_tui_put(y, vx + lay.vw, 1, "", role, 1);
-		td_tui_put(y, vx + lay.vw + 1, lay.uw, unit, role, 1);
-	}
-	/* Spare room up to the separator stays in the row's colour. */
-	{
-		int end = vx + lay.vw + (lay.uw ? lay.uw + 1 : 0);
-		if (end < lay.lw)
-			td_tui_put(y, end, lay.lw - end, "", role, 1);
-	}
-}
-
-static void
-draw_table(struct td_editor *ed)
-{
-	char head[128];
-
-	snprintf(head, sizeof(head), "%-*s%*s", 4 + lay.labw + 1, "  # Input",
-	    lay.vw, "Value");
-	td_tui_put(1, 0, lay.lw, head, TD_R_HEADER, 1);
-	if (lay.uw)
-		td_tui_put(1, 4 + lay.labw + 1 + lay.vw + 1, lay.uw, "Unit",
-		    TD_R_HEADER, 0);
-	for (int k = 0; k < lay.th && ed->top + k < TD_NROWS; k++)
-		draw_row(ed, ed->top + k, lay.ty + k);
-}
-
-static void
 draw_results(struct td_editor *ed)
 {
 	int preview;
@@ -270,45 +201,6 @@ draw_results(struct td_editor *ed)
 		td_tui_rule(lay.px - 1, 1, lay.info_y);
 		draw_panel(ed, 1, lay.px + 1, lay.info_y - 1, lay.pw - 1);
 	}
-}
-
-static void
-draw_info(const struct td_editor *ed)
-{
-	char buf[512], ref[TD_NUM_BUF + 16] = "";
-	int row = ed->mode == TD_ED_GOAL ? ed->goal.input : ed->row;
-
-	/* The reference value comes first, so that it is not cut off. */
-	if (td_editor_ref_differs(ed, row)) {
-		char num[TD_NUM_BUF];
-		struct td_design rd = ed->ref;
-		rd.units = units;
-		td_row_format(&rd, row, num);
-		snprintf(ref, sizeof(ref), ", reference %s", num);
-	}
-	if (row < TD_NPARAM) {
-		const struct td_param *p = &td_params[row];
-		const char *unit = td_row_unit(row, units);
-		char range[128];
-		if (p->kind == TD_INT || units == TD_UNITS_US)
-			td_param_range(row, range, sizeof(range));
-		else
-			snprintf(range, sizeof(range), "%s up to %.4g %s",
-			    p->kind == TD_GE0 ? "0 or more," : "greater than 0,",
-			    td_to_units(p->max, p->dim, units), unit);
-		snprintf(buf, sizeof(buf), " %s%s (%s, %s): %s", p->key, ref,
-		    p->symbol, unit, range);
-	} else {
-		const struct td_limit *l = &td_limits[row - TD_NPARAM];
-		const char *unit = td_row_unit(row, units);
-		char lo[TD_NUM_BUF], hi[TD_NUM_BUF];
-		td_format_in(l->min, l->dim, units, lo);
-		td_format_in(l->max, l->dim, units, hi);
-		snprintf(buf, sizeof(buf), " %s%s (design limit, %s): greater "
-		    "than %s, up to %s %s", td_limit_name(row - TD_NPARAM, units),
-		    ref, unit, lo, hi, unit);
-	}
-	td_tui_put(lay.info_y, 0, COLS, buf, TD_R_NORMAL, 1);
 }
 
 /* The message line: a question, a prompt with its field, or a message. */
@@ -375,15 +267,22 @@ draw_keybar(const struct td_editor *ed, int y)
 		drop[pick] = 1;
 		total -= bar_width(&td_keytable[pick]);
 	}
+	nbar = 0;
 	for (size_t i = 0; i < td_nkeytable && x < COLS; i++) {
 		const struct td_keybind *b = &td_keytable[i];
 		if (!b->bar || !(b->ctx & ctx) || (i < sizeof(drop) && drop[i]))
 			continue;
 		if (x > 0)
 			x += td_tui_put(y, x, COLS - x, "  ", TD_R_NORMAL, 0);
+		if (nbar < BAR_MAX) {
+			bar[nbar].x0 = x;
+			bar[nbar].key = b->keys[0];
+		}
 		x += td_tui_put(y, x, COLS - x, b->barkey, TD_R_KEY, 0);
 		x += td_tui_put(y, x, COLS - x, " ", TD_R_NORMAL, 0);
 		x += td_tui_put(y, x, COLS - x, b->bar, TD_R_NORMAL, 0);
+		if (nbar < BAR_MAX)
+			bar[nbar++].x1 = x;
 	}
 }
 
@@ -416,13 +315,13 @@ td_tui_draw(struct td_editor *ed)
 		else
 			draw_results(ed);
 	} else {
-		draw_table(ed);
+		td_tui_rule(lay.lw, 1, lay.info_y);
+		td_tui_draw_table(ed, &lay.t);
 		if (lay.at == AT_UNDER_TABLE)
 			draw_panel(ed, lay.py, 0, lay.info_y - lay.py, lay.lw);
-		td_tui_rule(lay.lw, 1, lay.info_y);
 		draw_results(ed);
 	}
-	draw_info(ed);
+	td_tui_draw_info(ed, lay.info_y, lay.t.short_units);
 	draw_message(ed);
 	draw_keybar(ed, lay.bar_y);
 }
@@ -432,10 +331,40 @@ td_tui_click(struct td_editor *ed, int y, int x)
 {
 	if (COLS < TD_TUI_MIN_COLS || LINES < TD_TUI_MIN_LINES)
 		return 0;
+	if (y == lay.bar_y) {
+		for (int i = 0; i < nbar; i++)
+			if (x >= bar[i].x0 && x < bar[i].x1)
+				return td_editor_key(ed, bar[i].key);
+		return 0;
+	}
 	if (ed->mode == TD_ED_TABLE && x < lay.lw && y >= lay.ty &&
 	    y < lay.ty + lay.th)
 		return td_editor_select(ed, ed->top + y - lay.ty);
 	if (ed->mode == TD_ED_PICKER && y >= 2 && y < LINES - 4)
 		return td_editor_pick_select(ed, ed->pick_top + y - 2);
 	return 0;
+}
+
+int
+td_tui_mouse(struct td_editor *ed, int y, int x, int wheel, long now_ms)
+{
+	static int last_y = -1, last_x = -1;
+	static long last_ms;
+	int f, twice;
+
+	if (wheel)
+		return td_editor_scroll(ed, wheel * TD_TUI_WHEEL_ROWS);
+	twice = y == last_y && x == last_x && now_ms - last_ms >= 0 &&
+	    now_ms - last_ms <= TD_TUI_DOUBLE_MS;
+	f = td_tui_click(ed, y, x);
+	last_y = y;
+	last_x = x;
+	last_ms = now_ms;
+	/* A double click on a row edits it, on a preset opens it. */
+	if (twice && y != lay.bar_y && (f & TD_F_HANDLED) &&
+	    (ed->mode == TD_ED_TABLE || ed->mode == TD_ED_PICKER)) {
+		last_y = -1;
+		f |= td_editor_key(ed, TD_K_ENTER);
+	}
+	return f;
 }

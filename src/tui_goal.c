@@ -72,11 +72,12 @@ draw_goal(struct td_editor *ed, const struct td_rect *r)
 	td_target_text(&g->t, tt, sizeof(tt));
 	switch (g->s.status) {
 	case TD_SOLVE_OK:
-		/* Six digits to read; the full value is what is applied. */
-		snprintf(buf, sizeof(buf), "%s = %.6g %s", p->key, g->s.value,
-		    p->unit);
+		/* The value rounded as it is applied, in the design's units. */
+		td_format_in(g->s.value, p->dim, ed->d.units, num);
+		snprintf(buf, sizeof(buf), "%s = %s %s", p->key, num,
+		    td_param_unit(g->input, ed->d.units));
 		y = td_tui_wrap(y, y1, x, w, buf, TD_R_PREVIEW);
-		td_num_format(ed->d.v[g->input], num);
+		td_row_short(&ed->d, g->input, num);
 		snprintf(buf, sizeof(buf), "meets %s (now %s). Enter applies it "
 		    "as one edit; u undoes it.", tt, num);
 		td_tui_wrap(y, y1, x, w, buf, TD_R_NORMAL);

@@ -9,7 +9,10 @@
 #include "td_tui.h"
 
 #define PLOT_MAXW 500
-#define PLOT_TALL 24
+/* The plot uses the panel's height, up to this many lines and up to 3/5
+ * of its width (a terminal cell is about twice as tall as wide): taller
+ * than that, a plot reads no better and costs more on every keystroke. */
+#define PLOT_TALL 200
 static char plot_buf[PLOT_TALL * (PLOT_MAXW * 3 + 1) + 1];
 static int plot_geo[4] = { -1, -1, 0, 0 };
 static unsigned long plot_frame; /* the frame plot_geo was set in */
@@ -116,10 +119,10 @@ draw_plot(struct td_editor *ed, const struct td_rect *r)
 	units = ed->d.units;
 	if (w > PLOT_MAXW)
 		w = PLOT_MAXW;
-	/* Taller than this, a plot this narrow reads no better and costs
-	 * more to draw on every keystroke. */
 	if (h > PLOT_TALL)
 		h = PLOT_TALL;
+	if (h > w * 3 / 5 && w * 3 / 5 >= TD_PLOT_TEXT_MIN_H)
+		h = w * 3 / 5;
 	if (w < 1 || h < 0)
 		return;
 	if (ed->plot.view == TD_PV_MODES) {

@@ -76,63 +76,110 @@ group_of(int ctx)
 	return n - 1;
 }
 
-/* Line n of the help text; returns 0 past the end. */
+/* The help text: each group's title, then its keys, a key's help
+ * wrapped under itself when it does not fit the width. */
+#define HELP_LINES 600
+#define HELP_KEYW 22
+static struct {
+	char text[160];
+	int header;
+} help[HELP_LINES];
+
 static int
-help_line(int n, char *buf, size_t size, int *header, const char *mouse)
+help_add(int n, const char *text, int header)
 {
-	int line = 0, ng = ngroups();
+	if (n < HELP_LINES) {
+		snprintf(help[n].text, sizeof(help[n].text), "%s", text);
+		help[n].header = header;
+	}
+	return n + 1;
+}
+
+/* One key and its help, in lines of at most w columns. */
+static int
+help_key(int n, const char *names, const char *what, int w)
+{
+	char line[160];
+	int room = w - 2 - HELP_KEYW - 1, first = 1;
+
+	if (room < 20)
+		room = 20;
+	while (*what || first) {
+		size_t len = strlen(what), cut = len;
+		if (len > (size_t)room) {
+			cut = (size_t)room;
+			while (cut > 0 && what[cut] != ' ')
+				cut--;
+			if (cut == 0)
+				cut = (size_t)room;
+		}
+		snprintf(line, sizeof(line), "  %-*s %.*s", HELP_KEYW,
+		    first ? names : "", (int)cut, what);
+		n = help_add(n, line, 0);
+		what += cut;
+		while (*what == ' ')
+			what++;
+		first = 0;
+	}
+	return n;
+}
+
+static int
+help_build(int w)
+{
+	int n = 0, ng = ngroups();
 	const char *title;
 
 	for (int g = 0; g < ng; g++) {
 		group(g, &title);
-		if (line++ == n) {
-			snprintf(buf, size, "%s", title);
-			*header = 1;
-			return 1;
-		}
+		n = help_add(n, title, 1);
 		for (size_t i = 0; i < td_nkeytable; i++) {
 			const struct td_keybind *b = &td_keytable[i];
-			if (group_of(b->ctx) != g)
-				continue;
-			if (line++ == n) {
-				snprintf(buf, size, "  %-22s %s", b->names, b->help);
-				*header = 0;
-				return 1;
-			}
+			if (group_of(b->ctx) == g)
+				n = help_key(n, b->names, b->help, w);
 		}
-		if (g == 0 && line++ == n) {
-			snprintf(buf, size, "  %-22s %s", "Mouse click", mouse);
-			*header = 0;
-			return 1;
+		if (g == 0) {
+			n = help_key(n, "Mouse click", "select a row, a preset, or the "
+			    "key of a key-bar item (off with -M, --no-mouse)", w);
+			n = help_key(n, "Mouse double click", "edit the row, open the "
+			    "preset", w);
+			n = help_key(n, "Mouse wheel", "scroll the table, the picker "
+			    "or this help", w);
 		}
-		if (line++ == n) {
-			buf[0] = '\0';
-			*header = 0;
-			return 1;
-		}
+		n = help_add(n, "", 0);
 	}
-	return 0;
+	return n < HELP_LINES ? n : HELP_LINES;
 }
 
 void
 td_tui_draw_help(struct td_editor *ed)
 {
-	char buf[256];
-	int header, total = 0, avail = LINES - 3;
-	const char *mouse = "select a row (off with -M, --no-mouse)";
+	char pos[96];
+	int total = help_build(COLS - 1), avail = LINES - 3, last;
 
-	while (help_line(total, buf, sizeof(buf), &header, mouse))
-		total++;
 	if (ed->help_top > total - avail)
 		ed->help_top = total - avail > 0 ? total - avail : 0;
 	ed->page = avail;
+	last = ed->help_top + avail < total ? ed->help_top + avail : total;
+	/* Where the view is, as less says it. */
+	if (total <= avail)
+		snprintf(pos, sizeof(pos), "all %d lines", total);
+	else
+		snprintf(pos, sizeof(pos), "lines %d%s%d of %d%s", ed->help_top + 1,
+		    td_tui_utf8() ? "\xe2\x80\x93" : "-", last, total,
+		    last == total ? " (end)" : td_tui_utf8() ?
+		    ", \xe2\x96\xbc more" : ", v more");
 	td_tui_put(1, 0, COLS, "Keys", TD_R_HEADER, 1);
-	for (int k = 0; k < avail; k++) {
-		if (!help_line(ed->help_top + k, buf, sizeof(buf), &header, mouse))
-			break;
-		td_tui_put(2 + k, 1, COLS - 1, buf,
-		    header ? TD_R_HEADER : TD_R_NORMAL, 0);
+	{
+		int pl = 0;
+		for (const char *c = pos; *c; c++)
+			pl += ((unsigned char)*c & 0xc0) != 0x80;
+		td_tui_put(1, COLS - pl - 1 > 5 ? COLS - pl - 1 : 5, COLS, pos,
+		    TD_R_HEADER, 0);
 	}
+	for (int k = 0; k < avail && ed->help_top + k < total; k++)
+		td_tui_put(2 + k, 1, COLS - 1, help[ed->help_top + k].text,
+		    help[ed->help_top + k].header ? TD_R_HEADER : TD_R_NORMAL, 0);
 }
 
 void

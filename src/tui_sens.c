@@ -1,41 +1,62 @@
 /* The sensitivity panel on the screen: the thesis's Table 2 for the
- * design shown, as many output columns as fit, the strongest hunting
- * levers in bold.  Its state and keys are in editor_sens.c. */
+ * design shown, the % change of each result, as many result columns as
+ * fit (hunting, then roll, then vertical; cells a column narrower
+ * before a column goes), the strongest hunting levers in bold.  Its
+ * state and keys are in editor_sens.c. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "td_editor.h"
+#include "td_human.h"
 #include "td_tui.h"
 
+/* A percentage in at most w columns: two decimals, fewer when they do
+ * not fit, then a power of ten ("+2e5"); never cut. */
 static void
-pct_cell(const struct td_sens_cell *c, char *buf, size_t size)
+pct_text(double pct, int w, char *num, size_t size)
+{
+	char *e;
+
+	if (pct == 0) {
+		snprintf(num, size, "%.*f", w >= 4 ? 2 : 0, 0.0);
+		return;
+	}
+	for (int d = 2; d >= 0; d--)
+		if (snprintf(num, size, "%+.*f", d, pct) <= w)
+			return;
+	snprintf(num, size, "%+.0e", pct);
+	/* "+2e+05" to "+2e5" */
+	if ((e = strchr(num, 'e')) != NULL) {
+		char *m = e + 1, *d = e + 1;
+		int neg = *m == '-';
+		m++;
+		while (*m == '0' && m[1])
+			m++;
+		if (neg)
+			*d++ = '-';
+		memmove(d, m, strlen(m) + 1);
+	}
+}
+
+/* A cell cw columns wide: the % change and its direction. */
+static void
+pct_cell(const struct td_sens_cell *c, int cw, char *buf, size_t size)
 {
 	const char *up = td_tui_utf8() ? "\xe2\x86\x91" : "^";
 	const char *dn = td_tui_utf8() ? "\xe2\x86\x93" : "v";
-	char num[16];
-	double a;
+	char num[24];
 
 	if (!c->valid) {
 		const char *w = !c->why ? "n/a" : strstr(c->why, "base") ? "(base)" :
-		    strstr(c->why, "invalid") ? "invalid" :
+		    strstr(c->why, "invalid") ? (cw >= 7 ? "invalid" : "inval") :
 		    strstr(c->why, "unstable") ? "unstab" :
 		    strstr(c->why, "stable") ? "stable" : "n/a";
-		snprintf(buf, size, "%7s", w);
+		snprintf(buf, size, "%*s", cw, w);
 		return;
 	}
-	a = fabs(c->pct);
-	if (a == 0)
-		snprintf(num, sizeof(num), "0.00");
-	else if (a < 99.995)
-		snprintf(num, sizeof(num), "%+.2f", c->pct);
-	else if (a < 999.95)
-		snprintf(num, sizeof(num), "%+.1f", c->pct);
-	else if (a < 99999.5)
-		snprintf(num, sizeof(num), "%+.0f", c->pct);
-	else
-		snprintf(num, sizeof(num), "%+.0e", c->pct);
-	snprintf(buf, size, "%*s%s", 6, num, c->pct > 0 ? up : c->pct < 0 ?
+	pct_text(c->pct, cw - 1, num, sizeof(num));
+	snprintf(buf, size, "%*s%s", cw - 1, num, c->pct > 0 ? up : c->pct < 0 ?
 	    dn : " ");
 }
 
@@ -52,7 +73,7 @@ is_lever(const struct td_sens_panel *sp, int id)
 static int
 panel_columns(const struct td_sens_panel *sp, int n, int *cols)
 {
-	static const int pri[] = { TD_OUT_HUNTING, TD_OUT_VERTICAL, TD_OUT_ROLL };
+	static const int pri[] = { TD_OUT_HUNTING, TD_OUT_ROLL, TD_OUT_VERTICAL };
 	int k = 0;
 
 	if (n >= TD_NOUT) {
@@ -73,31 +94,41 @@ panel_columns(const struct td_sens_panel *sp, int n, int *cols)
 static void
 draw_sens(struct td_editor *ed, const struct td_rect *r)
 {
-	static const char *const heads[TD_NOUT] = { "Vert", "Roll", "Hunt" };
-	static const char *const sorts[] = { "thesis order", "vertical",
-		"roll", "hunting" };
+	static const char *const heads[TD_NOUT] = { "Vert %", "Roll %",
+		"Hunt %" };
+	static const char *const sorts[] = { "thesis order", "by vertical",
+		"by roll", "by hunting" };
 	int x = r->x, y0 = r->y, y1 = r->y + r->h, w = r->w;
 	struct td_sens_panel *sp = &ed->sens;
 	int n = td_editor_sens(ed), h = y1 - y0 - 3, cols[TD_NOUT], nc, namew;
-	int sel = ed->row, i0 = -1, i1 = -1, y;
-	char buf[512], cell[48];
+	int sel = ed->row, i0 = -1, i1 = -1, y, cw = 7, chw = 6;
+	char buf[512], cell[48], step[TD_NUM_BUF];
 	size_t len;
 
 	if (w < 12 || y1 - y0 < 2)
 		return;
-	nc = (w - 15) / 8;
+	/* Columns of 7 (+7.88↑) after a name of at least 6; when that
+	 * leaves fewer than two, columns of 6 (+7.9↑) and a shorter
+	 * "Change". */
+	nc = (w - 1 - 6 - 1 - chw) / (cw + 1);
+	if (nc < 2) {
+		cw = 6;
+		chw = 4;
+		nc = (w - 1 - 6 - 1 - chw) / (cw + 1);
+	}
 	nc = panel_columns(sp, nc < 1 ? 1 : nc > 3 ? 3 : nc, cols);
-	namew = w - 8 - 8 * nc;
+	namew = w - 1 - 1 - chw - (cw + 1) * nc;
 	if (namew < 5)
 		namew = 5;
 
-	snprintf(buf, sizeof(buf), "Table 2: %s%g %%, %s", td_tui_utf8() ?
-	    "\xc2\xb1" : "+-", sp->step, sorts[sp->sort + 1]);
+	td_num_short(sp->step, step);
+	snprintf(buf, sizeof(buf), "Table 2: %% change at %s%s %%, %s", td_tui_utf8() ? "\xc2\xb1" : "+-", step,
+	    sorts[sp->sort + 1]);
 	td_tui_put(y0, x, w, buf, TD_R_HEADER, 1);
-	len = (size_t)snprintf(buf, sizeof(buf), " %-*.*s %-6s", namew, namew,
-	    "Input", "Change");
+	len = (size_t)snprintf(buf, sizeof(buf), " %-*.*s %-*s", namew, namew,
+	    "Input", chw, chw >= 6 ? "Change" : "Chg");
 	for (int c = 0; c < nc && len < sizeof(buf); c++)
-		len += (size_t)snprintf(buf + len, sizeof(buf) - len, " %7s",
+		len += (size_t)snprintf(buf + len, sizeof(buf) - len, " %*s", cw,
 		    heads[cols[c]]);
 	td_tui_put(y0 + 1, x, w, buf, TD_R_HEADER, 1);
 
@@ -134,10 +165,10 @@ draw_sens(struct td_editor *ed, const struct td_rect *r)
 			snprintf(name, sizeof(name), "%2d. %s", p->item, p->label);
 		else
 			snprintf(name, sizeof(name), "%2d %s", p->item, p->symbol);
-		len = (size_t)snprintf(buf, sizeof(buf), "%s%-*.*s %-6s",
-		    lever ? "*" : " ", namew, namew, name, row->change);
+		len = (size_t)snprintf(buf, sizeof(buf), "%s%-*.*s %-*s",
+		    lever ? "*" : " ", namew, namew, name, chw, row->change);
 		for (int c = 0; c < nc && len < sizeof(buf); c++) {
-			pct_cell(&row->cell[cols[c]], cell, sizeof(cell));
+			pct_cell(&row->cell[cols[c]], cw, cell, sizeof(cell));
 			len += (size_t)snprintf(buf + len, sizeof(buf) - len, " %s",
 			    cell);
 		}

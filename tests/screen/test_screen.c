@@ -165,7 +165,7 @@ test_edit_and_markers(void **state)
 	assert_non_null(strstr(screen, "Results (preview)"));
 	assert_non_null(strstr(screen, "1.476 Hz " UP " (1.00\xe2\x80\x93" "1.20)"));
 	assert_int_equal(attr_at("1.476 Hz"), 'B'); /* red and bold */
-	assert_int_equal(attr_at("4000      "), 'U'); /* the field */
+	assert_int_equal(attr_at("4000    "), 'U'); /* the field */
 	{
 		int y, x;
 		td_tui_cursor(&y, &x);
@@ -346,7 +346,7 @@ static void
 test_help_lists_every_key(void **state)
 {
 	(void)state;
-	open_screen(90, 120, 1, 1);
+	open_screen(160, 120, 1, 1);
 	td_tui_feed(&ed, 1, KEY_F(1));
 	shot(0);
 	assert_non_null(strstr(screen, "Keys"));
@@ -535,7 +535,8 @@ test_si_mode(void **state)
 	shot(0);
 	row_of(0, line, sizeof(line));
 	assert_non_null(strstr(line, "SI units"));
-	assert_non_null(strstr(line, "[modified]"));
+	/* Not a change of the design. */
+	assert_null(strstr(line, "[modified]"));
 	row_of(9, line, sizeof(line));
 	assert_non_null(strstr(line, " 8. Wheel diameter"));
 	assert_non_null(strstr(line, "711.2 mm"));
@@ -552,8 +553,8 @@ test_si_mode(void **state)
 	shot(0);
 	assert_non_null(strstr(screen, "critical 108.5 km/h"));
 	assert_non_null(strstr(screen, "speed (km/h)"));
-	/* u: back to US units. */
-	td_tui_feed(&ed, 0, 'u');
+	/* U again: back to US units. */
+	td_tui_feed(&ed, 0, 'U');
 	shot(0);
 	row_of(0, line, sizeof(line));
 	assert_non_null(strstr(line, "US units"));

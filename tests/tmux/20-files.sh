@@ -19,14 +19,15 @@ t_open() {
 	end_test
 }
 
-# Built-in design: F2 asks for a path under the user's preset folder,
-# which is created.
+# Built-in design: F2 asks for a path, from the current folder; a path
+# typed from / replaces it, and the user's preset folder is created.
 t_save_builtin() {
 	new_test saveas
 	start "$RUN"
 	wait_for "built-in" || { end_test; return; }
 	keys 5 Enter F2
-	wait_for "Save as: $T/data/truckdyn/presets/" && keys mine.truck Enter &&
+	wait_for "Save as: $T/work/" && keys "$T/data/truckdyn/presets/mine" Enter &&
+	    wait_for "Name the design 'mine' after its new file?" && keys n &&
 	    wait_for "Saved $T/data/truckdyn/presets/mine.truck" &&
 	    wait_gone "[modified]" || { end_test; return; }
 	grep -q '^car_weight = 5$' "$T/data/truckdyn/presets/mine.truck" ||

@@ -20,11 +20,13 @@ t_sens_panel() {
 	start "$RUN lightweight.truck"
 	wait_for "67.437 mph" || { end_test; return; }
 	keys t
-	wait_for "Table 2: ±10 %, thesis order" &&
+	wait_for "Table 2: % change at ±10 %, thesis order" &&
+	    wait_for " Input      Change  Vert %  Roll %  Hunt %" &&
 	    wait_for "  1 Wc      +10%    -4.65↓  -5.81↓  -0.14↓" &&
 	    wait_for "* bold: the 5 strongest hunting levers" || { end_test; return; }
-	keys T T T
-	wait_for "Table 2: ±10 %, hunting" &&
+	# T: hunting first.
+	keys T
+	wait_for "Table 2: % change at ±10 %, by hunting" &&
 	    wait_for "*10 2b      +10%     0.00    0.00   +7.88↑" || { end_test; return; }
 	if ! capture -e | grep -Eq "$ESC\\[([0-9;]*;)?1(;[0-9;]*)?m($ESC\\[[0-9;]*m)*\\*10 2b"; then
 		bad "the strongest lever is not bold:"
@@ -49,12 +51,12 @@ t_goal() {
 	keys g
 	wait_for "Goal seek" && wait_for "Input      ◀ 15. Lateral spring rate ▶" &&
 	    wait_for "Output     ◀ hunting_mph ▶" && keys 90 &&
-	    wait_for "lateral_spring_rate = 3747.84 lb/in/truck" &&
+	    wait_for "lateral_spring_rate = 3747.85 lb/in/truck" &&
 	    wait_for "If applied" && wait_for "90.000 mph" &&
 	    wait_for "Δ +22.563 mph (+33.46 %)" || { end_test; return; }
 	keys Enter
 	wait_for "Goal hunting_mph >= 90: lateral_spring_rate = " &&
-	    wait_for "[modified]" && wait_for "90.000 mph" && wait_for "3747.84" &&
+	    wait_for "[modified]" && wait_for "90.000 mph" && wait_for "3747.85" &&
 	    keys u && wait_for "67.437 mph" && wait_gone "[modified]" ||
 	    { end_test; return; }
 	# Unreachable: roll_hz = 0.65 says why, and Enter changes nothing.
@@ -74,7 +76,7 @@ t_limits() {
 	wait_for "0.843 ▼ (≥1.00, 80 mph)" || { end_test; return; }
 	down 22
 	wait_for "max_speed_mph (design limit, mph)" && keys 60 Enter &&
-	    wait_for "1.124 (≥1.00, 60 mph)" && wait_for "L5. Maximum operating speed             60 mph" &&
+	    wait_for "1.124 (≥1.00, 60 mph)" && wait_for "L5. Maximum operating speed          60 mph" &&
 	    keys C-s && wait_for "Saved lightweight.truck" || { end_test; return; }
 	grep -q '^\[limits\]$' "$T/work/lightweight.truck" &&
 	    grep -q '^max_speed_mph = 60$' "$T/work/lightweight.truck" ||

@@ -74,7 +74,7 @@ t_recovery_hup_builtin() {
 	SOCKS="$SOCKS $S"
 	start "$RUN"
 	wait_for "Restore unsaved changes from" && keys y &&
-	    wait_for "[modified]" && wait_for " 1. Total car weight                     5 lb"
+	    wait_for "[modified]" && wait_for " 1.!Total car weight                  5 lb"
 	[ -e "$T/state/truckdyn/built-in.recover" ] && bad "built-in.recover is still there"
 	end_test
 }

@@ -40,17 +40,20 @@ t_resize_storm() {
 	size_is 20x6 && wait_for "Terminal too small" || { end_test; return; }
 	# n, not i: the helpers use i.
 	typed=""
+	# the row is marked ! while the rate typed is below its typical range
+	mark=' '
 	n=0
 	while [ $n -lt 200 ]; do
 		case $n in
 		20|60|100|140)
 			case $n in 20) d=3 ;; 60) d=6 ;; *) d=0 ;; esac
 			tmux -L "$S" resize-window -t t -x 200 -y 60
-			size_is 200x60 && wait_re "^15\. Lateral spring rate +$typed" ||
+			size_is 200x60 && wait_re "^15\.[$mark]Lateral spring rate +$typed" ||
 			    { end_test; return; }
 			keys $d
 			typed=$typed$d
-			wait_re "^15\. Lateral spring rate +$typed( |$)" || { end_test; return; }
+			case $typed in 3600) mark=' ' ;; *) mark='!' ;; esac
+			wait_re "^15\.[$mark]Lateral spring rate +$typed( |$)" || { end_test; return; }
 			;;
 		esac
 		if [ $((n % 2)) = 0 ]; then
@@ -64,7 +67,7 @@ t_resize_storm() {
 	size_is $w"x"$h || { end_test; return; }
 	tmux -L "$S" resize-window -t t -x 80 -y 24
 	size_is 80x24 &&
-	    wait_for "Results (preview)" && wait_for "15. Lateral spring rate         3600" &&
+	    wait_for "Results (preview)" && wait_for "15. Lateral spring rate        3600" &&
 	    keys Enter && wait_for "88.220 mph" && wait_for "0.603 Hz (0.45–0.65)" &&
 	    wait_for "1.178 Hz (1.00–1.20)" && wait_for "[modified]" || { end_test; return; }
 	capture | grep -qF "[exit" && bad "the editor exited"

@@ -38,7 +38,7 @@ t_units() {
 	keys 30 Enter
 	wait_for "wheel_diameter = 30" || { end_test; return; }
 	keys 711.2 Space mm Enter
-	wait_for "wheel_diameter = 28" && wait_for " 8. Wheel diameter                      28 in" ||
+	wait_for "wheel_diameter = 28" && wait_for " 8. Wheel diameter                   28 in" ||
 	    { end_test; return; }
 	keys U
 	wait_for "SI units" && wait_for "711.2 mm" && wait_for "108.530 km/h" &&
@@ -58,22 +58,20 @@ t_units() {
 	start "$RUN lightweight.truck"
 	wait_for "SI units" && wait_for "711.2 mm" && wait_for "108.530 km/h" &&
 	    capture | grep -qF "[modified]" && bad "marked modified after a restart"
-	# u undoes nothing here: the history starts with the file.
 	keys U
 	wait_for "US units" && wait_for "67.437 mph"
 	end_test
 }
 
-# --units si opens the editor in SI, marked modified (saving would change
-# the file's units).
+# --units si opens the editor in SI, not marked modified: the units are a
+# way of showing the design, not a change of it; q quits at once.
 t_units_option() {
 	new_test units-option
 	start "$RUN --units si lightweight.truck"
-	wait_for "SI units" && wait_for "711.2 mm" && wait_for "108.530 km/h" &&
-	    wait_for "[modified]" || { end_test; return; }
+	wait_for "SI units" && wait_for "711.2 mm" && wait_for "108.530 km/h" ||
+	    { end_test; return; }
+	capture | grep -qF "[modified]" && bad "--units marked the design modified"
 	keys q
-	wait_for "Save changes to" || { end_test; return; }
-	keys n
 	wait_for "[exit 0]"
 	grep -q '^units' "$T/work/lightweight.truck" && bad "the file was changed"
 	end_test

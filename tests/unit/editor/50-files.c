@@ -97,34 +97,55 @@ test_save_builtin(void **state)
 	td_editor_init(&ed, &d, NULL, 1);
 	assert_int_equal(td_user_preset_dir(udir, sizeof(udir)), 0);
 	assert_int_not_equal(stat(udir, &st), 0);
-	/* q asks, y has no file to save to, so a path is asked for. */
+	/* q asks, y has no file to save to, so a path is asked for: the
+	 * current folder's. */
 	td_editor_key(&ed, 'q');
 	assert_false(td_editor_key(&ed, 'y') & TD_F_QUIT);
 	assert_int_equal(ed.mode, TD_ED_PROMPT);
 	td_le_text(&ed.prompt, t, sizeof(t));
-	snprintf(want, sizeof(want), "%s/", udir);
+	assert_non_null(getcwd(want, sizeof(want) - 1));
+	strcat(want, "/");
 	assert_string_equal(t, want);
 	/* A folder is not a file name. */
 	td_editor_key(&ed, TD_K_ENTER);
 	assert_int_equal(ed.mode, TD_ED_PROMPT);
 	assert_true(ed.msg_error);
-	keys(&ed, "mine.truck");
-	/* The folder is created; the quit asked for goes ahead. */
-	assert_true(td_editor_key(&ed, TD_K_ENTER) & TD_F_QUIT);
+	/* A path typed from / replaces the folder filled in; the suffix
+	 * comes by itself. */
+	type_path(&ed, udir);
+	keys(&ed, "/mine");
+	td_le_text(&ed.prompt, t, sizeof(t));
+	snprintf(want, sizeof(want), "%s/mine", udir);
+	assert_string_equal(t, want);
+	/* A new name: the design may take it ("no" keeps its own); the
+	 * folder is created, and the quit asked for goes ahead. */
+	assert_false(td_editor_key(&ed, TD_K_ENTER) & TD_F_QUIT);
+	assert_int_equal(ed.mode, TD_ED_ASK);
+	assert_int_equal(ed.ask, TD_ASK_NAME);
+	assert_non_null(strstr(ed.ask_text, "'mine'"));
+	assert_true(td_editor_key(&ed, 'n') & TD_F_QUIT);
 	snprintf(want, sizeof(want), "%s/mine.truck", udir);
 	assert_string_equal(ed.path, want);
 	assert_int_equal(td_preset_load(want, &back, &err), 0);
+	assert_string_equal(back.name, d.name);
 	td_editor_free(&ed);
 
-	/* Save as onto an existing file asks first. */
+	/* Save as onto an existing file asks first; "no" goes back to the
+	 * prompt with the path. */
 	td_editor_init(&ed, &d, NULL, 0);
 	td_editor_key(&ed, 'S');
-	keys(&ed, "mine.truck");
+	type_path(&ed, want);
 	td_editor_key(&ed, TD_K_ENTER);
+	assert_int_equal(ed.ask, TD_ASK_NAME);
+	td_editor_key(&ed, 'n');
 	assert_int_equal(ed.mode, TD_ED_ASK);
 	assert_non_null(strstr(ed.ask_text, "exists"));
 	td_editor_key(&ed, 'n');
+	assert_int_equal(ed.mode, TD_ED_PROMPT);
+	td_le_text(&ed.prompt, t, sizeof(t));
+	assert_string_equal(t, want);
 	assert_string_equal(ed.path, "");
+	td_editor_key(&ed, TD_K_ESC);
 	/* Esc at the prompt saves nothing. */
 	td_editor_key(&ed, 'S');
 	td_editor_key(&ed, TD_K_ESC);
@@ -192,7 +213,8 @@ test_open(void **state)
 	/* Unsaved changes: asked first; cancel keeps everything. */
 	keys(&ed, "90000\n");
 	td_editor_key(&ed, TD_K_F3);
-	td_editor_key(&ed, TD_K_ENTER); /* the first preset listed */
+	type_path(&ed, "presets/lightweight.truck");
+	td_editor_key(&ed, TD_K_ENTER);
 	assert_int_equal(ed.mode, TD_ED_ASK);
 	td_editor_key(&ed, 'c');
 	assert_int_equal(ed.mode, TD_ED_TABLE);
@@ -200,6 +222,7 @@ test_open(void **state)
 	assert_true(ed.d.v[0] == 90000);
 	/* "no" discards them and opens. */
 	td_editor_key(&ed, 'o');
+	type_path(&ed, "presets/lightweight.truck");
 	td_editor_key(&ed, TD_K_ENTER);
 	td_editor_key(&ed, 'n');
 	assert_int_equal(ed.mode, TD_ED_TABLE);

@@ -72,10 +72,8 @@ test_sens_panel(void **state)
 	assert_true(ed.sens.rows[28].cell[TD_OUT_HUNTING].pct ==
 	    want[28].cell[TD_OUT_HUNTING].pct);
 
-	/* T: vertical, roll, hunting, then thesis order again. */
+	/* T: hunting first, then roll, vertical and thesis order again. */
 	keys(&ed, "T");
-	assert_int_equal(ed.sens.sort, TD_OUT_VERTICAL);
-	keys(&ed, "TT");
 	assert_int_equal(ed.sens.sort, TD_OUT_HUNTING);
 	n = td_editor_sens(&ed);
 	for (int i = 1; i < n; i++)
@@ -85,6 +83,10 @@ test_sens_panel(void **state)
 	/* The strongest lever is on top. */
 	assert_int_equal(ed.sens.rows[0].id, ed.sens.levers[0]);
 	assert_non_null(strstr(ed.msg, "hunting"));
+	keys(&ed, "T");
+	assert_int_equal(ed.sens.sort, TD_OUT_ROLL);
+	keys(&ed, "T");
+	assert_int_equal(ed.sens.sort, TD_OUT_VERTICAL);
 	keys(&ed, "T");
 	assert_int_equal(ed.sens.sort, -1);
 	td_editor_sens(&ed);

@@ -18,6 +18,7 @@
 #include "td_num.h"
 #include "td_preset.h"
 #include "td_report.h"
+#include "td_round.h"
 #include "td_undo.h"
 
 #include "helpers.h"
@@ -47,11 +48,22 @@ test_goal(void **state)
 	assert_true(ed.goal.have_target);
 	assert_int_equal(ed.goal.s.status, TD_SOLVE_OK);
 	assert_true(ed.goal.solved);
-	/* The preview: the solved design's results, the design untouched. */
-	assert_true(fabs(ed.goal.r.hunting_mph - 90) < 0.001);
+	/* The preview: the solved design's results, the design untouched.
+	 * The value is rounded to the fewest digits that still meet the
+	 * target and show the result as 90.000: 3747.85, not the solver's
+	 * 17 digits. */
+	assert_true(ed.goal.r.hunting_mph >= 90);
+	assert_true(ed.goal.r.hunting_mph <= 90.0005);
 	assert_true(ed.goal.r.roll_hz > ed.r.roll_hz);
 	assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == 2066);
 	v = ed.goal.s.value;
+	assert_true(td_round_digits(v) <= 6);
+	assert_true(v == 3747.85);
+	/* With a digit fewer the result is below 90 or shows above it. */
+	assert_true(td_field_at(&ed.d, TD_P_LATERAL_SPRING_RATE, 3747.8,
+	    TD_RF_HUNTING_MPH) < 90);
+	assert_true(td_field_at(&ed.d, TD_P_LATERAL_SPRING_RATE, 3747.9,
+	    TD_RF_HUNTING_MPH) > 90.0005);
 	/* Enter: one undoable edit. */
 	keys(&ed, "\n");
 	assert_int_equal(ed.mode, TD_ED_TABLE);
@@ -59,6 +71,7 @@ test_goal(void **state)
 	assert_true(fabs(ed.r.hunting_mph - 90) < 0.001);
 	assert_int_equal(td_undo_can_undo(&ed.undo), 1);
 	assert_non_null(strstr(ed.msg, "hunting_mph >= 90"));
+	assert_non_null(strstr(ed.msg, "lateral_spring_rate = 3747.85 "));
 	keys(&ed, "u");
 	assert_true(ed.d.v[TD_P_LATERAL_SPRING_RATE] == 2066);
 	assert_false(td_editor_modified(&ed));
@@ -94,7 +107,9 @@ test_goal(void **state)
 	td_editor_key(&ed, TD_CTRL('u'));
 	keys(&ed, "0.6");
 	assert_int_equal(ed.goal.s.status, TD_SOLVE_OK);
-	assert_true(fabs(ed.goal.r.roll_hz - 0.6) < 1e-6);
+	/* Equal as the results show it, to three decimals. */
+	assert_true(fabs(ed.goal.r.roll_hz - 0.6) <= 5e-4);
+	assert_true(td_round_digits(ed.goal.s.value) <= 6);
 
 	/* Track gauge has no effect on the vertical frequency.  Home and End
 	 * move in the target, the choices are left alone. */

@@ -43,10 +43,14 @@ test_units(void **state)
 	assert_string_equal(num, "28");
 	assert_string_equal(td_row_unit(TD_P_WHEEL_DIAMETER, ed.d.units), "in");
 
-	/* U: SI, an undoable edit that marks the design modified. */
+	/* U: SI, a way of showing the design: not modified, no value
+	 * changed, nothing to undo. */
 	keys(&ed, "U");
 	assert_int_equal(ed.d.units, TD_UNITS_SI);
-	assert_true(td_editor_modified(&ed));
+	assert_false(td_editor_modified(&ed));
+	assert_memory_equal(ed.d.v, d.v, sizeof(d.v));
+	assert_memory_equal(ed.d.lim, d.lim, sizeof(d.lim));
+	assert_int_equal(td_undo_can_undo(&ed.undo), 0);
 	td_row_format(&ed.d, TD_P_WHEEL_DIAMETER, num);
 	assert_string_equal(num, "711.2");
 	assert_string_equal(td_row_unit(TD_P_WHEEL_DIAMETER, ed.d.units), "mm");
@@ -56,13 +60,10 @@ test_units(void **state)
 	assert_string_equal(num, "128.74752");
 	/* The results do not depend on the units. */
 	assert_true(fabs(ed.r.hunting_mph - 67.437) < 5e-4);
-	keys(&ed, "u");
-	assert_int_equal(ed.d.units, TD_UNITS_US);
+	keys(&ed, "UU");
+	assert_int_equal(ed.d.units, TD_UNITS_SI);
 	assert_false(td_editor_modified(&ed));
 	assert_memory_equal(ed.d.v, d.v, sizeof(d.v));
-	assert_memory_equal(ed.d.lim, d.lim, sizeof(d.lim));
-	td_editor_key(&ed, TD_CTRL('r'));
-	assert_int_equal(ed.d.units, TD_UNITS_SI);
 
 	/* Typed values: bare numbers in the design's units. */
 	go_row(&ed, TD_P_WHEEL_DIAMETER);
@@ -97,7 +98,7 @@ test_units(void **state)
 	td_editor_init(&ed, &d, NULL, 0);
 	go_row(&ed, TD_P_WHEEL_DIAMETER);
 	keys(&ed, "30\n");
-	/* 711.2 / 25.4 is 28.000000000000004; rounded as typed, 28. */
+	/* Converted exactly: 711.2 mm is 28 in, not 28.000000000000004. */
 	keys(&ed, "711.2 mm\n");
 	assert_int_equal(ed.mode, TD_ED_TABLE);
 	assert_true(ed.d.v[TD_P_WHEEL_DIAMETER] == 28);
@@ -109,6 +110,7 @@ test_units(void **state)
 	assert_int_equal(td_preset_save(path, &d, &err), 0);
 	td_editor_init(&ed, &d, path, 0);
 	keys(&ed, "U");
+	assert_false(td_editor_modified(&ed));
 	td_editor_key(&ed, 's');
 	assert_false(ed.msg_error);
 	assert_false(td_editor_modified(&ed));

@@ -1,0 +1,230 @@
+/* Finding a row: / searches the rows by key, label or symbol as the text
+ * is typed (Enter keeps the row found, Esc goes back), n and N find the
+ * next and previous row that matches, and : jumps to a row by its number
+ * (15, L5), its key or its symbol. */
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "td_editor.h"
+
+/* Non-zero when s contains t: in any case of ASCII letters when t has
+ * no capital, else in t's case (as vim's smartcase: "yaw" finds Yaw,
+ * "Ky" only the lateral spring rate's symbol). */
+static int
+contains(const char *s, const char *t)
+{
+	size_t n = strlen(t);
+	int exact = 0;
+
+	for (const char *c = t; *c; c++)
+		exact |= isupper((unsigned char)*c);
+	for (; *s; s++)
+		if ((exact ? strncmp(s, t, n) : strncasecmp(s, t, n)) == 0)
+			return 1;
+	return n == 0;
+}
+
+static const char *
+row_symbol(int row)
+{
+	return row < TD_NPARAM ? td_params[row].symbol : "";
+}
+
+static const char *
+row_label(int row)
+{
+	return row < TD_NPARAM ? td_params[row].label :
+	    td_limits[row - TD_NPARAM].label;
+}
+
+static int
+row_matches(int row, const char *text)
+{
+	return contains(td_row_key(row), text) || contains(row_label(row), text) ||
+	    contains(row_symbol(row), text) || (row >= TD_NPARAM &&
+	    contains(td_limit_name(row - TD_NPARAM, TD_UNITS_SI), text));
+}
+
+int
+td_row_find(const char *text, int from, int dir)
+{
+	if (!text[0])
+		return -1;
+	for (int k = 0; k < TD_NROWS; k++) {
+		int row = ((from + dir * k) % TD_NROWS + TD_NROWS) % TD_NROWS;
+		if (row_matches(row, text))
+			return row;
+	}
+	return -1;
+}
+
+/* The row a name stands for: a key (the SI name of a limit too) or a
+ * symbol, exactly; else the one key that starts with it.  -2 when
+ * several start with it. */
+static int
+row_named(const char *text)
+{
+	size_t n = strlen(text);
+	int found = -1, count = 0;
+
+	for (int row = 0; row < TD_NROWS; row++)
+		if (strcasecmp(td_row_key(row), text) == 0 ||
+		    (row < TD_NPARAM && strcmp(row_symbol(row), text) == 0) ||
+		    (row >= TD_NPARAM && strcasecmp(td_limit_name(row -
+		    TD_NPARAM, TD_UNITS_SI), text) == 0))
+			return row;
+	for (int row = 0; row < TD_NROWS; row++)
+		if (strncasecmp(td_row_key(row), text, n) == 0) {
+			found = row;
+			count++;
+		}
+	return count > 1 ? -2 : found;
+}
+
+int
+td_row_jump(const char *text, char *why, size_t size)
+{
+	const char *s = text;
+	char *end;
+	long v;
+	int row, limit = 0;
+
+	while (*s == ' ')
+		s++;
+	if ((s[0] == 'L' || s[0] == 'l') && isdigit((unsigned char)s[1])) {
+		limit = 1;
+		s++;
+	}
+	if (isdigit((unsigned char)s[0])) {
+		v = strtol(s, &end, 10);
+		while (*end == ' ' || *end == '.')
+			end++;
+		if (*end == '\0') {
+			int max = limit ? TD_NLIMIT : TD_NPARAM;
+			if (v >= 1 && v <= max)
+				return limit ? TD_ROW_LIMIT((int)v - 1) : (int)v - 1;
+			snprintf(why, size, "no row %s%ld: the inputs are 1 to %d, "
+			    "the limits L1 to L%d", limit ? "L" : "", v, TD_NPARAM,
+			    TD_NLIMIT);
+			return -1;
+		}
+	}
+	if (!s[0]) {
+		snprintf(why, size, "type a row number (15, L5), a key or a "
+		    "symbol");
+		return -1;
+	}
+	row = row_named(s);
+	if (row == -2)
+		snprintf(why, size, "several keys start with '%.40s': type more "
+		    "of it", s);
+	else if (row < 0)
+		snprintf(why, size, "no row is called '%.40s': type a number "
+		    "(15, L5), a key or a symbol", s);
+	return row < 0 ? -1 : row;
+}
+
+void
+td_editor_find_start(struct td_editor *ed, enum td_prompt_kind kind)
+{
+	ed->mode = TD_ED_PROMPT;
+	ed->prompt_kind = kind;
+	ed->prompt_label = kind == TD_PROMPT_FIND ? "Find: " : "Go to row: ";
+	ed->prompt_first = 0;
+	ed->prompt_fresh = 0;
+	ed->find_origin = ed->row;
+	td_le_clear(&ed->prompt);
+	td_editor_msg(ed, 0, kind == TD_PROMPT_FIND ?
+	    "Type part of a key, label or symbol (Ky, yaw, lateral_spring)" :
+	    "A row number (15, L5), a key or a symbol");
+}
+
+void
+td_editor_find_again(struct td_editor *ed, int dir)
+{
+	int row;
+
+	if (!ed->find[0]) {
+		td_editor_msg(ed, 0, "Nothing searched yet: / searches");
+		return;
+	}
+	row = td_row_find(ed->find, ed->row + dir, dir);
+	if (row < 0) {
+		td_editor_msg(ed, 1, "No row matches '%s'", ed->find);
+		return;
+	}
+	td_editor_msg(ed, 0, "%s'%s'%s", dir > 0 ? "/" : "?", ed->find,
+	    row == ed->row ? " (the only row that matches)" :
+	    (dir > 0) == (row < ed->row) ? " (from the other end)" : "");
+	ed->row = row;
+}
+
+/* The search as typed so far: the first row from where it started. */
+static void
+find_update(struct td_editor *ed)
+{
+	char text[TD_LE_MAX * 4 + 1];
+	int row;
+
+	if (td_le_text(&ed->prompt, text, sizeof(text)) < 0)
+		return;
+	row = td_row_find(text, ed->find_origin, 1);
+	if (!text[0]) {
+		ed->row = ed->find_origin;
+		ed->msg[0] = '\0';
+	} else if (row < 0) {
+		ed->row = ed->find_origin;
+		td_editor_msg(ed, 1, "No row matches '%.60s'", text);
+	} else {
+		ed->row = row;
+		ed->msg[0] = '\0';
+		ed->msg_error = 0;
+	}
+}
+
+int
+td_editor_key_find(struct td_editor *ed, enum td_action a, int key)
+{
+	char text[TD_LE_MAX * 4 + 1], why[160];
+	int r, row;
+
+	switch (a) {
+	case TD_A_CANCEL:
+		ed->row = ed->find_origin;
+		ed->mode = TD_ED_TABLE;
+		ed->msg[0] = '\0';
+		ed->msg_error = 0;
+		return TD_F_HANDLED | TD_F_REDRAW;
+	case TD_A_COMMIT:
+		if (td_le_text(&ed->prompt, text, sizeof(text)) < 0)
+			text[0] = '\0';
+		if (ed->prompt_kind == TD_PROMPT_JUMP) {
+			row = td_row_jump(text, why, sizeof(why));
+			if (row < 0) {
+				td_editor_msg(ed, 1, "%s", why);
+				return TD_F_HANDLED | TD_F_REDRAW;
+			}
+			ed->row = row;
+		} else if (text[0]) {
+			if (td_row_find(text, ed->find_origin, 1) < 0) {
+				td_editor_msg(ed, 1, "No row matches '%.60s'", text);
+				return TD_F_HANDLED | TD_F_REDRAW;
+			}
+			snprintf(ed->find, sizeof(ed->find), "%.*s", (int)sizeof(ed->find) - 1, text);
+		}
+		ed->mode = TD_ED_TABLE;
+		td_editor_msg(ed, 0, "%s", ed->prompt_kind == TD_PROMPT_FIND &&
+		    text[0] ? "n and N find the next and the previous match" : "");
+		return TD_F_HANDLED | TD_F_REDRAW;
+	default:
+		r = td_editor_field_key(&ed->prompt, a, key);
+		if (r < 0)
+			return 0;
+		if (r > 0 && ed->prompt_kind == TD_PROMPT_FIND)
+			find_update(ed);
+		return TD_F_HANDLED | TD_F_REDRAW;
+	}
+}
