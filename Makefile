@@ -167,10 +167,14 @@ $(ROBUST_TESTS): $(BUILD)/test-%: tests/unit/test_%.c tests/unit/robust_test.h $
 	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -DSRCDIR='"$(CURDIR)"' $(LDFLAGS) -o $@ $< \
 		$(LIB_A) $(CMOCKA_LIBS) $(JANSSON_LIBS) $(LIB_LIBS)
 
+# The headless screen tests: the topic files of tests/screen/ and the
+# runner, as the unit tests.
 SCREEN_TESTS = $(BUILD)/screen-tests
-$(SCREEN_TESTS): tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) | $(BUILD)
-	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -o $@ \
-		tests/screen/test_screen.c $(TUI_OBJ) $(LIB_A) \
+SCREEN_TEST_SRC = tests/unit/run.c $(sort $(wildcard tests/screen/*.c))
+$(SCREEN_TESTS): $(SCREEN_TEST_SRC) tests/screen/helpers.h $(TUI_OBJ) $(LIB_A) | $(BUILD)
+	$(CC) $(ALL_CFLAGS) $(CURSES_CFLAGS) $(LDFLAGS) -Itests/unit \
+		-DUNIT_NAME='"truckdyn screen"' -o $@ \
+		$(SCREEN_TEST_SRC) $(TUI_OBJ) $(LIB_A) \
 		$(CMOCKA_LIBS) $(CURSES_LIBS) $(LIB_LIBS)
 
 BENCH_KEYS = $(BUILD)/bench-keys

@@ -64,6 +64,11 @@ int td_tui_put(int y, int x, int width, const char *s, enum td_role role,
  * next free line. */
 int td_tui_wrap(int y, int y1, int x, int w, const char *s,
     enum td_role role);
+/* A result for people: three decimals, or when that is longer than 12
+ * columns, rounded to 12 (td_num_fit); buf holds TD_NUM_BUF bytes. */
+void td_tui_fixed3(double v, char *buf);
+/* Display columns of UTF-8 text. */
+int td_tui_cols(const char *s);
 /* A vertical rule in column x, lines y0..y1-1. */
 void td_tui_rule(int x, int y0, int y1);
 /* Where the terminal cursor belongs after td_tui_draw(), or -1. */

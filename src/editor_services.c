@@ -199,15 +199,18 @@ void
 td_editor_set_row(struct td_editor *ed, int row, double v)
 {
 	double *slot = td_row_slot(&ed->d, row), old = *slot;
+	char num[TD_NUM_BUF];
 
-	if (memcmp(&old, &v, sizeof(v)) == 0)
+	if (memcmp(&old, &v, sizeof(v)) == 0) {
+		td_row_short(&ed->d, row, num);
+		td_editor_msg(ed, 0, "%s = %s, as it was", td_row_key(row), num);
 		return;
+	}
 	if (td_undo_push(&ed->undo, row, old, v) != 0)
 		td_editor_msg(ed, 1, "out of memory: this edit cannot be undone");
 	*slot = v;
 	td_compute(&ed->d, &ed->r);
 	if (!ed->msg_error) {
-		char num[TD_NUM_BUF];
 		td_row_short(&ed->d, row, num);
 		td_editor_msg(ed, 0, "%s = %s", td_row_key(row), num);
 	}

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "td_editor.h"
+#include "td_human.h"
 #include "td_num.h"
 #include "td_tui.h"
 
@@ -203,12 +204,33 @@ draw_results(struct td_editor *ed)
 	}
 }
 
+/* A message or question on the message line; one too long for it starts
+ * on the info line above, broken at a blank. */
+static void
+two_lines(const char *text, enum td_role role)
+{
+	size_t n = td_tui_cols(text) > COLS ? td_text_break(text, (size_t)COLS) :
+	    strlen(text);
+	char first[TD_MSG_MAX + TD_PATH_MAX];
+
+	if (n >= strlen(text)) {
+		td_tui_put(lay.msg_y, 0, COLS, text, role, 0);
+		return;
+	}
+	snprintf(first, sizeof(first), "%.*s", (int)n, text);
+	td_tui_put(lay.info_y, 0, COLS, first, role, 1);
+	text += n;
+	while (*text == ' ')
+		text++;
+	td_tui_put(lay.msg_y, 0, COLS, text, role, 0);
+}
+
 /* The message line: a question, a prompt with its field, or a message. */
 static void
 draw_message(struct td_editor *ed)
 {
 	if (ed->mode == TD_ED_ASK) {
-		td_tui_put(lay.msg_y, 0, COLS, ed->ask_text, TD_R_QUESTION, 0);
+		two_lines(ed->ask_text, TD_R_QUESTION);
 	} else if (ed->mode == TD_ED_PROMPT) {
 		char text[TD_LE_MAX * 4 + 1];
 		int lx = td_tui_put(lay.msg_y, 0, COLS, ed->prompt_label,
@@ -226,8 +248,7 @@ draw_message(struct td_editor *ed)
 			    TD_R_ERROR : TD_R_NORMAL, 1);
 		return;
 	} else if (ed->msg[0]) {
-		td_tui_put(lay.msg_y, 0, COLS, ed->msg, ed->msg_error ?
-		    TD_R_ERROR : TD_R_NORMAL, 0);
+		two_lines(ed->msg, ed->msg_error ? TD_R_ERROR : TD_R_NORMAL);
 	}
 }
 

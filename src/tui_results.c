@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "td_human.h"
 #include "td_report.h"
 #include "td_tui.h"
 
@@ -74,10 +75,45 @@ out_unit(int o)
 	return out_dim[o] == TD_DIM_NONE ? "" : td_dim_unit(out_dim[o], units);
 }
 
-/* The change of output o from the comparison results: "+0.012 Hz
- * (+1.02 %)", or only the percentage when brief. */
+/* The change b - a and its percentage in at most w columns: three
+ * decimals and two, then fewer, then without the percentage, then six
+ * significant digits; never cut. */
 static void
-delta_text(const struct td_tui_pane *p, int o, int brief, char *buf,
+fit_change(const char *d, double a, double b, const char *unit, int brief,
+    int w, char *buf, size_t size)
+{
+	static const int full[][2] = { { 3, 2 }, { 3, 1 }, { 3, 0 }, { 1, 0 },
+		{ 0, 0 }, { 3, -1 }, { 0, -1 } };
+	static const int few[][2] = { { 0, 2 }, { 0, 1 }, { 0, 0 } };
+	const char *sp = unit[0] ? " " : "";
+	char num[TD_NUM_BUF];
+	int n = brief ? 3 : 7;
+
+	for (int k = 0; k < n; k++) {
+		int dec = brief ? few[k][0] : full[k][0];
+		int pdec = brief ? few[k][1] : full[k][1];
+		if (brief && a != 0)
+			snprintf(buf, size, "%s%+.*f%%", d, pdec, 100 * (b - a) / a);
+		else if (brief)
+			snprintf(buf, size, "%s%+.3g", d, b - a);
+		else if (a != 0 && pdec >= 0)
+			snprintf(buf, size, "%s %+.*f%s%s (%+.*f %%)", d, dec, b - a, sp,
+			    unit, pdec, 100 * (b - a) / a);
+		else
+			snprintf(buf, size, "%s %+.*f%s%s", d, dec, b - a, sp, unit);
+		if (td_tui_cols(buf) <= w)
+			return;
+	}
+	td_num_short(brief && a != 0 ? 100 * (b - a) / a : b - a, num);
+	snprintf(buf, size, "%s%s%s%s%s%s", d, brief ? "" : " ",
+	    num[0] == '-' ? "" : "+", num, brief && a != 0 ? "%" : sp,
+	    brief && a != 0 ? "" : unit);
+}
+
+/* The change of output o from the comparison results: "+0.012 Hz
+ * (+1.02 %)", or only the percentage when brief; in w columns. */
+static void
+delta_text(const struct td_tui_pane *p, int o, int brief, int w, char *buf,
     size_t size)
 {
 	const char *d = td_tui_utf8() ? "\xce\x94" : (brief ? "d" : "vs ref");
@@ -91,19 +127,7 @@ delta_text(const struct td_tui_pane *p, int o, int brief, char *buf,
 			snprintf(buf, size, "%sn/a", d);
 		return;
 	}
-	if (brief) {
-		if (a != 0)
-			snprintf(buf, size, "%s%+.2f%%", d, 100 * (b - a) / a);
-		else
-			snprintf(buf, size, "%s%+.3g", d, b - a);
-		return;
-	}
-	if (a != 0)
-		snprintf(buf, size, "%s %+.3f%s%s (%+.2f %%)", d, b - a,
-		    out_unit(o)[0] ? " " : "", out_unit(o), 100 * (b - a) / a);
-	else
-		snprintf(buf, size, "%s %+.3f%s%s", d, b - a,
-		    out_unit(o)[0] ? " " : "", out_unit(o));
+	fit_change(d, a, b, out_unit(o), brief, w, buf, size);
 }
 
 static void
@@ -132,6 +156,7 @@ value_text(const struct td_results *r, int o, char *buf, size_t size)
 {
 	const char *stable = td_tui_utf8() ? "none \xe2\x80\x94 stable at all speeds" :
 	    "none - stable at all speeds";
+	char num[TD_NUM_BUF];
 	double v;
 
 	if (!out_value(r, o, &v)) {
@@ -142,18 +167,19 @@ value_text(const struct td_results *r, int o, char *buf, size_t size)
 		snprintf(buf, size, "%s", o == O_HUNT ? stable : "none (stable)");
 		return TD_R_OK;
 	}
+	td_tui_fixed3(v, num);
 	switch (o) {
 	case O_VERT:
-		snprintf(buf, size, "%.3f Hz%s", v, marker(r->vertical_band));
+		snprintf(buf, size, "%s Hz%s", num, marker(r->vertical_band));
 		return r->vertical_band == TD_BAND_OK ? TD_R_OK : TD_R_BAND;
 	case O_ROLL:
-		snprintf(buf, size, "%.3f Hz%s", v, marker(r->roll_band));
+		snprintf(buf, size, "%s Hz%s", num, marker(r->roll_band));
 		return r->roll_band == TD_BAND_OK ? TD_R_OK : TD_R_BAND;
 	case O_MARGIN:
-		snprintf(buf, size, "%.3f%s", v, marker(r->margin_band));
+		snprintf(buf, size, "%s%s", num, marker(r->margin_band));
 		return r->margin_band == TD_BAND_OK ? TD_R_OK : TD_R_BAND;
 	default:
-		snprintf(buf, size, "%.3f %s", v, out_unit(o));
+		snprintf(buf, size, "%s %s", num, out_unit(o));
 		return TD_R_NORMAL;
 	}
 }
@@ -205,18 +231,21 @@ draw_full(struct td_tui_pane *p, int gap, int onset)
 		out_line(p, val, role, rest);
 		if (o == O_HUNT && out_value(p->r, o, &v)) {
 			out_line(p, "linear critical speed", TD_R_NORMAL, NULL);
+			char num[TD_NUM_BUF];
 			if (p->r->has_restabilize) {
-				snprintf(val, sizeof(val), "stable again above %.3f %s",
-				    td_to_units(p->r->restabilize_mph, TD_DIM_SPEED,
-				    units), td_dim_unit(TD_DIM_SPEED, units));
+				td_tui_fixed3(td_to_units(p->r->restabilize_mph,
+				    TD_DIM_SPEED, units), num);
+				snprintf(val, sizeof(val), "stable again above %s %s", num,
+				    td_dim_unit(TD_DIM_SPEED, units));
 				out_line(p, val, TD_R_NORMAL, NULL);
 			}
-			snprintf(val, sizeof(val), "onset at %.3f Hz", p->r->onset_hz);
+			td_tui_fixed3(p->r->onset_hz, num);
+			snprintf(val, sizeof(val), "onset at %s Hz", num);
 			if (onset)
 				out_line(p, val, TD_R_NORMAL, NULL);
 		}
 		if (p->ref) {
-			delta_text(p, o, 0, val, sizeof(val));
+			delta_text(p, o, 0, p->w, val, sizeof(val));
 			out_line(p, val, TD_R_NORMAL, NULL);
 		}
 	}
@@ -246,11 +275,21 @@ draw_compact(struct td_tui_pane *p, int brief)
 			snprintf(val, sizeof(val), o == O_HUNT ?
 			    "none (stable)" : "none");
 		if (p->ref)
-			delta_text(p, o, 1, rest + 1, sizeof(rest) - 1), rest[0] = ' ';
+			delta_text(p, o, 1, p->w - used - td_tui_cols(val) - 1,
+			    rest + 1, sizeof(rest) - 1), rest[0] = ' ';
 		else
 			band_text(p->d, o, rest, sizeof(rest));
 		if (o == O_MARGIN && !out_value(p->r, o, &v) && !p->ref)
 			rest[0] = '\0';
+		/* A band that does not fit: the margin's without its speed,
+		 * else none, rather than a number cut. */
+		if (!p->ref && td_tui_cols(rest) > p->w - used - td_tui_cols(val)) {
+			if (o == O_MARGIN)
+				snprintf(rest, sizeof(rest), " (%s%.2f)", td_tui_utf8() ?
+				    "\xe2\x89\xa5" : ">=", p->d->lim[TD_L_REQUIRED_MARGIN]);
+			if (td_tui_cols(rest) > p->w - used - td_tui_cols(val))
+				rest[0] = '\0';
+		}
 		used += td_tui_put(p->y, p->x + used, p->w - used, val, role, 0);
 		td_tui_put(p->y, p->x + used, p->w - used, rest, TD_R_NORMAL, 0);
 		p->y++;

@@ -20,17 +20,6 @@
 #define VW_NARROW 8
 #define LABW_MIN 16
 
-/* Display columns of UTF-8 text (the units' middle dot is one). */
-static int
-cols(const char *s)
-{
-	int n = 0;
-
-	for (; *s; s++)
-		n += ((unsigned char)*s & 0xc0) != 0x80;
-	return n;
-}
-
 /* Whether a row's unit is a rate given per spring or per truck, which
  * the short form gives without its last part. */
 static const char *
@@ -88,8 +77,8 @@ unit_width(enum td_units u, int short_units)
 		return memo[u][short_units];
 	for (int row = 0; row < TD_NROWS; row++) {
 		unit_text(row, u, short_units, buf);
-		if (cols(buf) > w)
-			w = cols(buf);
+		if (td_tui_cols(buf) > w)
+			w = td_tui_cols(buf);
 	}
 	return memo[u][short_units] = w;
 }
@@ -298,6 +287,9 @@ td_tui_draw_info(const struct td_editor *ed, int y, int short_units)
 		td_param_range_in(row, u, range, sizeof(range));
 		x = td_tui_put(y, 0, COLS, warn, TD_R_BAND, 0);
 		snprintf(buf, sizeof(buf), "%s; allowed %s", ref, range);
+		/* The allowed range only when it fits whole. */
+		if (x + td_tui_cols(buf) > COLS)
+			snprintf(buf, sizeof(buf), "%s", ref);
 	} else if (row < TD_NPARAM) {
 		const struct td_param *p = &td_params[row];
 		td_param_range_in(row, u, range, sizeof(range));

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <wchar.h>
 
+#include "td_human.h"
 #include "td_tui.h"
 
 /* Each role: colour (or -1 for none), attributes with colour, and the
@@ -143,6 +144,23 @@ td_tui_put(int y, int x, int width, const char *s, enum td_role role,
 	mvaddnwstr(y, x, buf, (int)n);
 	attrset(A_NORMAL);
 	return used;
+}
+
+void
+td_tui_fixed3(double v, char *buf)
+{
+	if (snprintf(buf, TD_NUM_BUF, "%.3f", v) > 12)
+		td_num_fit(v, 12, buf);
+}
+
+int
+td_tui_cols(const char *s)
+{
+	int n = 0;
+
+	for (; *s; s++)
+		n += ((unsigned char)*s & 0xc0) != 0x80;
+	return n;
 }
 
 void

@@ -14,95 +14,15 @@
 #include <cmocka.h>
 
 #include "td_editor.h"
+#include "td_human.h"
 #include "td_plot.h"
 #include "td_tui.h"
 
+#include "helpers.h"
+#include "unit.h"
+
 #define UP "\xe2\x96\xb2"
 #define DOWN "\xe2\x96\xbc"
-
-static char screen[1 << 17];
-static struct td_editor ed;
-
-static void
-open_screen(int lines, int cols, int color, int utf8)
-{
-	struct td_tui_look lk = { utf8, color, 1 };
-	struct td_design d;
-
-	assert_non_null(setlocale(LC_CTYPE, utf8 ? "C.UTF-8" : "C"));
-	assert_int_equal(td_tui_headless_open(lines, cols, &lk), 0);
-	td_design_default(&d);
-	td_editor_init(&ed, &d, NULL, 0);
-}
-
-static void
-close_screen(void)
-{
-	td_editor_free(&ed);
-	td_tui_headless_close();
-}
-
-/* Draws and dumps; returns the dump. */
-static const char *
-shot(int attrs)
-{
-	td_tui_draw(&ed);
-	assert_true(td_tui_dump(screen, sizeof(screen), attrs) > 0);
-	return screen;
-}
-
-/* Row y of the last text-only dump. */
-static void
-row_of(int y, char *out, size_t size)
-{
-	const char *p = screen;
-
-	for (int i = 0; i < y && p; i++) {
-		p = strchr(p, '\n');
-		if (p)
-			p++;
-	}
-	assert_non_null(p);
-	snprintf(out, size, "%.*s", (int)strcspn(p, "\n"), p);
-}
-
-/* The attribute letter under the first cell of text on screen (needs a
- * dump with attributes): find the text line, then the letter below. */
-static char
-attr_at(const char *text)
-{
-	const char *hit = strstr(screen, text), *line, *attrs;
-	size_t col = 0;
-
-	assert_non_null(hit);
-	line = hit;
-	while (line > screen && line[-1] != '\n')
-		line--;
-	/* Column in cells: count UTF-8 lead bytes up to the hit. */
-	for (const char *c = line; c < hit; c++)
-		if (((unsigned char)*c & 0xc0) != 0x80)
-			col++;
-	attrs = strchr(hit, '\n');
-	assert_non_null(attrs);
-	attrs++;
-	if (col >= strcspn(attrs, "\n"))
-		return '.';
-	return attrs[col];
-}
-
-static void
-feed_text(const char *s)
-{
-	for (; *s; s++)
-		td_tui_feed(&ed, 0, (unsigned char)*s);
-}
-
-static void
-feed_code(int code, int times)
-{
-	for (int i = 0; i < times; i++)
-		td_tui_feed(&ed, 1, code);
-}
 
 static char *
 read_file(const char *path)
@@ -185,15 +105,22 @@ test_edit_and_markers(void **state)
 	feed_code(KEY_DOWN, 2);
 	feed_text("12abc");
 	shot(0);
-	row_of(22, line, sizeof(line));
 	{
-		/* The library's own reason, as far as the line holds it. */
-		char why[512];
+		/* The library's own reason, too long for one line: it starts
+		 * on the line above, broken at a blank, and goes on below. */
+		char why[512], second[512];
 		double v;
+		size_t n;
 		assert_int_equal(td_param_parse(TD_P_LATERAL_SPRING_RATE, "12abc",
 		    5, &v, why, sizeof(why)), -1);
 		assert_non_null(strstr(why, "lateral_spring_rate = '12abc': "));
-		assert_memory_equal(line, why, 60);
+		assert_true(strlen(why) > 80);
+		n = td_text_break(why, 80);
+		row_of(21, line, sizeof(line));
+		assert_int_equal(strlen(line), n);
+		assert_memory_equal(line, why, n);
+		row_of(22, second, sizeof(second));
+		assert_string_equal(second, why + n + 1);
 	}
 	assert_non_null(strstr(screen, "67.437 mph"));
 	td_tui_feed(&ed, 0, '\r'); /* refused */
@@ -563,26 +490,20 @@ test_si_mode(void **state)
 	close_screen();
 }
 
-int
-main(void)
-{
-	const struct CMUnitTest tests[] = {
-		cmocka_unit_test(test_first_frame),
-		cmocka_unit_test(test_edit_and_markers),
-		cmocka_unit_test(test_mono_and_ascii),
-		cmocka_unit_test(test_words),
-		cmocka_unit_test(test_resize_while_editing),
-		cmocka_unit_test(test_all_sizes),
-		cmocka_unit_test(test_scroll_and_click),
-		cmocka_unit_test(test_help_lists_every_key),
-		cmocka_unit_test(test_picker),
-		cmocka_unit_test(test_questions_on_screen),
-		cmocka_unit_test(test_plot_marker),
-		cmocka_unit_test(test_plot_sizes),
-		cmocka_unit_test(test_plot_modes),
-		cmocka_unit_test(test_si_mode),
-	};
-	/* The user's preset folder must not leak into the picker. */
-	setenv("XDG_DATA_HOME", "/nonexistent-truckdyn-test", 1);
-	return cmocka_run_group_tests_name("truckdyn screen", tests, NULL, NULL);
-}
+static const struct CMUnitTest tests[] = {
+	cmocka_unit_test(test_first_frame),
+	cmocka_unit_test(test_edit_and_markers),
+	cmocka_unit_test(test_mono_and_ascii),
+	cmocka_unit_test(test_words),
+	cmocka_unit_test(test_resize_while_editing),
+	cmocka_unit_test(test_all_sizes),
+	cmocka_unit_test(test_scroll_and_click),
+	cmocka_unit_test(test_help_lists_every_key),
+	cmocka_unit_test(test_picker),
+	cmocka_unit_test(test_questions_on_screen),
+	cmocka_unit_test(test_plot_marker),
+	cmocka_unit_test(test_plot_sizes),
+	cmocka_unit_test(test_plot_modes),
+	cmocka_unit_test(test_si_mode),
+};
+UNIT_TESTS(tests)

@@ -13,19 +13,6 @@ size_is() {
 	return 1
 }
 
-# wait_re REGEX: polls until a line matches the extended REGEX.
-wait_re() {
-	i=0
-	while [ $i -lt $((TIMEOUT * 20)) ]; do
-		capture | grep -Eq -- "$1" && return 0
-		sleep 0.05
-		i=$((i + 1))
-	done
-	bad "nothing matched /$1/; the screen:"
-	capture | sed 's/^/    | /'
-	return 1
-}
-
 # 200 resizes between 20x6 and 200x60 while typing a value: the editor
 # survives and the final 80x24 screen is right.  The digits are typed at
 # full size (below 60x16 keys are ignored by design), each seen taken

@@ -105,6 +105,19 @@ wait_gone() {
 	return 1
 }
 
+# wait_re REGEX: polls until a line matches the extended REGEX.
+wait_re() {
+	i=0
+	while [ $i -lt $((TIMEOUT * 20)) ]; do
+		capture | grep -Eq -- "$1" && return 0
+		sleep 0.05
+		i=$((i + 1))
+	done
+	bad "nothing matched /$1/; the screen:"
+	capture | sed 's/^/    | /'
+	return 1
+}
+
 bad() {
 	echo "FAIL: $name: $*"
 	failed_here=1
@@ -143,6 +156,26 @@ down() { # down N
 	n=$1
 	while [ "$n" -gt 0 ]; do
 		keys Down
+		n=$((n - 1))
+	done
+}
+
+# mouse EVENT X Y: a mouse event at cell X, Y (from 0) as a terminal in
+# X10 mouse mode sends it: "click" (a press and a release of button 1),
+# "double" (two clicks), "up" or "down" (the wheel).
+mouse() {
+	case $1 in
+	click|double) b=0 ;;
+	up) b=64 ;;
+	down) b=65 ;;
+	esac
+	cx=$(printf "\\$(printf %o $((33 + $2)))")
+	cy=$(printf "\\$(printf %o $((33 + $3)))")
+	n=1
+	[ "$1" = double ] && n=2
+	while [ $n -gt 0 ]; do
+		keys -l "$(printf '\033[M')$(printf "\\$(printf %o $((32 + b)))")$cx$cy"
+		[ $b = 0 ] && keys -l "$(printf '\033[M#')$cx$cy"
 		n=$((n - 1))
 	done
 }
