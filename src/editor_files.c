@@ -205,10 +205,33 @@ td_editor_pick_select(struct td_editor *ed, int i)
 	return TD_F_HANDLED | TD_F_REDRAW;
 }
 
+/* Enter in the picker: the path typed, else the preset chosen. */
+static void
+pick_open(struct td_editor *ed)
+{
+	char path[TD_PATH_MAX], text[TD_LE_MAX * 4 + 1], why[160];
+	int n = td_le_text(&ed->pick_path, text, sizeof(text));
+
+	if (n < 0) {
+		td_editor_msg(ed, 1, "the path is too long");
+	} else if (n > 0) {
+		if (td_path_typed(text, 0, path, sizeof(path), why,
+		    sizeof(why)) != 0)
+			td_editor_msg(ed, 1, "%s", why);
+		else
+			td_editor_open_path(ed, path);
+	} else if (ed->npicks > 0) {
+		memcpy(path, ed->picks[ed->pick_sel].path, sizeof(path));
+		td_editor_open_path(ed, path);
+	} else {
+		td_editor_msg(ed, 1, "type the path of a preset to open");
+	}
+}
+
 int
 td_editor_key_picker(struct td_editor *ed, enum td_action a, int key)
 {
-	char path[TD_PATH_MAX], text[TD_LE_MAX * 4 + 1], why[160], list[512];
+	char list[512];
 	int page = ed->page > 1 ? ed->page - 1 : 1, n;
 
 	switch (a) {
@@ -234,21 +257,7 @@ td_editor_key_picker(struct td_editor *ed, enum td_action a, int key)
 		    "No file or folder starts so" : n > 1 ? list : "");
 		break;
 	case TD_A_PICK_OPEN:
-		n = td_le_text(&ed->pick_path, text, sizeof(text));
-		if (n < 0) {
-			td_editor_msg(ed, 1, "the path is too long");
-		} else if (n > 0) {
-			if (td_path_typed(text, 0, path, sizeof(path), why,
-			    sizeof(why)) != 0)
-				td_editor_msg(ed, 1, "%s", why);
-			else
-				td_editor_open_path(ed, path);
-		} else if (ed->npicks > 0) {
-			memcpy(path, ed->picks[ed->pick_sel].path, sizeof(path));
-			td_editor_open_path(ed, path);
-		} else {
-			td_editor_msg(ed, 1, "type the path of a preset to open");
-		}
+		pick_open(ed);
 		break;
 	default:
 		if (td_editor_field_key(&ed->pick_path, a, key) < 0)

@@ -88,8 +88,6 @@ int
 td_row_jump(const char *text, char *why, size_t size)
 {
 	const char *s = text;
-	char *end;
-	long v;
 	int row, limit = 0;
 
 	while (*s == ' ')
@@ -99,7 +97,8 @@ td_row_jump(const char *text, char *why, size_t size)
 		s++;
 	}
 	if (isdigit((unsigned char)s[0])) {
-		v = strtol(s, &end, 10);
+		char *end;
+		long v = strtol(s, &end, 10);
 		while (*end == ' ' || *end == '.')
 			end++;
 		if (*end == '\0') {
@@ -185,11 +184,39 @@ find_update(struct td_editor *ed)
 	}
 }
 
+/* Enter: the row found or named; an error keeps the prompt. */
+static void
+find_commit(struct td_editor *ed)
+{
+	char text[TD_LE_MAX * 4 + 1];
+
+	if (td_le_text(&ed->prompt, text, sizeof(text)) < 0)
+		text[0] = '\0';
+	if (ed->prompt_kind == TD_PROMPT_JUMP) {
+		char why[160];
+		int row = td_row_jump(text, why, sizeof(why));
+		if (row < 0) {
+			td_editor_msg(ed, 1, "%s", why);
+			return;
+		}
+		ed->row = row;
+	} else if (text[0]) {
+		if (td_row_find(text, ed->find_origin, 1) < 0) {
+			td_editor_msg(ed, 1, "No row matches '%.60s'", text);
+			return;
+		}
+		snprintf(ed->find, sizeof(ed->find), "%.*s",
+		    (int)sizeof(ed->find) - 1, text);
+	}
+	ed->mode = TD_ED_TABLE;
+	td_editor_msg(ed, 0, "%s", ed->prompt_kind == TD_PROMPT_FIND &&
+	    text[0] ? "n and N find the next and the previous match" : "");
+}
+
 int
 td_editor_key_find(struct td_editor *ed, enum td_action a, int key)
 {
-	char text[TD_LE_MAX * 4 + 1], why[160];
-	int r, row;
+	int r;
 
 	switch (a) {
 	case TD_A_CANCEL:
@@ -199,25 +226,7 @@ td_editor_key_find(struct td_editor *ed, enum td_action a, int key)
 		ed->msg_error = 0;
 		return TD_F_HANDLED | TD_F_REDRAW;
 	case TD_A_COMMIT:
-		if (td_le_text(&ed->prompt, text, sizeof(text)) < 0)
-			text[0] = '\0';
-		if (ed->prompt_kind == TD_PROMPT_JUMP) {
-			row = td_row_jump(text, why, sizeof(why));
-			if (row < 0) {
-				td_editor_msg(ed, 1, "%s", why);
-				return TD_F_HANDLED | TD_F_REDRAW;
-			}
-			ed->row = row;
-		} else if (text[0]) {
-			if (td_row_find(text, ed->find_origin, 1) < 0) {
-				td_editor_msg(ed, 1, "No row matches '%.60s'", text);
-				return TD_F_HANDLED | TD_F_REDRAW;
-			}
-			snprintf(ed->find, sizeof(ed->find), "%.*s", (int)sizeof(ed->find) - 1, text);
-		}
-		ed->mode = TD_ED_TABLE;
-		td_editor_msg(ed, 0, "%s", ed->prompt_kind == TD_PROMPT_FIND &&
-		    text[0] ? "n and N find the next and the previous match" : "");
+		find_commit(ed);
 		return TD_F_HANDLED | TD_F_REDRAW;
 	default:
 		r = td_editor_field_key(&ed->prompt, a, key);

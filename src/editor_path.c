@@ -146,6 +146,23 @@ is_dir(const char *dir, const char *name)
 	return stat(p, &st) == 0 && S_ISDIR(st.st_mode);
 }
 
+/* The matches as a list for the message line, folders with a '/'. */
+static void
+list_matches(const char *dir, char **v, int n, char *list, size_t lsize)
+{
+	size_t used = 0;
+
+	for (int k = 0; k < n && used + 1 < lsize; k++) {
+		int w = snprintf(list + used, lsize - used, "%s%s%s", k ? "  " : "",
+		    v[k], is_dir(dir, v[k]) ? "/" : "");
+		if (w < 0 || used + (size_t)w >= lsize) {
+			list[used] = '\0';
+			break;
+		}
+		used += (size_t)w;
+	}
+}
+
 int
 td_path_complete(struct td_lineedit *le, char *list, size_t lsize)
 {
@@ -154,7 +171,7 @@ td_path_complete(struct td_lineedit *le, char *list, size_t lsize)
 	const char *prefix;
 	char **v;
 	int n, k;
-	size_t common, t, used = 0;
+	size_t common, t;
 
 	list[0] = '\0';
 	/* What is before the cursor is what is completed. */
@@ -178,8 +195,10 @@ td_path_complete(struct td_lineedit *le, char *list, size_t lsize)
 	td_path_folder(typed, dir, sizeof(dir));
 	prefix = typed + strlen(dir);
 	n = matches(dir, prefix, &v);
-	if (n == 0)
+	if (n == 0) {
+		free(v);
 		return 0;
+	}
 	/* The longest start all matches share. */
 	common = strlen(v[0]);
 	for (k = 1; k < n; k++) {
@@ -200,15 +219,7 @@ td_path_complete(struct td_lineedit *le, char *list, size_t lsize)
 			td_le_insert(le, tmp.buf[i]);
 	}
 	if (n > 1)
-		for (k = 0; k < n && used + 1 < lsize; k++) {
-			int w = snprintf(list + used, lsize - used, "%s%s%s",
-			    k ? "  " : "", v[k], is_dir(dir, v[k]) ? "/" : "");
-			if (w < 0 || used + (size_t)w >= lsize) {
-				list[used] = '\0';
-				break;
-			}
-			used += (size_t)w;
-		}
+		list_matches(dir, v, n, list, lsize);
 	for (k = 0; k < n; k++)
 		free(v[k]);
 	free(v);

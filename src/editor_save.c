@@ -444,8 +444,6 @@ answer_yes(struct td_editor *ed)
 int
 td_editor_key_ask(struct td_editor *ed, enum td_action a)
 {
-	char path[TD_PATH_MAX];
-
 	switch (a) {
 	case TD_A_YES:
 		answer_yes(ed);
@@ -456,9 +454,9 @@ td_editor_key_ask(struct td_editor *ed, enum td_action a)
 			break;
 		}
 		if (ed->ask == TD_ASK_NAME) {
-			memcpy(path, ed->ask_path, sizeof(path));
+			/* save_to() copies the path before asking again. */
 			ed->save_rename = 0;
-			save_to(ed, path);
+			save_to(ed, ed->ask_path);
 			break;
 		}
 		if (ed->ask == TD_ASK_OVERWRITE && ed->save_from_prompt) {

@@ -112,7 +112,7 @@ compute_layout(struct td_editor *ed)
 	lay.info_y = LINES - 3;
 	lay.msg_y = LINES - 2;
 	lay.bar_y = LINES - 1;
-	if (lay.at == AT_UNDER_TABLE) {
+	if (lay.at == AT_UNDER_TABLE && tp) {
 		/* The panel under a shorter table gets the lines it needs,
 		 * the table at least two rows. */
 		int avail = lay.info_y - 1, rows = avail / 3;

@@ -83,14 +83,14 @@ group_of(int ctx)
 static struct {
 	char text[160];
 	int header;
-} help[HELP_LINES];
+} help_lines[HELP_LINES];
 
 static int
 help_add(int n, const char *text, int header)
 {
 	if (n < HELP_LINES) {
-		snprintf(help[n].text, sizeof(help[n].text), "%s", text);
-		help[n].header = header;
+		snprintf(help_lines[n].text, sizeof(help_lines[n].text), "%s", text);
+		help_lines[n].header = header;
 	}
 	return n + 1;
 }
@@ -178,8 +178,8 @@ td_tui_draw_help(struct td_editor *ed)
 		    TD_R_HEADER, 0);
 	}
 	for (int k = 0; k < avail && ed->help_top + k < total; k++)
-		td_tui_put(2 + k, 1, COLS - 1, help[ed->help_top + k].text,
-		    help[ed->help_top + k].header ? TD_R_HEADER : TD_R_NORMAL, 0);
+		td_tui_put(2 + k, 1, COLS - 1, help_lines[ed->help_top + k].text,
+		    help_lines[ed->help_top + k].header ? TD_R_HEADER : TD_R_NORMAL, 0);
 }
 
 void

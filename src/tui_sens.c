@@ -101,21 +101,20 @@ draw_sens(struct td_editor *ed, const struct td_rect *r)
 	int x = r->x, y0 = r->y, y1 = r->y + r->h, w = r->w;
 	struct td_sens_panel *sp = &ed->sens;
 	int n = td_editor_sens(ed), h = y1 - y0 - 3, cols[TD_NOUT], nc, namew;
-	int sel = ed->row, i0 = -1, i1 = -1, y, cw = 7, chw = 6;
+	int sel = ed->row, i0 = -1, i1 = -1, y, cw, chw;
 	char buf[512], cell[48], step[TD_NUM_BUF];
 	size_t len;
+	int wide;
 
 	if (w < 12 || y1 - y0 < 2)
 		return;
 	/* Columns of 7 (+7.88↑) after a name of at least 6; when that
 	 * leaves fewer than two, columns of 6 (+7.9↑) and a shorter
 	 * "Change". */
+	wide = w - 1 - 6 - 1 - 6 >= 2 * (7 + 1);
+	cw = wide ? 7 : 6;
+	chw = wide ? 6 : 4;
 	nc = (w - 1 - 6 - 1 - chw) / (cw + 1);
-	if (nc < 2) {
-		cw = 6;
-		chw = 4;
-		nc = (w - 1 - 6 - 1 - chw) / (cw + 1);
-	}
 	nc = panel_columns(sp, nc < 1 ? 1 : nc > 3 ? 3 : nc, cols);
 	namew = w - 1 - 1 - chw - (cw + 1) * nc;
 	if (namew < 5)

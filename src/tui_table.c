@@ -44,7 +44,7 @@ per_what(int row, enum td_units u)
 static void
 unit_text(int row, enum td_units u, int short_units, char *buf)
 {
-	const char *unit = td_row_unit(row, u), *end = unit + strlen(unit);
+	const char *unit = td_row_unit(row, u), *end;
 	size_t n = 0;
 
 	if (!short_units || !per_what(row, u)) {

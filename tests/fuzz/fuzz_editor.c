@@ -168,12 +168,15 @@ reset_files(void)
 }
 
 /* Inside the temporary folder: an absolute path under it, or a relative
- * one (from the working folder), never through "..". */
+ * one (from the working folder), never through ".." nor from ~ (the
+ * home folder). */
 static int
 safe_path(const char *p)
 {
 	size_t rl = strlen(root);
 
+	if (p[0] == '~')
+		return 0;
 	if (p[0] == '/' && (strncmp(p, root, rl) != 0 || p[rl] != '/'))
 		return 0;
 	for (const char *c = p; (c = strstr(c, "..")); c += 2)
@@ -203,8 +206,8 @@ key_allowed(const struct td_editor *ed, int key)
 	case TD_ED_ASK:
 		if (a != TD_A_YES)
 			return 1;
-		return safe_path(ed->ask == TD_ASK_OVERWRITE ? ed->ask_path :
-		    ed->path);
+		return safe_path(ed->ask == TD_ASK_SAVE_CHANGES ||
+		    ed->ask == TD_ASK_RESTORE ? ed->path : ed->ask_path);
 	case TD_ED_PROMPT:
 		return a != TD_A_COMMIT || field_safe(&ed->prompt);
 	case TD_ED_PICKER:
