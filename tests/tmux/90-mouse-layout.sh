@@ -70,7 +70,13 @@ t_layout_wide() {
 	wait_for "67.437 mph" || { end_test; return; }
 	for size in 120x40 200x60; do
 		tmux -L "$S" resize-window -t t -x "${size%x*}" -y "${size#*x}"
-		wait_for "L6. Required hunting margin" || { end_test; return; }
+		# The title drawn at the new width: its units at the right end.
+		case $size in
+		120x40) gap='{30,60}' ;;
+		*) gap='{100,}' ;;
+		esac
+		wait_re "lightweight\.truck $gap""US units\$" &&
+		    wait_for "L6. Required hunting margin" || { end_test; return; }
 		# The table ends after its longest unit, the rule right after.
 		capture | grep -qF "18. Yaw damper constant              761000 in-lb-sec/rad/truck│" ||
 		    bad "$size: the table is not as wide as its content"
