@@ -121,7 +121,7 @@ row_words(const struct td_design *d, int row, char *buf, size_t size)
 		snprintf(buf, size, "%s removed", td_row_key(row));
 		return;
 	}
-	td_row_format(d, row, num);
+	td_row_short(d, row, num);
 	snprintf(buf, size, "%s = %s", td_row_key(row), num);
 }
 
@@ -145,8 +145,11 @@ td_editor_apply(struct td_editor *ed, const struct td_design *nd, int row)
 			    len ? ", " : "; ", what);
 		}
 	}
-	if (n == 0)
+	if (n == 0) {
+		row_words(&ed->d, row, what, sizeof(what));
+		td_editor_msg(ed, 0, "%s, as it was", what);
 		return;
+	}
 	memcpy(ed->d.v, nd->v, sizeof(ed->d.v));
 	memcpy(ed->d.has, nd->has, sizeof(ed->d.has));
 	memcpy(ed->d.lim, nd->lim, sizeof(ed->d.lim));

@@ -9,9 +9,13 @@
 #include "td_tui.h"
 
 #define PLOT_MAXW 500
-#define PLOT_TALL 24
-#define MAP_TALL 60  /* the map reads better nearly square: taller */
-static char plot_buf[MAP_TALL * (PLOT_MAXW * 3 + 1) + 1];
+/* The plot uses the panel's height, up to this many lines and up to 3/5
+ * of its width (a terminal cell is about twice as tall as wide): taller
+ * than that, a plot reads no better and costs more on every keystroke.
+ * The map reads better nearly square, up to MAP_TALL lines. */
+#define PLOT_TALL 200
+#define MAP_TALL 60
+static char plot_buf[PLOT_TALL * (PLOT_MAXW * 3 + 1) + 1];
 static int plot_geo[4] = { -1, -1, 0, 0 };
 static unsigned long plot_frame; /* the frame plot_geo was set in */
 static enum td_units units;      /* of the design shown */
@@ -167,10 +171,14 @@ draw_plot(struct td_editor *ed, const struct td_rect *r)
 	units = ed->d.units;
 	if (w > PLOT_MAXW)
 		w = PLOT_MAXW;
-	/* Taller than this, a plot this narrow reads no better and costs
-	 * more to draw on every keystroke. */
-	if (h > (ed->plot.view == TD_PV_MAP ? MAP_TALL : PLOT_TALL))
-		h = ed->plot.view == TD_PV_MAP ? MAP_TALL : PLOT_TALL;
+	if (h > PLOT_TALL)
+		h = PLOT_TALL;
+	if (ed->plot.view == TD_PV_MAP) {
+		if (h > MAP_TALL)
+			h = MAP_TALL;
+	} else if (h > w * 3 / 5 && w * 3 / 5 >= TD_PLOT_TEXT_MIN_H) {
+		h = w * 3 / 5;
+	}
 	if (w < 1 || h < 0)
 		return;
 	if (ed->plot.view == TD_PV_MODES) {

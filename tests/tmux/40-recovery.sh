@@ -74,7 +74,7 @@ t_recovery_hup_builtin() {
 	SOCKS="$SOCKS $S"
 	start "$RUN"
 	wait_for "Restore unsaved changes of" && keys y &&
-	    wait_for "[modified]" && wait_for " 1. Total car weight                     5 lb"
+	    wait_for "[modified]" && wait_for " 1.!Total car weight                  5 lb"
 	ls "$T/state/truckdyn/"built-in.*.recover >/dev/null 2>&1 &&
 	    bad "the built-in design's recovery file is still there"
 	end_test

@@ -119,7 +119,7 @@ t_recovery_keys_not_swallowed() {
 	start "$RUN lightweight.truck"
 	wait_for "to lateral_spring_rate? (y)es (n)o" || { end_test; return; }
 	keys 7 0 0 0 0 Enter
-	wait_for " 1. Total car weight                 70000 lb" || { end_test; return; }
+	wait_for " 1. Total car weight              70000 lb" || { end_test; return; }
 	[ -n "$(ls "$T/state/truckdyn/"*.recover 2>/dev/null)" ] ||
 	    bad "the recovery file was not kept"
 	keys C-c
@@ -146,7 +146,7 @@ t_recovery_no_state_folder() {
 	SOCKS="$SOCKS $S"
 	start -e XDG_STATE_HOME=/dev/null/state -e TMPDIR="$T/tmp" "$RUN lightweight.truck"
 	wait_for "to car_weight? (y)es (n)o" && keys y &&
-	    wait_for " 1. Total car weight                 70000 lb" || { end_test; return; }
+	    wait_for " 1. Total car weight              70000 lb" || { end_test; return; }
 	keys C-c
 	wait_for "Save changes" && keys n && wait_for "[exit 0]"
 	end_test

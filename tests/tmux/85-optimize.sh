@@ -58,9 +58,9 @@ t_optimize_keys() {
 	new_test optimize-keys
 	start "$RUN"
 	wait_for "built-in" || { end_test; return; }
-	keys F1 PgDn
-	wait_for "O                      optimiser panel: show or hide" &&
-	    wait_for "A                      optimiser: apply the optimum" ||
+	keys F1
+	help_has "O                      optimiser panel: show or hide" &&
+	    help_has "A                      optimiser: apply the optimum" ||
 	    { end_test; return; }
 	keys q
 	tmux -L "$S" resize-window -t t -x 120 -y 40

@@ -121,22 +121,22 @@ t_optional_rows() {
 	start "$RUN lightweight.truck"
 	wait_for "67.437 mph" || { end_test; return; }
 	down 19
-	wait_for "sidebearer_stiffness (KL, lb/in/bearer): optional, not given" &&
-	    wait_for "O2. Side bearer stiffness                – lb/in/b" &&
+	wait_for "sidebearer_stiffness (KL, lb/in per side bearer): optional, not given" &&
+	    wait_for "O2. Side bearer stiffness             – lb/in " &&
 	    keys Enter C-u 400 Enter &&
 	    wait_for "sidebearer_stiffness = 400; sidebearer_spacing = 50" &&
-	    wait_for "16. Yaw spring rate (derived)       500000" &&
-	    keys Down Down && wait_for "O4. Side bearer spacing                 50 in" ||
+	    wait_for "16. Yaw spring rate (derived)    500000" &&
+	    keys Down Down && wait_for "O4. Side bearer spacing              50 in" ||
 	    { end_test; return; }
 	keys u
 	wait_for "Undo: sidebearer_stiffness removed" &&
-	    wait_for "16. Yaw spring rate                 529000" &&
-	    wait_for "O4. Side bearer spacing                  – in" || { end_test; return; }
+	    wait_for "16. Yaw spring rate              529000" &&
+	    wait_for "O4. Side bearer spacing               – in" || { end_test; return; }
 	# the vertical damper: the damped frequency is no longer assumed
 	keys Up Enter C-u 250 Enter
-	wait_for "vertical_damping = 250" && wait_for "O1. Vertical damper constant           250" &&
+	wait_for "vertical_damping = 250" && wait_for "O1. Vertical damper constant        250" &&
 	    keys x && wait_for "vertical_damping removed" &&
-	    wait_for "O1. Vertical damper constant             – lb-sec"
+	    wait_for "O1. Vertical damper constant          – lb·s/in"
 	end_test
 }
 

@@ -105,6 +105,19 @@ wait_gone() {
 	return 1
 }
 
+# wait_re REGEX: polls until a line matches the extended REGEX.
+wait_re() {
+	i=0
+	while [ $i -lt $((TIMEOUT * 20)) ]; do
+		capture | grep -Eq -- "$1" && return 0
+		sleep 0.05
+		i=$((i + 1))
+	done
+	bad "nothing matched /$1/; the screen:"
+	capture | sed 's/^/    | /'
+	return 1
+}
+
 bad() {
 	echo "FAIL: $name: $*"
 	failed_here=1
@@ -145,4 +158,42 @@ down() { # down N
 		keys Down
 		n=$((n - 1))
 	done
+}
+
+# mouse EVENT X Y: a mouse event at cell X, Y (from 0) as a terminal in
+# X10 mouse mode sends it: "click" (a press and a release of button 1),
+# "double" (two clicks), "up" or "down" (the wheel).
+mouse() {
+	case $1 in
+	click|double) b=0 ;;
+	up) b=64 ;;
+	down) b=65 ;;
+	esac
+	cx=$(printf "\\$(printf %o $((33 + $2)))")
+	cy=$(printf "\\$(printf %o $((33 + $3)))")
+	n=1
+	[ "$1" = double ] && n=2
+	while [ $n -gt 0 ]; do
+		keys -l "$(printf '\033[M')$(printf "\\$(printf %o $((32 + b)))")$cx$cy"
+		[ $b = 0 ] && keys -l "$(printf '\033[M#')$cx$cy"
+		n=$((n - 1))
+	done
+}
+
+# help_has TEXT: TEXT is on a page of the help screen open now: PgDn
+# until it shows (at most 12 pages); fails with the screen when not.
+help_has() {
+	want=$1
+	for page in 1 2 3 4 5 6 7 8 9 10 11 12; do
+		i=0
+		while [ $i -lt 10 ]; do
+			capture | grep -qF -- "$want" && return 0
+			sleep 0.05
+			i=$((i + 1))
+		done
+		keys PgDn
+	done
+	bad "'$want' is on no page of the help; the screen:"
+	capture | sed 's/^/    | /'
+	return 1
 }
