@@ -18,13 +18,19 @@
 #include <time.h>
 #include <unistd.h>
 #include <wchar.h>
+#include <sys/ioctl.h>
 
 #include "td_editor.h"
 #include "td_error.h"
 #include "td_tui.h"
 
 /* Set by the signal handlers; the loop acts on them (never the handler). */
-static volatile sig_atomic_t got_signal;
+static volatile sig_atomic_t got_signal, got_winch;
+/* SIGWINCH as ncurses set it up: on_winch calls its handler and then
+ * wakes the poll(), so that a resize that comes during a redraw is drawn
+ * at once instead of at the next key. */
+static struct sigaction nc_winch;
+static int winch_set;
 static int wake_fd[2] = { -1, -1 };
 
 /* The signals that end the editor in order: the loop restores the
@@ -96,6 +102,37 @@ on_signal(int sig)
 		/* A full pipe already wakes the loop. */
 	}
 	errno = e;
+}
+
+static void
+on_winch(int sig)
+{
+	int e = errno;
+
+	if (!(nc_winch.sa_flags & SA_SIGINFO) && nc_winch.sa_handler != SIG_DFL &&
+	    nc_winch.sa_handler != SIG_IGN)
+		nc_winch.sa_handler(sig);
+	got_winch = 1;
+	if (wake_fd[1] >= 0 && write(wake_fd[1], "", 1) < 0) {
+		/* A full pipe already wakes the loop. */
+	}
+	errno = e;
+}
+
+/* A resize that ncurses has no handler of its own for. */
+static int
+resized(void)
+{
+	struct winsize ws;
+
+	if (!got_winch)
+		return 0;
+	got_winch = 0;
+	if (nc_winch.sa_handler != SIG_DFL && nc_winch.sa_handler != SIG_IGN)
+		return 0; /* ncurses's handler: wget_wch gives KEY_RESIZE */
+	if (ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_row && ws.ws_col)
+		resize_term(ws.ws_row, ws.ws_col);
+	return TD_F_REDRAW;
 }
 
 static int
@@ -253,6 +290,7 @@ loop(struct td_editor *ed)
 			return TD_EX_IOERR;
 		if (pfd[1].revents)
 			drain(wake_fd[0]);
+		flags |= resized();
 		/* ncurses may hold keys it has read; take all that wait. */
 		while ((r = wget_wch(stdscr, &ch)) != ERR) {
 			int f = dispatch(ed, r, ch);
@@ -366,6 +404,10 @@ td_tui_run(struct td_design *d, const struct td_tui_options *o)
 		rc = TD_EX_USAGE;
 		goto out;
 	}
+	memset(&sa, 0, sizeof(sa));
+	sa.sa_handler = on_winch;
+	sigemptyset(&sa.sa_mask);
+	winch_set = sigaction(SIGWINCH, &sa, &nc_winch) == 0;
 	if (!getenv("ESCDELAY"))
 		set_escdelay(25);
 	raw();
@@ -402,6 +444,9 @@ out:
 		sigaction(orderly[i], &old[i], NULL);
 	for (size_t i = 0; i < NCRASH; i++)
 		sigaction(crash[i], &oldc[i], NULL);
+	if (winch_set)
+		sigaction(SIGWINCH, &nc_winch, NULL);
+	winch_set = 0;
 	reset_len = 0;
 	close(wake_fd[0]);
 	close(wake_fd[1]);
