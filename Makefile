@@ -55,7 +55,7 @@ UDUNITS_CFLAGS := $(shell $(PKG_CONFIG) --cflags udunits2 2>/dev/null || $(PKG_C
 UDUNITS_LIBS  := $(shell $(PKG_CONFIG) --libs udunits2 2>/dev/null || $(PKG_CONFIG) --libs udunits 2>/dev/null || echo -ludunits2)
 GMP_LIBS      = $(shell $(PKG_CONFIG) --libs gmp 2>/dev/null || echo -lgmp)
 # What every program linked with the library needs.
-LIB_LIBS = $(UDUNITS_LIBS) $(NLOPT_LIBS) $(GSL_LIBS) -lm
+LIB_LIBS = $(UDUNITS_LIBS) $(NLOPT_LIBS) $(GSL_LIBS) -lquadmath -lm
 
 # The library: physics, parameters, presets, reports.  No curses here.
 LIB_SRC = src/error.c src/params.c src/num.c src/num_format.c src/poly.c src/physics.c \

@@ -13,6 +13,7 @@
 #include <stddef.h>
 
 #include "td_num.h"
+#include "td_xreal.h"
 
 /* A decimal number: value = d[0].d[1]d[2]...d[n-1] x 10^e, with d[0]
  * not '0' and no trailing zero digits; n == 0 is zero. */
@@ -27,7 +28,7 @@ struct td_decimal {
 /* The shortest digits that read back as x (x finite). */
 void td_decimal_of(double x, struct td_decimal *dec);
 /* nd (1..36) correctly rounded digits of x (x finite). */
-void td_decimal_of_ld(long double x, int nd, struct td_decimal *dec);
+void td_decimal_of_x(td_xreal x, int nd, struct td_decimal *dec);
 /* Rounds to at most p significant digits (half away from zero). */
 void td_decimal_round(struct td_decimal *dec, int p);
 /* Rounds to k digits after the decimal point (k may be negative). */

@@ -4,15 +4,18 @@
  * Conversions use the exact definitions: 1 in = 25.4 mm, 1 lb = 0.45359237
  * kg (a weight becomes a mass), 1 lbf = 4.4482216152605 N, 1 mph =
  * 1.609344 km/h.  Each factor is held as a ratio of integers and a power
- * of ten, applied in long double, so that a converted value is the
- * correctly rounded double of the exact product (within 1 ulp on any
- * platform whose long double has at least 64 bits of mantissa).  The
+ * of ten, applied in binary128 (td_xreal, 113 bits, in software), so that
+ * a converted value is the correctly rounded double of the exact product
+ * but for a relative 2^-110 or so, the same on every machine and under
+ * valgrind, which computes x87 long double in double precision.  The
  * model's g = 386 in/s^2 stays as it is, so results do not depend on the
  * units chosen. */
 #ifndef TD_UNITS_H
 #define TD_UNITS_H
 
 #include <stddef.h>
+
+#include "td_xreal.h"
 
 enum td_units { TD_UNITS_US, TD_UNITS_SI };
 
@@ -36,15 +39,18 @@ enum td_dim {
 #define TD_IN_MM 25.4
 
 /* An exact factor: num / den * 10^e10, with num and den integers held
- * exactly (or, for an angle in degrees, pi to long double precision). */
+ * exactly (or, for an angle in degrees, pi to 107 bits). */
 struct td_xfactor {
-	long double num, den;
+	td_xreal num, den;
 	int e10;
 };
 
-/* x * f, and x / f, in long double. */
-long double td_xscale(long double x, const struct td_xfactor *f);
-long double td_xscale_inv(long double x, const struct td_xfactor *f);
+/* x * f, and x / f, in td_xreal. */
+td_xreal td_xscale(td_xreal x, const struct td_xfactor *f);
+td_xreal td_xscale_inv(td_xreal x, const struct td_xfactor *f);
+/* The decimal text s (in the C locale's form) as a td_xreal, correctly
+ * rounded. */
+td_xreal td_xreal_read(const char *s);
 /* a * b, and a / b. */
 struct td_xfactor td_xmul(const struct td_xfactor *a, const struct td_xfactor *b);
 struct td_xfactor td_xdiv(const struct td_xfactor *a, const struct td_xfactor *b);
@@ -60,7 +66,7 @@ double td_dim_factor(enum td_dim dim);
 const char *td_dim_examples(enum td_dim dim);
 
 /* Reads the decimal number text[0..len) (checked already by
- * td_num_parse) and multiplies it by f, exactly as far as long double
+ * td_num_parse) and multiplies it by f, exactly as far as td_xreal
  * goes: "711.2" mm is 28 in, not 28.000000000000004.  Returns the
  * td_num_parse status, or TD_NUM_OVERFLOW (2) / TD_NUM_UNDERFLOW when
  * the product leaves the range of a double. */
@@ -87,8 +93,8 @@ int td_unit_lookup(const char *s, size_t len, enum td_dim *dim,
 
 /* The shortest decimal text of the value us (thesis units) in units u
  * that reads back through td_units_read as exactly us.  buf holds
- * TD_NUM_BUF (32) bytes.  Returns 1 when such a text exists (always, with
- * a 64-bit long double); else writes the nearest and returns 0. */
+ * TD_NUM_BUF (32) bytes.  Returns 1 when such a text exists (always, as
+ * far as is known); else writes the nearest and returns 0. */
 int td_format_in(double us, enum td_dim dim, enum td_units u, char *buf);
 
 /* What a unit typed after a number means for a key. */

@@ -69,7 +69,7 @@ td_decimal_of(double x, struct td_decimal *dec)
 }
 
 void
-td_decimal_of_ld(long double x, int nd, struct td_decimal *dec)
+td_decimal_of_x(td_xreal x, int nd, struct td_decimal *dec)
 {
 	char buf[64];
 	locale_t c = td_c_locale(), old = c ? uselocale(c) : (locale_t)0;
@@ -78,7 +78,7 @@ td_decimal_of_ld(long double x, int nd, struct td_decimal *dec)
 		nd = 1;
 	if (nd > 36)
 		nd = 36;
-	snprintf(buf, sizeof(buf), "%.*Le", nd - 1, x);
+	quadmath_snprintf(buf, sizeof(buf), "%.*Qe", nd - 1, x);
 	if (c)
 		uselocale(old);
 	decimal_parse(buf, dec);

@@ -22,11 +22,12 @@
 
 enum { Q_F, Q_M, Q_L, Q_T, Q_A, NQ }; /* force, mass, length, time, angle */
 
-#define PI_L 3.141592653589793238462643383279502884L
+/* pi as the sum of two doubles, to 107 bits */
+#define PI_X ((td_xreal)0x1.921fb54442d18p+1 + (td_xreal)0x1.1a62633145c07p-53)
 #define X_LBF { 44482216152605, 1, -13 } /* 4.4482216152605 N */
 
-/* The units a factor may be made of, each exact (degrees: pi to long
- * double precision); SI prefixes add the powers of ten. */
+/* The units a factor may be made of, each exact (degrees: pi to 107
+ * bits); SI prefixes add the powers of ten. */
 static const struct atom {
 	int q;
 	struct td_xfactor f;
@@ -46,7 +47,7 @@ static const struct atom {
 	{ Q_T, { 60, 1, 0 }, 0 },                /* min */
 	{ Q_T, { 3600, 1, 0 }, 0 },              /* h */
 	{ Q_A, { 1, 1, 0 }, 0 },                 /* rad */
-	{ Q_A, { PI_L, 180, 0 }, 0 },            /* degree */
+	{ Q_A, { PI_X, 180, 0 }, 0 },            /* degree */
 };
 #define NATOM (sizeof(atoms) / sizeof(atoms[0]))
 
@@ -102,14 +103,14 @@ ud_init(void)
 static int
 snap(double f, const struct td_xfactor *cand, struct td_xfactor *out)
 {
-	long double q = f / td_xscale(1, cand), r;
+	td_xreal q = f / td_xscale(1, cand), r;
 	struct td_xfactor p = { 1, 1, 0 };
 
 	if (!(q > 0) || !isfinite((double)q))
 		return 0;
-	p.e10 = -(int)lroundl(log10l(q));
+	p.e10 = -(int)lround(log10((double)q));
 	r = td_xscale(q, &p);
-	if (fabsl(r - 1) > 1e-12L)
+	if (!((double)(r - 1) <= 1e-12 && (double)(r - 1) >= -1e-12))
 		return 0;
 	*out = *cand;
 	out->e10 -= p.e10;

@@ -15,7 +15,7 @@
 #define X_LB { 45359237, 1, -8 }                     /* 0.45359237 kg */
 #define X_IN { 254, 1, -4 }                          /* 0.0254 m */
 #define X_LBF_PER_IN { 44482216152605, 254, -9 }     /* 4.4482216152605 N / 0.0254 m */
-#define X_LBF_IN { 11298482902761670.0L, 1, -17 }    /* 4.4482216152605 N * 0.0254 m */
+#define X_LBF_IN { 11298482902761670, 1, -17 }       /* 4.4482216152605 N * 0.0254 m */
 static const struct {
 	const char *us, *si, *what, *examples;
 	struct td_xfactor us_si, si_si;
@@ -72,34 +72,54 @@ static const struct {
 	{ "ft", TD_DIM_FEET, TD_UNITS_US }, { "m", TD_DIM_FEET, TD_UNITS_SI },
 };
 
-/* 10^n, n >= 0: exact up to 10^27 (5^27 < 2^64). */
-static long double
-pow10_ld(int n)
+/* 10^n = 5^n * 2^n, n >= 0: exact up to 10^27 (5^27 < 2^63). */
+#define P10(five, n) ((td_xreal)(five##ULL) * (td_xreal)(1ULL << (n)))
+static td_xreal
+pow10_x(int n)
 {
-	static const long double p[] = {
-		1e0L, 1e1L, 1e2L, 1e3L, 1e4L, 1e5L, 1e6L, 1e7L, 1e8L, 1e9L,
-		1e10L, 1e11L, 1e12L, 1e13L, 1e14L, 1e15L, 1e16L, 1e17L, 1e18L,
-		1e19L, 1e20L, 1e21L, 1e22L, 1e23L, 1e24L, 1e25L, 1e26L, 1e27L
+	static const td_xreal p[] = {
+		P10(1, 0), P10(5, 1), P10(25, 2), P10(125, 3), P10(625, 4),
+		P10(3125, 5), P10(15625, 6), P10(78125, 7), P10(390625, 8),
+		P10(1953125, 9), P10(9765625, 10), P10(48828125, 11),
+		P10(244140625, 12), P10(1220703125, 13), P10(6103515625, 14),
+		P10(30517578125, 15), P10(152587890625, 16),
+		P10(762939453125, 17), P10(3814697265625, 18),
+		P10(19073486328125, 19), P10(95367431640625, 20),
+		P10(476837158203125, 21), P10(2384185791015625, 22),
+		P10(11920928955078125, 23), P10(59604644775390625, 24),
+		P10(298023223876953125, 25), P10(1490116119384765625, 26),
+		P10(7450580596923828125, 27)
 	};
-	long double r = 1;
+	td_xreal r = 1;
 
 	for (; n > 27; n -= 27)
 		r *= p[27];
 	return r * p[n];
 }
 
-long double
-td_xscale(long double x, const struct td_xfactor *f)
+td_xreal
+td_xscale(td_xreal x, const struct td_xfactor *f)
 {
-	long double r = x * f->num / f->den;
-	return f->e10 >= 0 ? r * pow10_ld(f->e10) : r / pow10_ld(-f->e10);
+	td_xreal r = x * f->num / f->den;
+	return f->e10 >= 0 ? r * pow10_x(f->e10) : r / pow10_x(-f->e10);
 }
 
-long double
-td_xscale_inv(long double x, const struct td_xfactor *f)
+td_xreal
+td_xscale_inv(td_xreal x, const struct td_xfactor *f)
 {
-	long double r = x * f->den / f->num;
-	return f->e10 >= 0 ? r / pow10_ld(f->e10) : r * pow10_ld(-f->e10);
+	td_xreal r = x * f->den / f->num;
+	return f->e10 >= 0 ? r / pow10_x(f->e10) : r * pow10_x(-f->e10);
+}
+
+td_xreal
+td_xreal_read(const char *s)
+{
+	locale_t c = td_c_locale(), old = c ? uselocale(c) : (locale_t)0;
+	td_xreal x = strtoflt128(s, NULL);
+
+	if (c)
+		uselocale(old);
+	return x;
 }
 
 struct td_xfactor
@@ -195,9 +215,8 @@ int
 td_xread(const char *text, size_t len, const struct td_xfactor *f, double *out)
 {
 	char buf[512];
-	locale_t c, old;
 	enum td_num_status st;
-	long double x, y;
+	td_xreal x, y;
 	double d;
 
 	st = td_num_parse(text, len, &d);
@@ -207,11 +226,7 @@ td_xread(const char *text, size_t len, const struct td_xfactor *f, double *out)
 		return TD_NUM_TOOLONG;
 	memcpy(buf, text, len);
 	buf[len] = '\0';
-	c = td_c_locale();
-	old = c ? uselocale(c) : (locale_t)0;
-	x = strtold(buf, NULL);
-	if (c)
-		uselocale(old);
+	x = td_xreal_read(buf);
 	y = td_xscale(x, f);
 	d = (double)y;
 	if (!isfinite(d))
@@ -297,7 +312,7 @@ td_format_in(double us, enum td_dim dim, enum td_units u, char *buf)
 	 * back as us: "711.2" for 28 in, 17 or so digits for a value that
 	 * came from US units. */
 	f = us_to_si(dim);
-	td_decimal_of_ld(td_xscale(us, &f), 21, &d21);
+	td_decimal_of_x(td_xscale(us, &f), 21, &d21);
 	for (int p = 1; p <= 21; p++) {
 		double back;
 		size_t len;

@@ -249,7 +249,7 @@ random_decimal(char *buf, size_t size)
 
 /* Every accepted unit, through td_unit_parse and td_xread, against
  * decimal * factor in exact arithmetic: within 1 ulp (in fact, correctly
- * rounded but for long double's 2^-63 or so). */
+ * rounded but for binary128's 2^-110 or so). */
 static void
 test_parse_exact(void **state)
 {
@@ -282,12 +282,12 @@ test_parse_exact(void **state)
 				double e = ulps(v, x);
 				if (e > worst)
 					worst = e;
-				if (e > 0.51)
+				if (e > 0.5 + 1e-9)
 					fail_msg("%s %s: %.3g ulp", text, units[i].unit, e);
 			}
 		}
 	}
-	assert_true(worst <= 1); /* the requirement; the loop asked for 0.51 */
+	assert_true(worst <= 1); /* the requirement; the loop asked for 0.5 */
 	mpq_clear(f);
 	mpq_clear(x);
 }
