@@ -35,6 +35,17 @@ cli_usage_error(const char *fmt, ...)
 	exit(TD_EX_USAGE);
 }
 
+void
+cli_arg_status(int rc, const char *msg)
+{
+	if (rc == TD_EX_USAGE)
+		cli_usage_error("%s", msg);
+	if (rc != 0) {
+		fprintf(stderr, "%s: %s\n", cli_progname, msg);
+		exit(rc);
+	}
+}
+
 const char *
 cli_shown(const char *arg)
 {
@@ -149,12 +160,7 @@ cli_load_design(const struct options *o, struct td_design *d, char *source,
 		int id, rc;
 		double v;
 		rc = td_arg_set_in(o->sets[i], o->units, &id, &v, msg, sizeof(msg));
-		if (rc == TD_EX_USAGE)
-			cli_usage_error("%s", msg);
-		if (rc != 0) {
-			fprintf(stderr, "%s: %s\n", cli_progname, msg);
-			exit(rc);
-		}
+		cli_arg_status(rc, msg);
 		td_design_set(d, id, v);
 	}
 	if (o->name)

@@ -142,6 +142,10 @@ extern const char *cli_progname;
 /* Prints "truckdyn: MESSAGE" and a hint, and exits with 64. */
 void cli_usage_error(const char *fmt, ...)
 	__attribute__((format(printf, 1, 2), noreturn));
+/* The status of an argument's parse: 0 returns; a usage error (64)
+ * exits as cli_usage_error does; bad data (65 and the like) exits with
+ * rc after "truckdyn: MESSAGE". */
+void cli_arg_status(int rc, const char *msg);
 /* arg from the command line, safe to show in a message (td_safe_text),
  * at most 80 bytes of it; one of four buffers in turn. */
 const char *cli_shown(const char *arg);

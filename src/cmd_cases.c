@@ -17,12 +17,7 @@ cli_apply_cases(const struct options *o, struct td_design *d)
 	for (int i = 0; i < o->ncase_lines; i++) {
 		int rc = td_cases_arg(&d->cases, o->case_lines[i], o->units, msg,
 		    sizeof(msg));
-		if (rc == TD_EX_USAGE)
-			cli_usage_error("%s", msg);
-		if (rc != 0) {
-			fprintf(stderr, "%s: %s\n", cli_progname, msg);
-			exit(rc);
-		}
+		cli_arg_status(rc, msg);
 	}
 }
 

@@ -162,6 +162,41 @@ offered(const struct table *t, size_t i, int before_mode, char *buf,
 			    n ? " " : "", cli_options[o].name);
 }
 
+/* The cases of an option's or a mode's argument, as $mode:$opt
+ * patterns, each written by the shell's value(): --format first, by
+ * mode (each writes its own formats), then the options, then the modes. */
+static void
+arguments(const struct table *t, void (*value)(const char *pattern,
+    enum kind k, const char *arg, const struct cli_mode *m))
+{
+	char sp[128];
+
+	for (size_t i = 0; i < t->n; i++) {
+		const struct cli_mode *m = t->mode[i];
+		char pre[64];
+		if (!(t->takes[i] & CLI_OPT(CLI_O_FORMAT)))
+			continue;
+		snprintf(pre, sizeof(pre), "%s:", mode_word(m));
+		spell(pre, "format", NULL, cli_options[CLI_O_FORMAT].letter, "|",
+		    sp, sizeof(sp));
+		value(sp, K_FORMAT, NULL, m);
+	}
+	for (int o = 0; o < CLI_NOPT; o++) {
+		const struct cli_option *opt = &cli_options[o];
+		if (o == CLI_O_FORMAT)
+			continue;
+		spell("*:", opt->name, opt->alias, opt->letter, "|", sp, sizeof(sp));
+		value(sp, kind_of(opt->arg), opt->arg, NULL);
+	}
+	for (size_t i = 0; i < t->n; i++) {
+		const struct cli_mode *m = t->mode[i];
+		if (!m->name)
+			continue;
+		spell("*:", m->name, NULL, m->letter, "|", sp, sizeof(sp));
+		value(sp, kind_of(m->arg), m->arg, m);
+	}
+}
+
 /* ---- bash ---- */
 
 static void
@@ -241,31 +276,7 @@ print_bash(const struct table *t)
 	    "\tfi\n"
 	    "\t# the argument of an option, or of a mode\n"
 	    "\tcase $mode:$opt in\n");
-	/* --format first, by mode: each writes its own formats */
-	for (size_t i = 0; i < t->n; i++) {
-		const struct cli_mode *m = t->mode[i];
-		char pre[64];
-		if (!(t->takes[i] & CLI_OPT(CLI_O_FORMAT)))
-			continue;
-		snprintf(pre, sizeof(pre), "%s:", mode_word(m));
-		spell(pre, "format", NULL, cli_options[CLI_O_FORMAT].letter, "|",
-		    sp, sizeof(sp));
-		bash_value(sp, K_FORMAT, NULL, m);
-	}
-	for (int o = 0; o < CLI_NOPT; o++) {
-		const struct cli_option *opt = &cli_options[o];
-		if (o == CLI_O_FORMAT)
-			continue;
-		spell("*:", opt->name, opt->alias, opt->letter, "|", sp, sizeof(sp));
-		bash_value(sp, kind_of(opt->arg), opt->arg, NULL);
-	}
-	for (size_t i = 0; i < t->n; i++) {
-		const struct cli_mode *m = t->mode[i];
-		if (!m->name)
-			continue;
-		spell("*:", m->name, NULL, m->letter, "|", sp, sizeof(sp));
-		bash_value(sp, kind_of(m->arg), m->arg, m);
-	}
+	arguments(t, bash_value);
 	/* an option that takes an argument this script cannot guess */
 	printf("\t*:--step|*:--locus)\n\t\treturn ;;\n"
 	    "\tesac\n"
@@ -341,29 +352,7 @@ print_zsh(const struct table *t)
 	printf("\t\tesac\n"
 	    "\tdone\n"
 	    "\tcase $mode:$prev in\n");
-	for (size_t i = 0; i < t->n; i++) {
-		char pre[64];
-		if (!(t->takes[i] & CLI_OPT(CLI_O_FORMAT)))
-			continue;
-		snprintf(pre, sizeof(pre), "%s:", mode_word(t->mode[i]));
-		spell(pre, "format", NULL, cli_options[CLI_O_FORMAT].letter, "|",
-		    sp, sizeof(sp));
-		zsh_value(sp, K_FORMAT, NULL, t->mode[i]);
-	}
-	for (int o = 0; o < CLI_NOPT; o++) {
-		const struct cli_option *opt = &cli_options[o];
-		if (o == CLI_O_FORMAT)
-			continue;
-		spell("*:", opt->name, opt->alias, opt->letter, "|", sp, sizeof(sp));
-		zsh_value(sp, kind_of(opt->arg), opt->arg, NULL);
-	}
-	for (size_t i = 0; i < t->n; i++) {
-		const struct cli_mode *m = t->mode[i];
-		if (!m->name)
-			continue;
-		spell("*:", m->name, NULL, m->letter, "|", sp, sizeof(sp));
-		zsh_value(sp, kind_of(m->arg), m->arg, m);
-	}
+	arguments(t, zsh_value);
 	printf("\t(*:--step|*:--locus)\n\t\treturn ;;\n"
 	    "\tesac\n"
 	    "\tif [[ $cur == -* ]]; then\n"

@@ -11,18 +11,6 @@
 
 #include "cli.h"
 
-/* A usage error (64) exits; bad data (65) too, with its message. */
-static void
-check_arg(int rc, const char *msg)
-{
-	if (rc == TD_EX_USAGE)
-		cli_usage_error("%s", msg);
-	if (rc != 0) {
-		fprintf(stderr, "%s: %s\n", cli_progname, msg);
-		exit(rc);
-	}
-}
-
 static int
 run_tolerance(const struct options *o)
 {
@@ -34,12 +22,12 @@ run_tolerance(const struct options *o)
 
 	td_tol_init(&spec);
 	for (int i = 0; i < o->nargs; i++)
-		check_arg(td_tol_arg(&spec, o->args[i], msg, sizeof(msg)), msg);
+		cli_arg_status(td_tol_arg(&spec, o->args[i], msg, sizeof(msg)), msg);
 	if (o->samples)
-		check_arg(td_tol_samples_arg(&spec, o->samples, msg, sizeof(msg)),
+		cli_arg_status(td_tol_samples_arg(&spec, o->samples, msg, sizeof(msg)),
 		    msg);
 	if (o->seed)
-		check_arg(td_tol_seed_arg(&spec, o->seed, msg, sizeof(msg)), msg);
+		cli_arg_status(td_tol_seed_arg(&spec, o->seed, msg, sizeof(msg)), msg);
 	cli_load_design(o, &d, source, sizeof(source));
 	cli_apply_cases(o, &d);
 	for (int t = 0; t < spec.n; t++)

@@ -105,7 +105,7 @@ draw_modes(struct td_editor *ed, int x, int y, int y1, int w)
 }
 
 /* Lines of text from buf (td_plot_text, td_map_text) from line y, at
- * most h of them. */
+ * most h of them: the plot's area, where a click is the plot's. */
 static void
 put_lines(const char *buf, int y, int x, int w, int h)
 {
@@ -122,6 +122,10 @@ put_lines(const char *buf, int y, int x, int w, int h)
 		td_tui_put(y + k, x, w, row, TD_R_NORMAL, 0);
 		line = nl ? nl + 1 : line + n;
 	}
+	plot_geo[0] = y;
+	plot_geo[1] = x;
+	plot_geo[2] = w;
+	plot_geo[3] = h;
 }
 
 /* The map view: the design map over two inputs, one braille dot a grid
@@ -149,10 +153,6 @@ draw_map(struct td_editor *ed, int x, int y0, int w, int h)
 		return;
 	}
 	put_lines(plot_buf, y0 + 1, x, w, h);
-	plot_geo[0] = y0 + 1;
-	plot_geo[1] = x;
-	plot_geo[2] = w;
-	plot_geo[3] = h;
 }
 
 /* The plot panel in lines y0..y1-1 from column x, w wide: a title (the
@@ -210,10 +210,6 @@ draw_plot(struct td_editor *ed, const struct td_rect *r)
 		return;
 	}
 	put_lines(plot_buf, y0 + 1, x, w, h);
-	plot_geo[0] = y0 + 1;
-	plot_geo[1] = x;
-	plot_geo[2] = w;
-	plot_geo[3] = h;
 }
 
 /* Beside the results when wide, else under a shorter table; it wants a
