@@ -96,10 +96,9 @@ static const char *
 process_tag(void)
 {
 	static char tag[48];
-	static time_t started;
 
 	if (!tag[0]) {
-		started = time(NULL);
+		time_t started = time(NULL);
 		snprintf(tag, sizeof(tag), "%ld-%lld", (long)getpid(),
 		    (long long)started);
 	}

@@ -81,7 +81,8 @@ prepare_crash_reset(void)
 	for (size_t i = 0; i < sizeof(caps) / sizeof(caps[0]); i++) {
 		const char *v = tigetstr(caps[i]);
 		size_t l;
-		if (!v || v == (char *)-1)
+		/* terminfo's "not a string capability" is (char *)-1 */
+		if (!v || v == (char *)-1) // NOLINT(performance-no-int-to-ptr)
 			continue;
 		l = strlen(v);
 		if (reset_len + l < sizeof(reset_seq)) {
