@@ -423,11 +423,12 @@ td_tui_run(struct td_design *d, const struct td_tui_options *o)
 	td_tui_theme(&lk);
 	prepare_crash_reset();
 	if (lk.mouse) {
-		mousemask(BUTTON1_PRESSED | BUTTON1_CLICKED | BUTTON4_PRESSED
-#ifdef BUTTON5_PRESSED
-		    | BUTTON5_PRESSED
-#endif
-		    , NULL);
+		/* Every event, though dispatch() acts on a few: ncurses throws
+		 * an event outside the mask away and then waits in a blocking
+		 * read() for the next key, so a release (one that follows no
+		 * press reads as a position report) would hold back the frame
+		 * of the click before it until another key. */
+		mousemask(ALL_MOUSE_EVENTS | REPORT_MOUSE_POSITION, NULL);
 		mouseinterval(0);
 	}
 
