@@ -204,7 +204,11 @@ dispatch(struct td_editor *ed, int r, wint_t ch)
 #endif
 		if (ev.bstate & (BUTTON1_PRESSED | BUTTON1_CLICKED))
 			return td_tui_mouse(ed, ev.y, ev.x, 0, ms);
-		return 0;
+		/* Clicks that came together, merged by ncurses: a double click. */
+		if (ev.bstate & (BUTTON1_DOUBLE_CLICKED | BUTTON1_TRIPLE_CLICKED))
+			return td_tui_mouse(ed, ev.y, ev.x, 0, ms) |
+			    td_tui_mouse(ed, ev.y, ev.x, 0, ms);
+		return 0; /* a release, another button, a position */
 	}
 	if ((k = translate(r, ch)) < 0)
 		return 0;

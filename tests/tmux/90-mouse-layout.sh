@@ -34,6 +34,25 @@ t_mouse() {
 	end_test
 }
 
+# A double click whose four reports arrive at once (ncurses merges them
+# into one double-click event) edits the row as one that arrives report
+# by report does; a release on its own is taken and dropped.
+t_mouse_burst() {
+	new_test mouse-burst
+	start "$RUN lightweight.truck"
+	wait_for "67.437 mph" || { end_test; return; }
+	press="$(printf '\033[M +*')" release="$(printf '\033[M#+*')"
+	keys -l "$press$release$press$release"
+	wait_for "wheel_diameter (d, in)" && wait_for "Enter Commit" ||
+	    { end_test; return; }
+	keys Escape
+	wait_gone "Enter Commit" || { end_test; return; }
+	keys -l "$release"
+	down 1
+	wait_for "track_gauge (2a, in)"
+	end_test
+}
+
 # The spring and damper rows show their units in full or in a short form
 # (never cut with …), the info line says "per truck"; the key bar ends
 # with F1 Help and has p Plot and S Save as at 80 columns; rows below are
@@ -123,6 +142,7 @@ t_layout_60() {
 }
 
 t_mouse
+t_mouse_burst
 t_layout_80
 t_layout_wide
 t_layout_60
