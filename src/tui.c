@@ -204,10 +204,12 @@ dispatch(struct td_editor *ed, int r, wint_t ch)
 #endif
 		if (ev.bstate & (BUTTON1_PRESSED | BUTTON1_CLICKED))
 			return td_tui_mouse(ed, ev.y, ev.x, 0, ms);
-		/* Clicks that came together, merged by ncurses: a double click. */
-		if (ev.bstate & (BUTTON1_DOUBLE_CLICKED | BUTTON1_TRIPLE_CLICKED))
-			return td_tui_mouse(ed, ev.y, ev.x, 0, ms) |
-			    td_tui_mouse(ed, ev.y, ev.x, 0, ms);
+		/* Clicks that came together, merged by ncurses: a double click,
+		 * the first click and then the second. */
+		if (ev.bstate & (BUTTON1_DOUBLE_CLICKED | BUTTON1_TRIPLE_CLICKED)) {
+			int first = td_tui_mouse(ed, ev.y, ev.x, 0, ms);
+			return first | td_tui_mouse(ed, ev.y, ev.x, 0, ms);
+		}
 		return 0; /* a release, another button, a position */
 	}
 	if ((k = translate(r, ch)) < 0)
