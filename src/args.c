@@ -27,7 +27,10 @@ td_unknown_key_msg(const char *what, const char *key, size_t len, char *msg,
 
 	td_safe_text(k, sizeof(k), key, len, 60);
 	hint = td_param_suggest(k);
-	if (hint)
+	if (td_input_findn(key, len) >= TD_NPARAM)
+		snprintf(msg, size, "%s'%s' is an optional input: only the 18 "
+		    "inputs of Table 1 are taken here", what, k);
+	else if (hint)
 		snprintf(msg, size, "%sunknown key '%s'; did you mean '%s'?", what,
 		    k, hint);
 	else

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "td_args.h"
 #include "td_error.h"
 #include "td_num.h"
 #include "td_optimize.h"
@@ -61,6 +62,9 @@ td_opt_parse_objective(const char *arg, struct td_opt_objective *o,
 		o->kind = TD_OPT_RESULT;
 		o->id = id;
 		o->sense = TD_OPT_MAX;
+	} else if (td_input_findn(arg, len) >= 0) {
+		td_unknown_key_msg("--optimize: ", arg, len, msg, size);
+		return TD_EX_USAGE;
 	} else {
 		char names[512], key[64];
 		const char *near;
@@ -100,13 +104,7 @@ td_opt_parse_vary(const char *arg, enum td_units bare, struct td_opt_var *v,
 	}
 	id = td_param_findn(arg, (size_t)(eq - arg));
 	if (id < 0) {
-		char key[64];
-		const char *near;
-		snprintf(key, sizeof(key), "%.*s",
-		    (int)((size_t)(eq - arg) < 60 ? eq - arg : 60), arg);
-		near = td_param_suggest(key);
-		snprintf(msg, size, "--vary: unknown input '%s'%s%s%s", key,
-		    near ? " (did you mean " : "", near ? near : "", near ? "?)" : "");
+		td_unknown_key_msg("--vary: ", arg, (size_t)(eq - arg), msg, size);
 		return TD_EX_USAGE;
 	}
 	v->id = id;

@@ -54,8 +54,8 @@ fuzz_set(const char *arg, size_t msize)
 
 	msg_init(&b, msize);
 	rc = td_arg_set(arg, &id, &v, b.m, b.size);
-	if (rc == 0) {
-		if (id < 0 || id >= TD_NPARAM || !isfinite(v))
+	if (rc == 0) { /* any input: the 18 or an optional one */
+		if (id < 0 || id >= TD_NINPUT || !isfinite(v))
 			abort();
 		if (td_param_check(id, v, why, sizeof(why)) != 0)
 			abort();
