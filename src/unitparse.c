@@ -13,6 +13,7 @@
  * so it is read only when a value carries a unit that is not the key's
  * own: files truckdyn writes, and bare numbers, never need it. */
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -75,6 +76,10 @@ static const struct family {
 };
 #define NFAM (sizeof(fams) / sizeof(fams[0]))
 
+/* UDUNITS-2 is not reentrant (its parser is a flex scanner with global
+ * state), and --table reads rows on several threads: every use of it,
+ * the database's first reading included, holds ud_lock. */
+static pthread_mutex_t ud_lock = PTHREAD_MUTEX_INITIALIZER;
 static ut_system *sys;
 static ut_unit *canon[NFAM];
 static int tried;
@@ -315,7 +320,7 @@ td_unit_parse(const char *text, size_t len, enum td_dim dim, const char *key,
 	const char *qual, *kqual;
 	size_t ulen = len, llen, slen;
 	ut_unit *u;
-	int found = -1, us = 0;
+	int found = -1, us = 0, nodb = 0;
 	struct td_xfactor f;
 	const char *what = NULL;
 
@@ -347,12 +352,20 @@ td_unit_parse(const char *text, size_t len, enum td_dim dim, const char *key,
 		g->system = TD_UNITS_SI;
 		return 0;
 	}
-	if (ulen == 0 || to_udunits(text, ulen, ud, sizeof(ud)) != 0 ||
-	    ud_init() != 0 || !(u = ut_parse(sys, ud, UT_UTF8))) {
+	u = NULL;
+	if (ulen > 0 && to_udunits(text, ulen, ud, sizeof(ud)) == 0) {
+		pthread_mutex_lock(&ud_lock);
+		nodb = ud_init() != 0;
+		if (!nodb)
+			u = ut_parse(sys, ud, UT_UTF8);
+		if (!u)
+			pthread_mutex_unlock(&ud_lock);
+	}
+	if (!u) {
 		snprintf(why, size, "unknown unit '%.*s'%s; %s takes %s",
 		    (int)(len > 40 ? 40 : len), text,
-		    tried && !sys ? " (the UDUNITS-2 unit database cannot be read)" :
-		    "", key, td_dim_examples(dim));
+		    nodb ? " (the UDUNITS-2 unit database cannot be read)" : "",
+		    key, td_dim_examples(dim));
 		return -1;
 	}
 	for (size_t i = 0; i < NFAM && found < 0; i++) {
@@ -377,6 +390,7 @@ td_unit_parse(const char *text, size_t len, enum td_dim dim, const char *key,
 			if (ut_are_convertible(u, canon[i]))
 				what = td_dim_what(fams[i].dim);
 	ut_free(u);
+	pthread_mutex_unlock(&ud_lock);
 	if (found < 0) {
 		const char *dw = td_dim_what(dim);
 		int n;

@@ -83,6 +83,19 @@ for jobs in 1 2 3; do
 	cmp -s "$T/out" "$T/all.csv" && cmp -s "$T/err" "$SRC/tests/data/designs.err" && ok ||
 	    bad "--table --jobs $jobs differs"
 done
+# Cells with units that UDUNITS-2 parses (not reentrant) on several
+# threads at once: every row read, the same bytes as on one thread.
+awk 'BEGIN { print "car_weight,truck_weight,lateral_spring_rate"
+	for (i = 0; i < 20000; i++)
+		printf "%d kg,12000,%d kN/m\n", 32000 + i % 100, 300 + i % 200 }' >"$T/units.csv"
+run --table "$T/units.csv" --jobs 1
+cp "$T/out" "$T/units1.csv"
+for jobs in 2 4; do
+	run --table "$T/units.csv" --jobs $jobs
+	check "--table --jobs $jobs, units in the cells" 0
+	cmp -s "$T/out" "$T/units1.csv" && [ "$(wc -l <"$T/out")" = 20001 ] && ok ||
+	    bad "--table --jobs $jobs with units in the cells differs from one job"
+done
 run --sweep coning_ratio=-0.01:0.2:211 --jobs 1
 same_as "--sweep --jobs 1" "$T/out" "$SRC/tests/data/sweep-errors.out"
 run --table - --jobs 0
