@@ -287,9 +287,11 @@ check_state(struct td_editor *ed, int flags)
 		if (ed->mode != TD_ED_EDIT || s != &ed->pd)
 			abort();
 		check_design(s);
+		/* Only the row typed in differs, and what an optional input
+		 * typed in derives (a side bearer: the yaw spring rate). */
 		for (int i = 0; i < TD_NPARAM; i++)
-			if (i != ed->row && memcmp(&s->v[i], &ed->d.v[i],
-			    sizeof(double)) != 0)
+			if (i != ed->row && !td_input_derived(s, i) &&
+			    memcmp(&s->v[i], &ed->d.v[i], sizeof(double)) != 0)
 				abort();
 		check_results(s, r);
 	} else if (r != &ed->r || td_editor_shown(ed) != &ed->d) {
