@@ -52,17 +52,27 @@ input_exact(const struct td_design *shown, int id, double v, char *buf)
 	td_format_in(v, td_params[id].dim, shown->units, buf);
 }
 
+/* The objective's name, and its value before and after, as reports show
+ * them; each buffer holds OBJ_TEXT bytes. */
+#define OBJ_TEXT 96
+static void
+objective_texts(const struct td_opt_problem *p, const struct td_opt_result *res,
+    enum td_units u, char *obj, char *from, char *to)
+{
+	td_opt_objective_text(&p->obj, u, obj, OBJ_TEXT);
+	td_opt_value_report(&p->obj, res->obj_old, u, from, OBJ_TEXT);
+	td_opt_value_report(&p->obj, res->obj_new, u, to, OBJ_TEXT);
+}
+
 /* Each varied input old -> new, the objective, and what holds it. */
 static void
 print_text(const struct td_opt_problem *p, const struct td_opt_result *res,
     const struct td_design *shown)
 {
 	enum td_units u = shown->units;
-	char obj[96], from[96], to[96];
+	char obj[OBJ_TEXT], from[OBJ_TEXT], to[OBJ_TEXT];
 
-	td_opt_objective_text(&p->obj, u, obj, sizeof(obj));
-	td_opt_value_report(&p->obj, res->obj_old, u, from, sizeof(from));
-	td_opt_value_report(&p->obj, res->obj_new, u, to, sizeof(to));
+	objective_texts(p, res, u, obj, from, to);
 	if (res->status == TD_OPT_OK) {
 		printf("Optimum of %s: %s -> %s\n\n", obj, from, to);
 	} else {
@@ -140,11 +150,9 @@ print_markdown(const struct td_opt_problem *p, const struct td_opt_result *res,
     const struct td_design *shown)
 {
 	enum td_units u = shown->units;
-	char obj[96], from[96], to[96];
+	char obj[OBJ_TEXT], from[OBJ_TEXT], to[OBJ_TEXT];
 
-	td_opt_objective_text(&p->obj, u, obj, sizeof(obj));
-	td_opt_value_report(&p->obj, res->obj_old, u, from, sizeof(from));
-	td_opt_value_report(&p->obj, res->obj_new, u, to, sizeof(to));
+	objective_texts(p, res, u, obj, from, to);
 	printf("\n## Optimisation\n\n");
 	if (res->status == TD_OPT_OK)
 		printf("The optimum of `%s`: %s → %s.\n\n", obj, from, to);

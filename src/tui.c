@@ -105,13 +105,22 @@ on_signal(int sig)
 	errno = e;
 }
 
+/* Whether ncurses has a SIGWINCH handler of its own (a plain one, as it
+ * installs): on_winch then calls it, and wget_wch gives KEY_RESIZE; else
+ * the loop resizes itself. */
+static int
+nc_winch_handler(void)
+{
+	return !(nc_winch.sa_flags & SA_SIGINFO) &&
+	    nc_winch.sa_handler != SIG_DFL && nc_winch.sa_handler != SIG_IGN;
+}
+
 static void
 on_winch(int sig)
 {
 	int e = errno;
 
-	if (!(nc_winch.sa_flags & SA_SIGINFO) && nc_winch.sa_handler != SIG_DFL &&
-	    nc_winch.sa_handler != SIG_IGN)
+	if (nc_winch_handler())
 		nc_winch.sa_handler(sig);
 	got_winch = 1;
 	if (wake_fd[1] >= 0 && write(wake_fd[1], "", 1) < 0) {
@@ -129,8 +138,8 @@ resized(void)
 	if (!got_winch)
 		return 0;
 	got_winch = 0;
-	if (nc_winch.sa_handler != SIG_DFL && nc_winch.sa_handler != SIG_IGN)
-		return 0; /* ncurses's handler: wget_wch gives KEY_RESIZE */
+	if (nc_winch_handler())
+		return 0;
 	if (ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_row && ws.ws_col)
 		resize_term(ws.ws_row, ws.ws_col);
 	return TD_F_REDRAW;
