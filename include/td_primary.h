@@ -16,8 +16,9 @@
 #include "td_params.h"
 
 /* The band search: from TD_PRIMARY_FLOOR_MPH to TD_PRIMARY_TOP_MPH on a
- * geometric grid of TD_PRIMARY_GRID points a decade, each change in the
- * number of unstable roots pinned by bisection to the last bit. */
+ * geometric grid of TD_PRIMARY_GRID points a decade, looked at more
+ * finely where a narrower band may hide, each change in the number of
+ * unstable roots pinned by bisection to the last bit. */
 #define TD_PRIMARY_FLOOR_MPH 0.5
 #define TD_PRIMARY_TOP_MPH 1000.0
 #define TD_PRIMARY_GRID 24

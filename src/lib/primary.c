@@ -2,6 +2,7 @@
  * polynomial, Routh's test on it and the unstable speed bands. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "td_human.h"
@@ -489,36 +490,141 @@ edge(const struct td_primary *m, double lo, long double glo, double hi,
 	return lo_stable ? hi : lo;
 }
 
+/* A speed of the search: its count of unstable roots, its Hurwitz
+ * determinant and that determinant's binary logarithm, roughly. */
+struct pt {
+	double v;
+	long double g;
+	double l;
+	int n;
+};
+
+struct scan {
+	const struct td_primary *m;
+	double *edges;
+	int max, n;
+	double onset_w;
+};
+
+static struct pt
+pt_at(const struct td_primary *m, double v)
+{
+	struct pt p;
+	int e;
+	long double f;
+
+	p.v = v;
+	p.n = count_at(m, v, &p.g);
+	/* log2 |g| to within a tenth of a bit: enough to see a dip */
+	f = frexpl(fabsl(p.g), &e);
+	p.l = p.g != 0 ? e + 2 * (double)f - 2 : -1e4;
+	return p;
+}
+
+/* A dip of |g| at b between a and c (equal steps in log v, one count on
+ * all three): a second difference of log2 |g| above half a bit.  Two
+ * roots of g between a and c (a pair of roots crossing into the right
+ * half plane and back, or out and in again: a band narrower than the
+ * step) add at least 2 log2 3 = 3.2 bits at the nearer point, however
+ * close together they are; the smooth part of g adds little, and less
+ * at every finer step.  Other roots of g close by can hide a dip, and
+ * so the steps beside a crossing are looked at more finely too. */
+#define TD_PRIMARY_KINK 0.5
+static int
+dip(const struct pt *a, const struct pt *b, const struct pt *c)
+{
+	return a->n == b->n && b->n == c->n &&
+	    a->l - 2 * b->l + c->l > TD_PRIMARY_KINK;
+}
+
+static void
+found(struct scan *sc, const struct pt *a, const struct pt *b)
+{
+	double e;
+
+	if (sc->n >= sc->max)
+		return;
+	e = edge(sc->m, a->v, a->g, b->v, b->g, a->n == 0);
+	if (sc->n == 0)
+		sc->onset_w = td_primary_crossing_omega(sc->m, e);
+	sc->edges[sc->n++] = e;
+}
+
+#define TD_PRIMARY_DEPTH 6
+static void refine(struct scan *sc, const struct pt *a, const struct pt *b,
+    int depth);
+
+/* Between a and b, neighbours of the search, with left and right their
+ * outer neighbours (NULL at an end): one crossing where the count
+ * changes by one pair and the determinant by sign, pinned if it changes
+ * stability; a finer look where more may hide. */
+static void
+span(struct scan *sc, const struct pt *left, const struct pt *a,
+    const struct pt *b, const struct pt *right, int depth)
+{
+	int single = abs(a->n - b->n) == 2 && (a->g < 0) != (b->g < 0);
+
+	if (a->n != b->n && (single || depth == 0)) {
+		if ((a->n == 0) != (b->n == 0))
+			found(sc, a, b);
+		else if (depth == TD_PRIMARY_DEPTH)
+			refine(sc, a, b, depth - 1);
+		return;
+	}
+	if (depth > 0 && (a->n != b->n || (left && dip(left, a, b)) ||
+	    (right && dip(a, b, right)) || (depth == TD_PRIMARY_DEPTH &&
+	    ((left && left->n != a->n) || (right && right->n != b->n)))))
+		refine(sc, a, b, depth - 1);
+}
+
+/* The finer look: TD_PRIMARY_SUB steps between a and b. */
+#define TD_PRIMARY_SUB 4
+static void
+refine(struct scan *sc, const struct pt *a, const struct pt *b, int depth)
+{
+	struct pt p[TD_PRIMARY_SUB + 1];
+	double r = pow(b->v / a->v, 1.0 / TD_PRIMARY_SUB);
+
+	p[0] = *a;
+	p[TD_PRIMARY_SUB] = *b;
+	for (int i = 1; i < TD_PRIMARY_SUB; i++)
+		p[i] = pt_at(sc->m, a->v * pow(r, i));
+	for (int i = 0; i < TD_PRIMARY_SUB; i++)
+		span(sc, i > 0 ? &p[i - 1] : NULL, &p[i], &p[i + 1],
+		    i + 1 < TD_PRIMARY_SUB ? &p[i + 2] : NULL, depth);
+}
+
 int
 td_primary_bands(const struct td_primary *m, double edges[], int max,
     double *onset_w, int *below)
 {
 	double v0 = TD_PRIMARY_FLOOR_MPH / TD_MPH_PER_INS;
 	double top = TD_PRIMARY_TOP_MPH / TD_MPH_PER_INS;
-	double step = pow(10, 1.0 / TD_PRIMARY_GRID), v = v0;
-	long double g, gn;
-	int n = 0, unstable = count_at(m, v0, NULL) > 0;
+	/* equal steps of at most a TD_PRIMARY_GRID-th of a decade, ending
+	 * on the top */
+	int steps = (int)ceil(TD_PRIMARY_GRID * log10(top / v0) - 1e-9);
+	double step = pow(top / v0, 1.0 / steps);
+	struct scan sc = { m, edges, max, 0, 0 };
+	struct pt p[4];
 
-	*onset_w = 0;
-	*below = unstable;
-	if (unstable && max > 0)
-		edges[n++] = v0;
-	while (v < top && n < max) {
-		double next = v * step > top ? top : v * step;
-		int u = count_at(m, next, NULL) > 0;
-		if (u != unstable) {
-			double e;
-			count_at(m, v, &g);
-			count_at(m, next, &gn);
-			e = edge(m, v, g, next, gn, !unstable);
-			if (n == 0)
-				*onset_w = td_primary_crossing_omega(m, e);
-			edges[n++] = e;
-			unstable = u;
-		}
-		v = next;
+	p[0] = pt_at(m, v0);
+	*below = p[0].n > 0;
+	if (*below && max > 0)
+		edges[sc.n++] = v0;
+	p[1] = pt_at(m, v0 * step);
+	/* the interval p[0]-p[1], with p[3] before it and p[2] after */
+	for (int k = 1; k < steps; k++) {
+		p[2] = pt_at(m, k + 1 == steps ? top : v0 * pow(step, k + 1));
+		span(&sc, k > 1 ? &p[3] : NULL, &p[0], &p[1], &p[2],
+		    TD_PRIMARY_DEPTH);
+		p[3] = p[0];
+		p[0] = p[1];
+		p[1] = p[2];
 	}
-	return n;
+	span(&sc, steps > 1 ? &p[3] : NULL, &p[0], &p[1], NULL,
+	    TD_PRIMARY_DEPTH);
+	*onset_w = sc.onset_w;
+	return sc.n;
 }
 
 int

@@ -477,6 +477,64 @@ test_band_edges(void **state)
 	assert_true(three >= 1);
 }
 
+/* The bands of a dense scan of Routh's count, 1000 speeds a decade:
+ * edges[] as td_primary_bands gives them, each to within a step. */
+static int
+dense_bands(const struct td_primary *m, double edges[], int max)
+{
+	double v0 = TD_PRIMARY_FLOOR_MPH / TD_MPH_PER_INS;
+	double top = TD_PRIMARY_TOP_MPH / TD_MPH_PER_INS;
+	double step = pow(10, 1.0 / 1000);
+	int n = 0, unstable = td_primary_unstable(m, v0) > 0;
+
+	if (unstable)
+		edges[n++] = v0;
+	for (double v = v0 * step; v < top && n < max; v *= step) {
+		int c = td_primary_unstable(m, v);
+		if (c >= 0 && (c > 0) != unstable) {
+			edges[n++] = v;
+			unstable = c > 0;
+		}
+	}
+	return n;
+}
+
+/* The search finds the bands and the stable windows narrower than its
+ * grid's step of 10 %: those of a dense scan, on 2000 drawn designs, of
+ * which more than five have such a narrow band or window (the grid
+ * alone misses them). */
+static void
+test_narrow_bands(void **state)
+{
+	unsigned seed = 11;
+	int narrow = 0;
+
+	(void)state;
+	for (int n = 0; n < 2000; n++) {
+		struct td_design d;
+		struct td_primary_spec s;
+		struct td_primary m;
+		double e[TD_PRIMARY_MAX_EDGES], de[TD_PRIMARY_MAX_EDGES], w;
+		int below, ne, nd;
+		if (!draw(&seed, &d, &s))
+			continue;
+		assert_int_equal(td_primary_model(&d, &s, &m), 0);
+		ne = td_primary_bands(&m, e, TD_PRIMARY_MAX_EDGES, &w, &below);
+		nd = dense_bands(&m, de, TD_PRIMARY_MAX_EDGES);
+		if (ne != nd)
+			fail_msg("design %d: %d edges, the dense scan %d", n, ne, nd);
+		for (int i = 0; i < ne; i++) {
+			if (!(e[i] <= de[i] && e[i] >= de[i] / pow(10, 1.0 / 1000)))
+				fail_msg("design %d edge %d: %.6g mph, the dense scan "
+				    "%.6g", n, i, e[i] * TD_MPH_PER_INS,
+				    de[i] * TD_MPH_PER_INS);
+			if (i > 0 && e[i] < e[i - 1] * pow(10, 1.0 / TD_PRIMARY_GRID))
+				narrow++;
+		}
+	}
+	assert_true(narrow > 5);
+}
+
 /* With the mass split leaving the frame no yaw inertia the model is not
  * made: Table 1's 30 in keeps the frame 5.5 %, 27 in leaves it none. */
 static void
@@ -547,6 +605,7 @@ main(void)
 		cmocka_unit_test(test_rigid_reduction),
 		cmocka_unit_test(test_count_every_root),
 		cmocka_unit_test(test_band_edges),
+		cmocka_unit_test(test_narrow_bands),
 		cmocka_unit_test(test_frame_inertia),
 		cmocka_unit_test(test_least_damping),
 	};
