@@ -93,6 +93,11 @@ void td_report_json(FILE *f, const struct td_design *d,
  * (rigid primary)", in the design's units. */
 void td_hunting_model_words(const struct td_design *d, char *buf,
     size_t size);
+/* The same as a JSON object: name ("thesis" or "rigid-frame"), dof,
+ * description and, for the rigid-frame truck, the rigid-primary hunting
+ * speed and the top of the band search. */
+void td_hunting_model_json(FILE *f, const struct td_design *d,
+    const struct td_results *r);
 /* JSON string literal with every required escape; s is UTF-8. */
 void td_json_string(FILE *f, const char *s);
 /* "key": number (or null when !exists), then sep. */

@@ -87,6 +87,38 @@ state_words(const struct cmp_row *w, const char *state)
 	    "stable at all speeds";
 }
 
+/* After the hunting speed, when either design is a rigid-frame truck:
+ * what the thesis's rigid-primary assumption gives for each (its hunting
+ * speed when that is its model), so that the cost of the assumption
+ * shows on both sides. */
+static void
+rigid_row(struct cmp *c, enum td_units u)
+{
+	struct cmp_row *w = &c->row[c->n];
+	const struct td_results *r[2] = { &c->ra, &c->rb };
+	double v[2];
+	int has[2];
+
+	for (int k = 0; k < 2; k++) {
+		int prim = r[k]->model == TD_MODEL_PRIMARY;
+		has[k] = (prim ? r[k]->rigid_status : r[k]->hunting_status) ==
+		    TD_HUNT_CRITICAL;
+		v[k] = td_to_units(prim ? r[k]->rigid_hunting_mph :
+		    r[k]->hunting_mph, TD_DIM_SPEED, u);
+	}
+	memset(w, 0, sizeof(*w));
+	w->result = 1;
+	w->key = u == TD_UNITS_SI ? "rigid_primary_hunting_kmh" :
+	    "rigid_primary_hunting_mph";
+	w->unit = td_rfield_unit(TD_RF_HUNTING_MPH, u);
+	w->a = v[0];
+	w->b = v[1];
+	w->has_a = has[0];
+	w->has_b = has[1];
+	w->state_a = w->state_b = "";
+	c->n++;
+}
+
 static void
 collect(struct cmp *c, const struct td_design *a, const struct td_design *b)
 {
@@ -153,17 +185,34 @@ collect(struct cmp *c, const struct td_design *a, const struct td_design *b)
 		w->state_b = field_state(&c->rb, i);
 		w->hunting = i == TD_RF_HUNTING_MPH;
 		c->n++;
+		if (i == TD_RF_HUNTING_MPH && (c->ra.model == TD_MODEL_PRIMARY ||
+		    c->rb.model == TD_MODEL_PRIMARY))
+			rigid_row(c, u);
 	}
+}
+
+/* A design in the comparison's units, for the words of its model. */
+static void
+in_units(const struct td_design *d, enum td_units u, struct td_design *t)
+{
+	*t = *d;
+	t->units = u;
 }
 
 static void
 json_side(FILE *f, const char *which, const struct td_design *d,
-    const struct td_origin *o)
+    const struct td_origin *o, const struct cmp *c,
+    const struct td_results *r)
 {
+	struct td_design t;
+
+	in_units(d, c->u, &t);
 	fprintf(f, "\n \"%s\": {\"name\": ", which);
 	td_json_string(f, d->name);
 	fputs(", ", f);
 	td_origin_json(f, o, d);
+	fputs(", \"hunting_model\": ", f);
+	td_hunting_model_json(f, &t, r);
 	fputs("},", f);
 }
 
@@ -175,8 +224,8 @@ write_json(FILE *f, const struct cmp *c, const struct td_design *a,
 	int first = 1;
 
 	fprintf(f, "{\"units\": \"%s\",", td_units_name(c->u));
-	json_side(f, "a", a, oa);
-	json_side(f, "b", b, ob);
+	json_side(f, "a", a, oa, c, &c->ra);
+	json_side(f, "b", b, ob, c, &c->rb);
 	fputs("\n \"inputs\": [", f);
 	for (int i = 0; i < c->n; i++) {
 		const struct cmp_row *w = &c->row[i];
@@ -214,6 +263,23 @@ csv_num(FILE *f, double v, int exists)
 	}
 }
 
+static const char *
+model_name(const struct td_results *r)
+{
+	return r->model == TD_MODEL_PRIMARY ? "rigid-frame" : "thesis";
+}
+
+/* The hunting model of each side in words. */
+static void
+model_words(const struct cmp *c, const struct td_design *d, char *buf,
+    size_t size)
+{
+	struct td_design t;
+
+	in_units(d, c->u, &t);
+	td_hunting_model_words(&t, buf, size);
+}
+
 static void
 write_csv(FILE *f, const struct cmp *c)
 {
@@ -230,6 +296,8 @@ write_csv(FILE *f, const struct cmp *c)
 		fprintf(f, ",%s,%s\n", w->result ? w->state_a : "",
 		    w->result ? w->state_b : "");
 	}
+	fprintf(f, "model,hunting_model,%s,%s,,,,\n", model_name(&c->ra),
+	    model_name(&c->rb));
 	/* the counts of load cases, and same or different */
 	if (c->cases_a || c->cases_b) {
 		const char *st = c->cases_same ? "same" : "different";
@@ -304,6 +372,12 @@ write_text(FILE *f, const struct cmp *c, const struct td_design *a,
 			line[--len] = '\0';
 		fprintf(f, "%s\n", line);
 	}
+	fputs("\nHunting model\n", f);
+	for (int k = 0; k < 2; k++) {
+		char words[256];
+		model_words(c, k ? b : a, words, sizeof(words));
+		fprintf(f, "  %s: %s\n", k ? "B" : "A", words);
+	}
 }
 
 static void
@@ -353,6 +427,14 @@ write_markdown(FILE *f, const struct cmp *c, const struct td_design *a,
 		    w->unit[0] ? " (" : "", w->unit, w->unit[0] ? ")" : "", t.a,
 		    t.b, t.d, t.p, state_words(w, w->state_a),
 		    w->state_a[0] ? " → " : "", state_words(w, w->state_b));
+	}
+	fputs("\n## Hunting model\n\n", f);
+	for (int k = 0; k < 2; k++) {
+		char words[256];
+		model_words(c, k ? b : a, words, sizeof(words));
+		fputs(k ? "- B: " : "- A: ", f);
+		td_md_text(f, words);
+		fputs("\n", f);
 	}
 }
 

@@ -487,17 +487,16 @@ td_json_results(FILE *f, const struct td_results *r, enum td_units u)
 	fputc('}', f);
 }
 
-/* Which hunting model the results come from, and for the rigid-frame
- * truck the rigid-primary comparison and the top of the band search. */
-static void
-json_model(FILE *f, const struct td_design *d, const struct td_results *r)
+void
+td_hunting_model_json(FILE *f, const struct td_design *d,
+    const struct td_results *r)
 {
 	enum td_units u = d->units;
 	int si = u == TD_UNITS_SI;
 	char words[256];
 
 	td_hunting_model_words(d, words, sizeof(words));
-	fprintf(f, ",\n \"hunting_model\": {\"name\": \"%s\", \"dof\": %d, "
+	fprintf(f, "{\"name\": \"%s\", \"dof\": %d, "
 	    "\"description\": ", r->model == TD_MODEL_PRIMARY ? "rigid-frame" :
 	    "thesis", r->model == TD_MODEL_PRIMARY ? 6 : 2);
 	td_json_string(f, words);
@@ -549,7 +548,8 @@ td_report_json(FILE *f, const struct td_design *d, const struct td_results *r,
 		    i + 1 < TD_NLIMIT ? ", " : "");
 	fputs("},\n \"results\": ", f);
 	td_json_results(f, r, d->units);
-	json_model(f, d, r);
+	fputs(",\n \"hunting_model\": ", f);
+	td_hunting_model_json(f, d, r);
 	if (extra)
 		fprintf(f, ",\n %s", extra);
 	fputs("}\n", f);

@@ -51,8 +51,13 @@ grep -v '^speed' "$T/out" | cut -d, -f2 | grep -vqxE 'leading_wheelset|trailing_
 # inertia, that step alone is invalid, with the reason
 run --sweep truck_yaw_radius=28:31:4 rigid-frame
 check "--sweep: a step without frame yaw inertia" 65 "--sweep row 1: the mass split leaves the frame no yaw inertia"
-[ "$(cut -d, -f5,22 "$T/out" | sed -n 4p)" = "30,165.24511013476834" ] && ok ||
-    bad "--sweep: the valid rows: $(cut -d, -f5,22 "$T/out")"
+cp "$T/out" "$T/sweep"
+# the valid row holds every digit of the design's own report (165.245 mph)
+run --batch rigid-frame --set truck_yaw_radius=30 --format json
+h30=$(grep -o '"hunting_mph": [0-9.e+-]*' "$T/out" | head -n 1 | cut -d' ' -f2)
+case $h30 in 165.245*) ok ;; *) bad "--batch at 30 in: hunting_mph $h30" ;; esac
+[ "$(cut -d, -f5,22 "$T/sweep" | sed -n 4p)" = "30,$h30" ] && ok ||
+    bad "--sweep: the valid rows: $(cut -d, -f5,22 "$T/sweep"), not 30,$h30"
 run --sensitivity --set primary_lateral_rate=15000 --set primary_longitudinal_rate=15000
 check "--sensitivity: the invalid step" 0 " 5  truck_yaw_radius             -10%          -          -          -  invalid: the mass split leaves the frame no yaw inertia"
 check "--sensitivity: the valid step on the 6-DOF model" 0 " 5  truck_yaw_radius             +10%     +0.00%     +0.00%     -2.85%"
@@ -63,8 +68,23 @@ check "--cases: the valid case on the 6-DOF model" 1 "lowest hunting speed      
 run --compare lightweight rigid-frame
 check "--compare: the primary" 0 "  primary_lateral_rate                   none -> 15000                      lb/in/box"
 check "--compare: the hunting speeds" 0 "  hunting_mph (mph)                     67.437       155.600"
+# the rigid-primary figure on both sides (A's is its own hunting speed,
+# B's the --batch report's) and each side's model in words
+check "--compare: the rigid-primary row" 0 "  rigid_primary_hunting_mph (mph)       67.437        63.719"
+check "--compare: A's model" 0 "  A: thesis's 2-DOF truck (rigid primary)"
+check "--compare: B's model" 0 "  B: rigid-frame truck: primary 15000 lb/in lateral, 15000 lb/in longitudinal per axle box, 59 in apart, wheelset yaw radius 29.5 in"
 run --compare lightweight rigid-frame --format json
 "$JSONCHECK" <"$T/out" >/dev/null 2>&1 && ok || bad "--compare JSON with the primary does not parse"
+check "--compare JSON: A's model" 0 '"overrides": {}, "hunting_model": {"name": "thesis", "dof": 2'
+check "--compare JSON: B's model" 0 '"hunting_model": {"name": "rigid-frame", "dof": 6'
+run --compare lightweight rigid-frame --format csv
+check "--compare CSV: the models" 0 "model,hunting_model,thesis,rigid-frame,,,,"
+check "--compare CSV: the rigid-primary row" 0 "result,rigid_primary_hunting_mph,67.43"
+run --compare lightweight rigid-frame --format markdown
+check "--compare Markdown: the models" 0 "- B: rigid-frame truck: primary 15000 lb/in lateral"
+# two designs of the thesis's model: no rigid-primary row
+run --compare lightweight design-example
+if grep -q rigid_primary "$T/out"; then bad "--compare of two thesis designs has a rigid-primary row"; else ok; fi
 # the modes that go through the evaluation: --solve and --tolerance
 run --solve lateral_spring_rate --target hunting_mph=170 rigid-frame
 check "--solve on the 6-DOF model" 0 "170.000  linear critical speed, rigid-frame truck"
@@ -89,5 +109,11 @@ printf 'truck_yaw_radius,primary_lateral_rate,primary_longitudinal_rate\n36,1500
 check "--table with the primary's columns" 0
 head -n 1 "$T/out" | grep -q ',primary_lateral_rate,primary_longitudinal_rate,primary_spacing,wheelset_yaw_radius$' && ok ||
     bad "--table: no primary columns in: $(head -n 1 "$T/out")"
-[ "$(cut -d, -f22 "$T/out" | sed -n 2,4p | tr '\n' ' ')" = "155.59963772546973 165.24511013476834 67.43746616186156 " ] && ok ||
-    bad "--table: the hunting speeds: $(cut -d, -f22 "$T/out" | tr '\n' ' ')"
+cp "$T/out" "$T/table"
+run --batch rigid-frame --format json
+h36=$(grep -o '"hunting_mph": [0-9.e+-]*' "$T/out" | head -n 1 | cut -d' ' -f2)
+case $h36 in 155.599*) ok ;; *) bad "--batch rigid-frame: hunting_mph $h36" ;; esac
+run --batch lightweight --format json
+ht1=$(grep -o '"hunting_mph": [0-9.e+-]*' "$T/out" | head -n 1 | cut -d' ' -f2)
+[ "$(cut -d, -f22 "$T/table" | sed -n 2,4p | tr '\n' ' ')" = "$h36 $h30 $ht1 " ] && ok ||
+    bad "--table: the hunting speeds: $(cut -d, -f22 "$T/table" | tr '\n' ' '), not $h36 $h30 $ht1"
