@@ -69,6 +69,10 @@ int td_tui_put(int y, int x, int width, const char *s, enum td_role role,
 struct td_lineedit;
 int td_tui_field(int y, int x, int width, const struct td_lineedit *le,
     size_t first, enum td_role role, int pad);
+/* The bytes of s that make its next line of at most w columns (UTF-8
+ * continuation bytes take none): cut at the last space when the rest
+ * does not fit, or in a word longer than the line. */
+size_t td_tui_cut(const char *s, int w);
 /* Text wrapped at spaces into lines y.. y1-1 of a pane; returns the
  * next free line. */
 int td_tui_wrap(int y, int y1, int x, int w, const char *s,

@@ -113,14 +113,7 @@ help_key(int n, const char *names, const char *what, int w)
 	if (room < 20)
 		room = 20;
 	while (*what || first) {
-		size_t len = strlen(what), cut = len;
-		if (len > (size_t)room) {
-			cut = (size_t)room;
-			while (cut > 0 && what[cut] != ' ')
-				cut--;
-			if (cut == 0)
-				cut = (size_t)room;
-		}
+		size_t cut = td_tui_cut(what, room);
 		snprintf(line, sizeof(line), "  %-*s %.*s", HELP_KEYW,
 		    first ? names : "", (int)cut, what);
 		n = help_add(n, line, 0);
@@ -143,17 +136,7 @@ help_para(int n, const char *s, int w)
 	if (room > (int)sizeof(line) - 4)
 		room = (int)sizeof(line) - 4;
 	while (*s) {
-		size_t len = strlen(s), cut = len, i, cols = 0;
-		for (i = 0; i < len; i++)
-			if (((unsigned char)s[i] & 0xc0) != 0x80 && cols++ == (size_t)room)
-				break;
-		if (i < len) {
-			cut = i;
-			while (cut > 0 && s[cut] != ' ')
-				cut--;
-			if (cut == 0)
-				cut = i;
-		}
+		size_t cut = td_tui_cut(s, room);
 		snprintf(line, sizeof(line), "  %.*s", (int)cut, s);
 		n = help_add(n, line, 0);
 		s += cut;

@@ -187,26 +187,31 @@ td_tui_rule(int x, int y0, int y1)
 		    TD_R_NORMAL, 0);
 }
 
+size_t
+td_tui_cut(const char *s, int w)
+{
+	size_t len = strlen(s), cut = len, cols = 0, i;
+
+	for (i = 0; i < len; i++)
+		if (((unsigned char)s[i] & 0xc0) != 0x80 && cols++ == (size_t)w)
+			break;
+	if (i < len) {
+		cut = i;
+		while (cut > 0 && s[cut] != ' ')
+			cut--;
+		if (cut == 0)
+			cut = i;
+	}
+	return cut;
+}
+
 int
 td_tui_wrap(int y, int y1, int x, int w, const char *s, enum td_role role)
 {
 	char line[512];
 
 	while (*s && y < y1 && w > 0) {
-		size_t len = strlen(s), cut = len, cols = 0, i;
-		/* Up to w columns (UTF-8 continuation bytes take none), cut
-		 * at the last space when the rest does not fit. */
-		for (i = 0; i < len; i++) {
-			if (((unsigned char)s[i] & 0xc0) != 0x80 && cols++ == (size_t)w)
-				break;
-		}
-		if (i < len) {
-			cut = i;
-			while (cut > 0 && s[cut] != ' ')
-				cut--;
-			if (cut == 0)
-				cut = i;
-		}
+		size_t cut = td_tui_cut(s, w);
 		if (cut >= sizeof(line))
 			cut = sizeof(line) - 1;
 		snprintf(line, sizeof(line), "%.*s", (int)cut, s);
