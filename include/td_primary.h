@@ -21,7 +21,7 @@
  * unstable roots pinned by bisection to the last bit. */
 #define TD_PRIMARY_FLOOR_MPH 0.5
 #define TD_PRIMARY_TOP_MPH 1000.0
-#define TD_PRIMARY_GRID 24
+#define TD_PRIMARY_GRID 20
 /* Band edges, at most: more than the search can meet in practice. */
 #define TD_PRIMARY_MAX_EDGES 8
 

@@ -555,43 +555,43 @@ static void refine(struct scan *sc, const struct pt *a, const struct pt *b,
     int depth);
 
 /* Between a and b, neighbours of the search, with left and right their
- * outer neighbours (NULL at an end): one crossing where the count
- * changes by one pair and the determinant by sign, pinned if it changes
- * stability; a finer look where more may hide. */
+ * outer neighbours at the same step: a crossing pinned where the count
+ * changes by one pair and the determinant by sign; a finer look where
+ * more may hide.  At the grid's own step every change of the count and
+ * its neighbours are looked at more finely. */
 static void
 span(struct scan *sc, const struct pt *left, const struct pt *a,
     const struct pt *b, const struct pt *right, int depth)
 {
 	int single = abs(a->n - b->n) == 2 && (a->g < 0) != (b->g < 0);
+	int grid = depth == TD_PRIMARY_DEPTH;
 
-	if (a->n != b->n && (single || depth == 0)) {
-		if ((a->n == 0) != (b->n == 0))
-			found(sc, a, b);
-		else if (depth == TD_PRIMARY_DEPTH)
-			refine(sc, a, b, depth - 1);
+	if (depth > 0 && ((a->n != b->n && (grid || !single)) ||
+	    (grid && (left->n != a->n || right->n != b->n)) ||
+	    dip(left, a, b) || dip(a, b, right))) {
+		refine(sc, a, b, depth - 1);
 		return;
 	}
-	if (depth > 0 && (a->n != b->n || (left && dip(left, a, b)) ||
-	    (right && dip(a, b, right)) || (depth == TD_PRIMARY_DEPTH &&
-	    ((left && left->n != a->n) || (right && right->n != b->n)))))
-		refine(sc, a, b, depth - 1);
+	if ((a->n == 0) != (b->n == 0))
+		found(sc, a, b);
 }
 
-/* The finer look: TD_PRIMARY_SUB steps between a and b. */
+/* The finer look: TD_PRIMARY_SUB steps between a and b, and one more on
+ * each side for the dips at a and b. */
 #define TD_PRIMARY_SUB 4
 static void
 refine(struct scan *sc, const struct pt *a, const struct pt *b, int depth)
 {
-	struct pt p[TD_PRIMARY_SUB + 1];
+	struct pt p[TD_PRIMARY_SUB + 3];
 	double r = pow(b->v / a->v, 1.0 / TD_PRIMARY_SUB);
 
-	p[0] = *a;
-	p[TD_PRIMARY_SUB] = *b;
-	for (int i = 1; i < TD_PRIMARY_SUB; i++)
-		p[i] = pt_at(sc->m, a->v * pow(r, i));
-	for (int i = 0; i < TD_PRIMARY_SUB; i++)
-		span(sc, i > 0 ? &p[i - 1] : NULL, &p[i], &p[i + 1],
-		    i + 1 < TD_PRIMARY_SUB ? &p[i + 2] : NULL, depth);
+	p[1] = *a;
+	p[TD_PRIMARY_SUB + 1] = *b;
+	for (int i = 0; i <= TD_PRIMARY_SUB + 2; i++)
+		if (i != 1 && i != TD_PRIMARY_SUB + 1)
+			p[i] = pt_at(sc->m, a->v * pow(r, i - 1));
+	for (int i = 1; i <= TD_PRIMARY_SUB; i++)
+		span(sc, &p[i - 1], &p[i], &p[i + 1], &p[i + 2], depth);
 }
 
 int
@@ -607,22 +607,22 @@ td_primary_bands(const struct td_primary *m, double edges[], int max,
 	struct scan sc = { m, edges, max, 0, 0 };
 	struct pt p[4];
 
-	p[0] = pt_at(m, v0);
-	*below = p[0].n > 0;
+	/* p[0] to p[3]: four speeds in turn, the step p[1]-p[2] looked at;
+	 * one step beyond each end of the search for the stencil */
+	p[0] = pt_at(m, v0 / step);
+	p[1] = pt_at(m, v0);
+	p[2] = pt_at(m, v0 * step);
+	*below = p[1].n > 0;
 	if (*below && max > 0)
 		edges[sc.n++] = v0;
-	p[1] = pt_at(m, v0 * step);
-	/* the interval p[0]-p[1], with p[3] before it and p[2] after */
-	for (int k = 1; k < steps; k++) {
-		p[2] = pt_at(m, k + 1 == steps ? top : v0 * pow(step, k + 1));
-		span(&sc, k > 1 ? &p[3] : NULL, &p[0], &p[1], &p[2],
-		    TD_PRIMARY_DEPTH);
-		p[3] = p[0];
+	for (int k = 1; k <= steps; k++) {
+		p[3] = pt_at(m, k == steps ? top * step : k + 1 == steps ? top :
+		    v0 * pow(step, k + 1));
+		span(&sc, &p[0], &p[1], &p[2], &p[3], TD_PRIMARY_DEPTH);
 		p[0] = p[1];
 		p[1] = p[2];
+		p[2] = p[3];
 	}
-	span(&sc, steps > 1 ? &p[3] : NULL, &p[0], &p[1], NULL,
-	    TD_PRIMARY_DEPTH);
 	*onset_w = sc.onset_w;
 	return sc.n;
 }

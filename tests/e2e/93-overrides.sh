@@ -68,8 +68,8 @@ grep -qF '"overrides": {"lateral_spring_rate": 630}' "$T/out" && ok || bad "SI o
 run --compare lightweight --set lateral_spring_rate=3600 --format json
 "$JSONCHECK" b.overrides.lateral_spring_rate <"$T/out" >"$T/j" 2>&1 && [ "$(cat "$T/j")" = 3600 ] &&
     ok || bad "--compare JSON: $(cat "$T/j")"
-grep -qF '"a": {"name": "Table 1 lightweight truck", "source": "presets/lightweight.truck", "overrides": {}}' "$T/out" &&
-    grep -qF '"overrides": {"lateral_spring_rate": 3600}}' "$T/out" && ok || bad "--compare JSON sides: $(head -4 "$T/out")"
+grep -qF '"a": {"name": "Table 1 lightweight truck", "source": "presets/lightweight.truck", "overrides": {}, "hunting_model": {"name": "thesis"' "$T/out" &&
+    grep -qF '"overrides": {"lateral_spring_rate": 3600}, "hunting_model": {"name": "thesis"' "$T/out" && ok || bad "--compare JSON sides: $(head -4 "$T/out")"
 run --compare lightweight design-example --format markdown
 check "--compare as Markdown" 0 "| \`hunting_mph\` (mph) | 67.437 | 90.238 | +22.800 | +33.81% | has a critical speed → has a critical speed |"
 run --compare lightweight design-example --format csv

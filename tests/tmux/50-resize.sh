@@ -35,7 +35,12 @@ t_resize_storm() {
 		20|60|100|140)
 			case $n in 20) d=3 ;; 60) d=6 ;; *) d=0 ;; esac
 			tmux -L "$S" resize-window -t t -x 200 -y 60
-			size_is 200x60 && wait_re "^15\.[$mark]Lateral spring rate +$typed" ||
+			# the editor's own frame at 200 columns (its title ends
+			# at the right edge), not tmux's copy of an earlier one:
+			# a key sent before the editor sees the size could land
+			# while it still holds a small one, and be ignored
+			size_is 200x60 && wait_re "^.{190,}US units" &&
+			    wait_re "^15\.[$mark]Lateral spring rate +$typed" ||
 			    { end_test; return; }
 			keys $d
 			typed=$typed$d
