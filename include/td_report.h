@@ -115,10 +115,12 @@ size_t td_bands_cell(char *buf, const struct td_results *r, enum td_units u);
 /* The "results" object of the JSON report (without a line end). */
 void td_json_results(FILE *f, const struct td_results *r, enum td_units u);
 
-/* The CSV header: the 18 inputs, the result fields, then the optional
- * inputs (last, so that the columns of earlier versions keep their
- * places; empty cells where a design lacks one). */
-void td_csv_header(FILE *f, enum td_units u);
+/* The CSV header of design d's rows, in its units: the 18 inputs, the
+ * result fields, then the optional inputs (last, so that the columns of
+ * earlier versions keep their places; empty cells where a design lacks
+ * one), the primary suspension's four only for a rigid-frame design, so
+ * that its row read back by --table gives the same truck. */
+void td_csv_header(FILE *f, const struct td_design *d);
 /* One CSV line (with '\n') into buf; r == NULL writes an error row: the
  * inputs that are known (have_input[i] != 0), empty results and the status
  * "error".  Returns the length; buf holds TD_CSV_ROW_MAX bytes. */

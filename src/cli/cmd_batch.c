@@ -34,7 +34,7 @@ run_batch(const struct options *o)
 	case TD_FMT_CSV: {
 		char row[TD_CSV_ROW_MAX];
 		size_t len = td_csv_row(row, &d, &r, NULL);
-		td_csv_header(stdout, d.units);
+		td_csv_header(stdout, &d);
 		fwrite(row, 1, len, stdout);
 		break;
 	}

@@ -287,7 +287,7 @@ run_optimize(const struct options *o)
 	case TD_FMT_CSV: {
 		char row[TD_CSV_ROW_MAX];
 		size_t len = td_csv_row(row, &res.design, &res.results, NULL);
-		td_csv_header(stdout, d.units);
+		td_csv_header(stdout, &res.design);
 		fwrite(row, 1, len, stdout);
 		break;
 	}

@@ -93,7 +93,7 @@ run_solve(const struct options *o)
 	} else if (o->format == TD_FMT_CSV) {
 		char row[TD_CSV_ROW_MAX];
 		size_t len = td_csv_row(row, &d, &r, NULL);
-		td_csv_header(stdout, d.units);
+		td_csv_header(stdout, &d);
 		fwrite(row, 1, len, stdout);
 	} else if (o->format == TD_FMT_MARKDOWN) {
 		cli_source_text(o, &d, source, shown, sizeof(shown));

@@ -282,7 +282,7 @@ td_cases_csv(FILE *f, const struct td_design *base,
 	char name[TD_CASE_NAME_MAX], row[TD_CSV_ROW_MAX];
 
 	fputs("case,case_name,", f);
-	td_csv_header(f, base->units);
+	td_csv_header(f, base);
 	for (long k = 0; k < run->n; k++) {
 		struct td_design d;
 		const struct td_case_result *cr = &run->res[k];

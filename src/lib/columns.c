@@ -196,15 +196,24 @@ td_columns_row_from(const struct td_columns *c, int k0, char *buf,
 
 /* ---- the whole row: --format csv, and the tests ---- */
 
+/* A rigid-frame design, or one that gives a primary rate (an error,
+ * but its row keeps what was given). */
+static int
+has_primary(const struct td_design *d)
+{
+	return td_input_present(d, TD_P_PRIMARY_LATERAL_RATE) ||
+	    td_input_present(d, TD_P_PRIMARY_LONGITUDINAL_RATE);
+}
+
 void
-td_csv_header(FILE *f, enum td_units u)
+td_csv_header(FILE *f, const struct td_design *d)
 {
 	struct td_columns c;
 	char line[2048];
 	size_t n;
 
-	td_columns_all_with(&c, 0);
-	n = td_columns_header(&c, u, line, sizeof(line));
+	td_columns_all_with(&c, has_primary(d));
+	n = td_columns_header(&c, d->units, line, sizeof(line));
 	fwrite(line, 1, n, f);
 }
 
@@ -235,7 +244,7 @@ td_csv_row_fixed(char *buf, const struct td_design *d,
 	struct td_columns c;
 	struct td_row_text known;
 
-	td_columns_all_with(&c, 0);
+	td_columns_all_with(&c, has_primary(d));
 	for (int i = 0; i < TD_NPARAM; i++) {
 		known.text[i] = fixed && fixed[i][0] ? fixed[i] : NULL;
 		known.dec[i].ok = 0;

@@ -237,7 +237,7 @@ td_tol_csv(FILE *f, const struct td_design *base, const struct td_tol_spec *spec
 	if (base->cases.nlines)
 		fputs("case,case_name,", f);
 	fputs("sample,", f);
-	td_csv_header(f, base->units);
+	td_csv_header(f, base);
 	rc = td_tol_run_stream(base, spec, nthreads, res, csv_sample, &c, 0, msg,
 	    size);
 	if (rc == 1)

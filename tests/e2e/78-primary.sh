@@ -117,3 +117,29 @@ run --batch lightweight --format json
 ht1=$(grep -o '"hunting_mph": [0-9.e+-]*' "$T/out" | head -n 1 | cut -d' ' -f2)
 [ "$(cut -d, -f22 "$T/table" | sed -n 2,4p | tr '\n' ' ')" = "$h36 $h30 $ht1 " ] && ok ||
     bad "--table: the hunting speeds: $(cut -d, -f22 "$T/table" | tr '\n' ' '), not $h36 $h30 $ht1"
+# every CSV of a rigid-frame design has the primary's columns, so that
+# its row read back by --table is the same truck
+run --batch rigid-frame --format csv
+cp "$T/out" "$T/rf.csv"
+head -n 1 "$T/rf.csv" | grep -q ',primary_lateral_rate,primary_longitudinal_rate,primary_spacing,wheelset_yaw_radius$' &&
+    ok || bad "--batch CSV: no primary columns in: $(head -n 1 "$T/rf.csv")"
+(cd "$SRC" && "$BIN" --table "$T/rf.csv") >"$T/out" 2>"$T/err"; rc=$?
+check "--table of --batch's CSV" 0
+[ "$(cut -d, -f22 "$T/out" | sed -n 2p)" = "$h36" ] && ok ||
+    bad "--batch CSV read back: hunting_mph $(cut -d, -f22 "$T/out" | sed -n 2p), not $h36"
+run --batch rigid-frame --format csv --units si
+cp "$T/out" "$T/rfs.csv"
+(cd "$SRC" && "$BIN" --table "$T/rfs.csv" --units si) >"$T/out" 2>"$T/err"; rc=$?
+check "--table of --batch's SI CSV" 0 "250.4133"
+for mode in "--cases --case truck_yaw_radius=35,36" "--tolerance truck_weight=+-5 --samples 2" \
+    "--solve lateral_spring_rate --target hunting_mph>=160" \
+    "--optimize hunting_mph=max --vary lateral_spring_rate=1500:3000"; do
+	# shellcheck disable=SC2086
+	run $mode rigid-frame --format csv
+	head -n 1 "$T/out" | grep -q ',primary_spacing,wheelset_yaw_radius$' && ok ||
+	    bad "$mode CSV: no primary columns in: $(head -n 1 "$T/out" | tail -c 120)"
+	grep -q ',15000,15000,,$' "$T/out" && ok || bad "$mode CSV: no primary rates in the rows"
+done
+# the thesis's truck keeps its columns
+run --batch --format csv
+head -n 1 "$T/out" | grep -q ',sidebearer_spacing$' && ok || bad "--batch CSV of Table 1: $(head -n 1 "$T/out" | tail -c 80)"

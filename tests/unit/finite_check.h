@@ -187,7 +187,7 @@ finite_check(const struct td_design *d, int reports, char *why, size_t size)
 		s.units = (enum td_units)u;
 		FINITE_REPORT(why, size, "text", td_report_text(f_, &s, &r, "x"));
 		FINITE_REPORT(why, size, "JSON", td_report_json(f_, &s, &r, NULL));
-		FINITE_REPORT(why, size, "CSV", (td_csv_header(f_, s.units),
+		FINITE_REPORT(why, size, "CSV", (td_csv_header(f_, &s),
 		    fwrite(row, 1, td_csv_row(row, &s, &r, NULL), f_)));
 		FINITE_REPORT(why, size, "Markdown",
 		    td_report_markdown(f_, &s, &r, "x"));

@@ -506,7 +506,8 @@ test_optional_csv(void **state)
 	td_compute(&d, &r);
 	td_csv_row(row, &d, &r, NULL);
 	assert_non_null(strstr(row, ",given,67.43746616186156..,250,,,\n"));
-	REPORT(head, td_csv_header(f_, TD_UNITS_SI));
+	d.units = TD_UNITS_SI;
+	REPORT(head, td_csv_header(f_, &d));
 	assert_non_null(strstr(head, ",unstable_bands,vertical_damping (N·s/mm),"
 	    "sidebearer_stiffness (N/mm),sidebearer_damping (N·s/mm),"
 	    "sidebearer_spacing (mm)\n"));
