@@ -312,9 +312,24 @@ run_optimize(const struct options *o)
 static void
 check_optimize(const struct options *o)
 {
+	size_t len = strcspn(o->arg, "=");
+	int id = td_input_findn(o->arg, len), varied = 0;
+
 	if (o->nvaries == 0)
 		cli_usage_error("--optimize %s needs at least one --vary KEY=LO:HI",
 		    o->arg);
+	/* an optional input as the objective exists only when it is varied */
+	for (int i = 0; id >= TD_NPARAM && i < o->nvaries; i++)
+		varied |= strncmp(o->varies[i], o->arg, len) == 0 &&
+		    o->varies[i][len] == '=';
+	if (id >= TD_NPARAM && !td_opt_can_vary(id))
+		cli_usage_error("--optimize %s: %s is a side-bearer input, which "
+		    "the optimiser does not vary; optimise yaw_spring_rate or "
+		    "yaw_damping (Eq. 21-22) instead", o->arg, td_params[id].key);
+	if (id >= TD_NPARAM && !varied)
+		cli_usage_error("--optimize %s: %s is an optional input: vary it "
+		    "(--vary %s=LO:HI) to optimise it", o->arg, td_params[id].key,
+		    td_params[id].key);
 }
 
 const struct cli_mode cmd_optimize = {

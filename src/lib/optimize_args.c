@@ -54,7 +54,9 @@ td_opt_parse_objective(const char *arg, struct td_opt_objective *o,
 	size_t len = eq ? (size_t)(eq - arg) : strlen(arg);
 	int id;
 
-	if ((id = td_param_findn(arg, len)) >= 0) {
+	/* an input, the optional ones too (td_opt_check asks that one of
+	 * those be varied) */
+	if ((id = td_input_findn(arg, len)) >= 0) {
 		o->kind = TD_OPT_INPUT;
 		o->id = id;
 		o->sense = TD_OPT_MIN;
@@ -62,9 +64,6 @@ td_opt_parse_objective(const char *arg, struct td_opt_objective *o,
 		o->kind = TD_OPT_RESULT;
 		o->id = id;
 		o->sense = TD_OPT_MAX;
-	} else if (td_input_findn(arg, len) >= 0) {
-		td_unknown_key_msg("--optimize: ", arg, len, msg, size);
-		return TD_ST_USAGE;
 	} else {
 		char names[512], key[64];
 		const char *near;
@@ -231,7 +230,7 @@ td_opt_check(const struct td_opt_problem *p, char *msg, size_t size)
 	const struct td_opt_objective *o = &p->obj;
 	char why[512];
 
-	if ((o->kind == TD_OPT_INPUT && (o->id < 0 || o->id >= TD_NPARAM)) ||
+	if ((o->kind == TD_OPT_INPUT && (o->id < 0 || o->id >= TD_NINPUT)) ||
 	    (o->kind == TD_OPT_RESULT && (o->id < 0 || o->id >= TD_NRFIELD ||
 	    td_rfields[o->id].is_text)) ||
 	    (o->kind != TD_OPT_INPUT && o->kind != TD_OPT_RESULT) ||
@@ -244,6 +243,17 @@ td_opt_check(const struct td_opt_problem *p, char *msg, size_t size)
 		snprintf(msg, size, "nothing to optimise: vary at least one input "
 		    "(KEY=LO:HI)");
 		return TD_ST_USAGE;
+	}
+	if (o->kind == TD_OPT_INPUT && o->id >= TD_NPARAM) {
+		int varied = 0;
+		for (int i = 0; i < p->nvar; i++)
+			varied |= p->var[i].id == o->id;
+		if (!varied) {
+			snprintf(msg, size, "the objective %s is an optional input: "
+			    "vary it (--vary %s=LO:HI) to optimise it",
+			    td_params[o->id].key, td_params[o->id].key);
+			return TD_ST_USAGE;
+		}
 	}
 	for (int i = 0; i < p->nvar; i++) {
 		const struct td_opt_var *v = &p->var[i];

@@ -143,3 +143,16 @@ done
 # the thesis's truck keeps its columns
 run --batch --format csv
 head -n 1 "$T/out" | grep -q ',sidebearer_spacing$' && ok || bad "--batch CSV of Table 1: $(head -n 1 "$T/out" | tail -c 80)"
+# an optional input as the objective, when it is varied: the softest
+# longitudinal primary that keeps 160 mph; --batch at the value reported
+# holds the requirement, one lb/in less does not
+run --optimize primary_longitudinal_rate=min --vary primary_longitudinal_rate=3000:100000 --require 'hunting_mph>=160' rigid-frame
+check "--optimize: an optional input as the objective" 0 "Optimum of primary_longitudinal_rate=min: 15000 lb/in/box -> "
+check "--optimize: what holds it" 0 "  hunting speed at its required minimum 160 mph"
+kx=$(sed -n 's/^Optimum of primary_longitudinal_rate=min: 15000 lb\/in\/box -> \([0-9]*\) lb\/in\/box$/\1/p' "$T/out")
+run --batch rigid-frame --set primary_longitudinal_rate="$kx" --format json
+h=$(grep -o '"hunting_mph": [0-9.e+-]*' "$T/out" | head -n 1 | cut -d' ' -f2)
+run --batch rigid-frame --set primary_longitudinal_rate="$((kx - 1))" --format json
+h1=$(grep -o '"hunting_mph": [0-9.e+-]*' "$T/out" | head -n 1 | cut -d' ' -f2)
+awk -v a="$h" -v b="$h1" 'BEGIN { exit !(a >= 160 && b < 160) }' && ok ||
+    bad "--optimize: $kx lb/in gives $h mph, $((kx - 1)) gives $h1"
