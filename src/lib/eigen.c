@@ -5,13 +5,10 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include <gsl/gsl_complex_math.h>
-#include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_matrix.h>
 #include <gsl/gsl_poly.h>
-#include <gsl/gsl_vector.h>
 
+#include "td_eig.h"
 #include "td_physics.h"
 #include "td_primary.h"
 
@@ -148,11 +145,6 @@ int
 td_eigenvalues(const struct td_design *d, double v, double complex ev[4])
 {
 	double m[4][4];
-	gsl_matrix_view mv;
-	gsl_vector_complex *eval;
-	gsl_eigen_nonsymm_workspace *w;
-	gsl_error_handler_t *old;
-	int rc;
 
 	if (!(v > 0))
 		return -1;
@@ -167,27 +159,7 @@ td_eigenvalues(const struct td_design *d, double v, double complex ev[4])
 		}
 	}
 	td_state_matrix(d, v, m);
-	mv = gsl_matrix_view_array(&m[0][0], 4, 4);
-	eval = gsl_vector_complex_alloc(4);
-	w = gsl_eigen_nonsymm_alloc(4);
-	if (!eval || !w) {
-		gsl_vector_complex_free(eval);
-		gsl_eigen_nonsymm_free(w);
-		return -1;
-	}
-	/* Balance the matrix: its rows differ by many orders of magnitude. */
-	gsl_eigen_nonsymm_params(0, 1, w);
-	old = gsl_set_error_handler_off();
-	rc = gsl_eigen_nonsymm(&mv.matrix, eval, w);
-	gsl_set_error_handler(old);
-	if (rc == 0)
-		for (int i = 0; i < 4; i++) {
-			gsl_complex z = gsl_vector_complex_get(eval, i);
-			ev[i] = GSL_REAL(z) + I * GSL_IMAG(z);
-		}
-	gsl_vector_complex_free(eval);
-	gsl_eigen_nonsymm_free(w);
-	if (rc != 0)
+	if (td_eig_values(&m[0][0], 4, ev) != 0)
 		return -1;
 	qsort(ev, 4, sizeof(ev[0]), cmp_ev);
 	return 0;
@@ -255,13 +227,9 @@ int
 td_modes(const struct td_design *d, double v, struct td_mode *modes)
 {
 	double m[4][4];
-	gsl_matrix_view mv;
-	gsl_vector_complex *eval;
-	gsl_matrix_complex *evec;
-	gsl_eigen_nonsymmv_workspace *w;
-	gsl_error_handler_t *old;
+	double complex ev[4], vec[16];
 	struct td_truck t;
-	int rc, n = 0;
+	int n = 0;
 
 	if (!(v > 0))
 		return -1;
@@ -270,30 +238,16 @@ td_modes(const struct td_design *d, double v, struct td_mode *modes)
 		return n;
 	n = 0;
 	td_state_matrix(d, v, m);
-	mv = gsl_matrix_view_array(&m[0][0], 4, 4);
-	eval = gsl_vector_complex_alloc(4);
-	evec = gsl_matrix_complex_alloc(4, 4);
-	w = gsl_eigen_nonsymmv_alloc(4);
-	if (!eval || !evec || !w) {
-		n = -1;
-		goto out;
-	}
-	old = gsl_set_error_handler_off();
-	rc = gsl_eigen_nonsymmv(&mv.matrix, eval, evec, w);
-	gsl_set_error_handler(old);
-	if (rc != 0) {
-		n = -1;
-		goto out;
-	}
+	if (td_eig_vectors(&m[0][0], 4, ev, vec) != 0)
+		return -1;
 	for (int i = 0; i < 4; i++) {
-		gsl_complex z = gsl_vector_complex_get(eval, i);
-		double re = GSL_REAL(z), im = GSL_IMAG(z), mag;
+		double re = creal(ev[i]), im = cimag(ev[i]), mag;
 		double y, th;
 		if (im < 0)
 			continue; /* the conjugate of a pair already listed */
 		mag = hypot(re, im);
-		y = gsl_complex_abs(gsl_matrix_complex_get(evec, 0, i));
-		th = gsl_complex_abs(gsl_matrix_complex_get(evec, 1, i)) * t.b;
+		y = cabs(vec[0 * 4 + i]);
+		th = cabs(vec[1 * 4 + i]) * t.b;
 		modes[n].re = re;
 		modes[n].im = im;
 		modes[n].frequency_hz = im / (2 * TD_PI);
@@ -303,10 +257,6 @@ td_modes(const struct td_design *d, double v, struct td_mode *modes)
 		n++;
 	}
 	name_hunting(modes, n);
-out:
-	gsl_vector_complex_free(eval);
-	gsl_matrix_complex_free(evec);
-	gsl_eigen_nonsymmv_free(w);
 	return n;
 }
 

@@ -4,13 +4,10 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include <gsl/gsl_complex_math.h>
-#include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_matrix.h>
 #include <gsl/gsl_poly.h>
-#include <gsl/gsl_vector.h>
 
+#include "td_eig.h"
 #include "td_physics.h"
 #include "td_primary.h"
 
@@ -88,12 +85,7 @@ td_primary_modes(const struct td_design *d, const struct td_primary_spec *s,
 {
 	struct td_primary_terms t;
 	double a[12][12], mass[6];
-	gsl_matrix_view mv;
-	gsl_vector_complex *eval;
-	gsl_matrix_complex *evec;
-	gsl_eigen_nonsymmv_workspace *w;
-	gsl_error_handler_t *old;
-	int rc, n = 12;
+	double complex ev[12], vec[144];
 
 	if (td_primary_state_matrix(d, s, v, a) != 0)
 		return -1;
@@ -102,35 +94,21 @@ td_primary_modes(const struct td_design *d, const struct td_primary_spec *s,
 	mass[1] = mass[3] = t.iw;
 	mass[4] = t.mf;
 	mass[5] = t.jf;
-	mv = gsl_matrix_view_array(&a[0][0], 12, 12);
-	eval = gsl_vector_complex_alloc(12);
-	evec = gsl_matrix_complex_alloc(12, 12);
-	w = gsl_eigen_nonsymmv_alloc(12);
-	if (!eval || !evec || !w) {
-		n = -1;
-		goto out;
-	}
-	old = gsl_set_error_handler_off();
-	rc = gsl_eigen_nonsymmv(&mv.matrix, eval, evec, w);
-	gsl_set_error_handler(old);
-	if (rc != 0) {
-		n = -1;
-		goto out;
-	}
+	if (td_eig_vectors(&a[0][0], 12, ev, vec) != 0)
+		return -1;
 	for (int i = 0; i < 12; i++) {
-		gsl_complex z = gsl_vector_complex_get(eval, i);
 		double e[3] = { 0, 0, 0 }, sum;
 		int best = 0;
 		/* kinetic energy of each body: the velocities are rows 6..11 */
 		for (int q = 0; q < 6; q++) {
-			double vq = gsl_complex_abs(gsl_matrix_complex_get(evec, 6 + q, i));
+			double vq = cabs(vec[(6 + q) * 12 + i]);
 			e[q < 2 ? 0 : q < 4 ? 1 : 2] += mass[q] * vq * vq;
 		}
 		sum = e[0] + e[1] + e[2];
 		for (int b = 1; b < 3; b++)
 			if (e[b] > e[best])
 				best = b;
-		modes[i].ev = GSL_REAL(z) + I * GSL_IMAG(z);
+		modes[i].ev = ev[i];
 		modes[i].body = (enum td_body)best;
 		modes[i].share = sum > 0 ? e[best] / sum : 0;
 		if (e[0] + e[1] > e[2] && fabs(e[0] - e[1]) <= 0.1 * (e[0] + e[1])) {
@@ -139,11 +117,7 @@ td_primary_modes(const struct td_design *d, const struct td_primary_spec *s,
 		}
 	}
 	qsort(modes, 12, sizeof(modes[0]), cmp_mode);
-out:
-	gsl_vector_complex_free(eval);
-	gsl_matrix_complex_free(evec);
-	gsl_eigen_nonsymmv_free(w);
-	return n;
+	return 12;
 }
 
 double
@@ -151,37 +125,18 @@ td_primary_least_damping(const struct td_design *d,
     const struct td_primary_spec *s, double v)
 {
 	double a[12][12], z = INFINITY;
-	gsl_matrix_view mv;
-	gsl_vector_complex *eval;
-	gsl_eigen_nonsymm_workspace *w;
-	gsl_error_handler_t *old;
-	int rc;
+	double complex ev[12];
 
-	if (td_primary_state_matrix(d, s, v, a) != 0)
+	if (td_primary_state_matrix(d, s, v, a) != 0 ||
+	    td_eig_values(&a[0][0], 12, ev) != 0)
 		return NAN;
-	mv = gsl_matrix_view_array(&a[0][0], 12, 12);
-	eval = gsl_vector_complex_alloc(12);
-	w = gsl_eigen_nonsymm_alloc(12);
-	if (!eval || !w) {
-		gsl_vector_complex_free(eval);
-		gsl_eigen_nonsymm_free(w);
-		return NAN;
-	}
-	/* the rows differ by orders of magnitude: balance them */
-	gsl_eigen_nonsymm_params(0, 1, w);
-	old = gsl_set_error_handler_off();
-	rc = gsl_eigen_nonsymm(&mv.matrix, eval, w);
-	gsl_set_error_handler(old);
-	for (int i = 0; rc == 0 && i < 12; i++) {
-		gsl_complex e = gsl_vector_complex_get(eval, i);
-		double mag = hypot(GSL_REAL(e), GSL_IMAG(e));
-		double zi = mag > 0 ? -GSL_REAL(e) / mag : 0;
+	for (int i = 0; i < 12; i++) {
+		double mag = cabs(ev[i]);
+		double zi = mag > 0 ? -creal(ev[i]) / mag : 0;
 		if (zi < z)
 			z = zi;
 	}
-	gsl_vector_complex_free(eval);
-	gsl_eigen_nonsymm_free(w);
-	return rc == 0 ? z : NAN;
+	return z;
 }
 
 void
