@@ -151,10 +151,10 @@ collect(struct cmp *c, const struct td_design *a, const struct td_design *b)
 			c->n++;
 			c->ndiff++;
 		}
-		/* after the 18: the rigid-frame truck's primary, where one side
-		 * has it (absent on the other: none) */
-		for (int i = TD_P_PRIMARY_LATERAL_RATE; !pass &&
-		    i <= TD_P_WHEELSET_YAW_RADIUS; i++) {
+		/* after the 18: the optional inputs (the vertical damper, the
+		 * side bearers, the rigid-frame truck's primary), where one side
+		 * has one (absent on the other: none) */
+		for (int i = TD_NPARAM; !pass && i < TD_NINPUT; i++) {
 			struct cmp_row *w = &c->row[c->n];
 			int ha = td_input_present(a, i), hb = td_input_present(b, i);
 			memset(w, 0, sizeof(*w));

@@ -112,3 +112,9 @@ check "a refused target" 73 "$T/wfifo: is a FIFO; not replaced"
 run --solve lateral_spring_rate --target 'hunting_mph>=90' --write "$T/nodir/x.truck"
 check "a target in a missing folder" 73 "$T/nodir/x.truck: cannot create file in $T/nodir"
 [ ! -s "$T/out" ] && ok || bad "--solve printed before the refusal"
+# --compare lists every optional input that differs, not only the primary's
+run --compare lightweight --set vertical_damping=250
+check "--compare: the vertical damper" 0 "  vertical_damping                       none -> 250                        lb-sec/in/spring"
+run --compare lightweight --set sidebearer_stiffness=5000 --set sidebearer_spacing=50
+check "--compare: a side bearer" 0 "  sidebearer_stiffness                   none -> 5000                       lb/in/bearer"
+check "--compare: the yaw rate the side bearers give" 0 "  yaw_spring_rate                      529000 -> 6250000"
