@@ -253,6 +253,8 @@ run_optimize(const struct options *o)
 
 	cli_opt_problem(o, o->arg, &p);
 	cli_load_design(o, &d, source, sizeof(source));
+	/* --case lines join the preset's cases, which the optimum holds */
+	cli_apply_cases(o, &d);
 	file_units = d.units;
 	cli_show_units(o, &d);
 	st = td_optimize(&d, &p, NULL, d.units, &res);
@@ -338,7 +340,7 @@ const struct cli_mode cmd_optimize = {
 	.takes = CLI_DESIGN | CLI_OPT(CLI_O_FORMAT) | CLI_OPT(CLI_O_WRITE) |
 	    CLI_OPT(CLI_O_FORCE) |
 	    CLI_OPT(CLI_O_VARY) | CLI_OPT(CLI_O_REQUIRE) |
-	    CLI_OPT(CLI_O_NO_BANDS),
+	    CLI_OPT(CLI_O_NO_BANDS) | CLI_OPT(CLI_O_CASE),
 	.formats = CLI_FMT_TEXT_CSV_JSON | CLI_FMT(TD_FMT_MARKDOWN),
 	.presets = 1,
 	.usage = "--optimize OBJECTIVE --vary KEY=LO:HI... [PRESET]",

@@ -157,3 +157,9 @@ run --plot "$T/map2" --plot-map ,,roll_hz=min --vary lateral_spring_rate=2000:30
 check "plot-map: default axes" 0 "$T/map2/map-lateral_spring_rate-yaw_spring_rate.svg"
 grep -qF ">roll_hz (Hz)<" "$T/map2/map-lateral_spring_rate-yaw_spring_rate.svg" && ok ||
     bad "plot-map: the roll map has no roll_hz legend"
+# --case lines join the cases the optimum holds, and --write saves them
+run --optimize hunting_mph --vary lateral_spring_rate=1500:4000 --case car_weight=71820,85000 --write "$T/cased.truck"
+check "--optimize --case: over the cases" 0 "Optimum of hunting_mph=max over 2 load cases, the worst of them: 67.268 mph (case 2: car_weight=85000) -> 92.647 mph (case 2: car_weight=85000)"
+grep -qx 'car_weight = 71820, 85000' "$T/cased.truck" && ok || bad "--optimize --case --write: no case line in $(cat "$T/cased.truck")"
+run --batch "$T/cased.truck"
+check "--optimize --case --write: the file reads back" 0 "15. Lateral spring rate (lb/in/truck)                      4000"
