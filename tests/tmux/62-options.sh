@@ -68,8 +68,12 @@ ms_until() {
 
 # ESCDELAY: Esc alone is taken after ESCDELAY milliseconds (the rest of
 # a key sequence may follow it), 25 unless set, not ncurses' own 1000.
+# Unset is measured against ESCDELAY=1000 in the same run, so that a slow
+# machine (or valgrind) slows both alike: unset must be at least half a
+# second faster.
 t_escdelay() {
-	for delay in unset 3000; do
+	ms_unset="" ms_1000=""
+	for delay in unset 1000 3000; do
 		new_test escdelay-$delay
 		case $delay in
 		unset) start "env -u ESCDELAY $RUN lightweight.truck" ;;
@@ -82,13 +86,18 @@ t_escdelay() {
 		ms=$(ms_until "Enter Edit")
 		if [ -z "$ms" ]; then
 			bad "ESCDELAY $delay: Esc did not cancel the edit"
-		elif [ "$delay" = unset ] && [ "$ms" -ge 900 ]; then
-			bad "ESCDELAY unset: Esc took $ms ms (25 expected)"
 		elif [ "$delay" = 3000 ] && [ "$ms" -lt 2500 ]; then
 			bad "ESCDELAY=3000: Esc was taken after $ms ms"
 		fi
+		case $delay in unset) ms_unset=$ms ;; 1000) ms_1000=$ms ;; esac
 		end_test
 	done
+	new_test escdelay-default
+	if [ -n "$ms_unset" ] && [ -n "$ms_1000" ] &&
+	    [ $((ms_unset + 500)) -gt "$ms_1000" ]; then
+		bad "ESCDELAY unset: Esc took $ms_unset ms, with 1000 $ms_1000 ms (25 expected)"
+	fi
+	end_test
 }
 
 # Ctrl-L redraws the whole screen: text written to the terminal behind
