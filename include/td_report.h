@@ -93,9 +93,15 @@ void td_report_json(FILE *f, const struct td_design *d,
  * (rigid primary)", in the design's units. */
 void td_hunting_model_words(const struct td_design *d, char *buf,
     size_t size);
+/* "Hunting model: ..." and a newline, for the text reports of the tools
+ * that step a design (cases, tolerances, sensitivity); the same as a
+ * Markdown paragraph. */
+void td_hunting_model_line(FILE *f, const struct td_design *d);
+void td_hunting_model_md(FILE *f, const struct td_design *d);
 /* The same as a JSON object: name ("thesis" or "rigid-frame"), dof,
- * description and, for the rigid-frame truck, the rigid-primary hunting
- * speed and the top of the band search. */
+ * description and, for the rigid-frame truck with its results r (r may
+ * be NULL: a report of many designs), the rigid-primary hunting speed
+ * and the top of the band search. */
 void td_hunting_model_json(FILE *f, const struct td_design *d,
     const struct td_results *r);
 /* JSON string literal with every required escape; s is UTF-8. */

@@ -42,6 +42,7 @@ sens_text(FILE *f, const struct td_design *d, const struct td_sens_row *rows,
 	    d->name[0] ? d->name : "the design", step_pct);
 	if (source)
 		fprintf(f, "Source: %s\n", source);
+	td_hunting_model_line(f, d);
 	fputc('\n', f);
 	fprintf(f, "%-3s %-*s %7s %10s %10s %10s  %s\n", "#", kw, "input",
 	    "change", "vertical", "roll", "hunting", "note");
@@ -111,6 +112,9 @@ sens_json(FILE *f, const struct td_design *d, const struct td_sens_row *rows,
 		td_origin_json(f, o, d);
 		fputs(", ", f);
 	}
+	fputs("\"hunting_model\": ", f);
+	td_hunting_model_json(f, d, NULL);
+	fputs(", ", f);
 	td_json_num(f, "step_pct", step_pct, 1, ",\n \"rows\": [");
 	for (int i = 0; i < n; i++) {
 		fprintf(f, "%s\n  {\"key\": \"%s\", \"change\": \"%s\", ",
@@ -163,7 +167,9 @@ sens_markdown(FILE *f, const struct td_design *d,
 	td_md_text(f, d->name[0] ? d->name : "the design");
 	fputs("\n\nSource: ", f);
 	td_md_text(f, source);
-	fprintf(f, ".\n\nPercentage change of each result when one input is "
+	fputs(".\n\n", f);
+	td_hunting_model_md(f, d);
+	fprintf(f, "Percentage change of each result when one input is "
 	    "changed by %g %%, the others held (level valves: each other "
 	    "count). Bold: the %d strongest levers on the hunting speed.\n\n",
 	    step_pct, nl);

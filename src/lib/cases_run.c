@@ -198,7 +198,9 @@ td_cases_text(FILE *f, const struct td_design *base,
 	for (int i = 0; i < c->nlines; i++)
 		fprintf(f, "%s%s x %d", i ? ", " : " (", td_params[c->line[i].id].key,
 		    c->line[i].n);
-	fprintf(f, "%s\n\n", c->nlines ? ")" : "");
+	fprintf(f, "%s\n", c->nlines ? ")" : "");
+	td_hunting_model_line(f, base);
+	fputc('\n', f);
 	/* the case number, each line's value, the results, the name */
 	fprintf(f, "%5s", "case");
 	for (int i = 0; i < c->nlines; i++)
@@ -313,7 +315,9 @@ td_cases_json(FILE *f, const struct td_design *base,
 
 	fputs("{\"name\": ", f);
 	td_json_string(f, base->name);
-	fprintf(f, ", \"units\": \"%s\",\n \"cases\": [", td_units_name(u));
+	fprintf(f, ", \"units\": \"%s\", \"hunting_model\": ", td_units_name(u));
+	td_hunting_model_json(f, base, NULL);
+	fputs(",\n \"cases\": [", f);
 	for (long k = 0; k < run->n; k++) {
 		const struct td_case_result *cr = &run->res[k];
 		struct td_design d;

@@ -209,6 +209,35 @@ text_rigid(FILE *f, const struct td_results *r, enum td_units u)
 		    "speeds\n", label, "none");
 }
 
+static int
+td_hunting_model_primary(const struct td_design *d)
+{
+	struct td_primary_spec s;
+
+	return td_primary_spec_of(d, &s);
+}
+
+void
+td_hunting_model_line(FILE *f, const struct td_design *d)
+{
+	char words[256];
+
+	td_hunting_model_words(d, words, sizeof(words));
+	fprintf(f, "Hunting model: %s%s\n", words,
+	    td_hunting_model_primary(d) ? " (6 DOF, all 12 roots counted)" : "");
+}
+
+void
+td_hunting_model_md(FILE *f, const struct td_design *d)
+{
+	char words[256];
+
+	td_hunting_model_words(d, words, sizeof(words));
+	fputs("Hunting model: ", f);
+	td_md_text(f, words);
+	fputs(".\n\n", f);
+}
+
 void
 td_hunting_model_words(const struct td_design *d, char *buf, size_t size)
 {
@@ -492,15 +521,14 @@ td_hunting_model_json(FILE *f, const struct td_design *d,
     const struct td_results *r)
 {
 	enum td_units u = d->units;
-	int si = u == TD_UNITS_SI;
+	int si = u == TD_UNITS_SI, prim = td_hunting_model_primary(d);
 	char words[256];
 
 	td_hunting_model_words(d, words, sizeof(words));
 	fprintf(f, "{\"name\": \"%s\", \"dof\": %d, "
-	    "\"description\": ", r->model == TD_MODEL_PRIMARY ? "rigid-frame" :
-	    "thesis", r->model == TD_MODEL_PRIMARY ? 6 : 2);
+	    "\"description\": ", prim ? "rigid-frame" : "thesis", prim ? 6 : 2);
 	td_json_string(f, words);
-	if (r->model == TD_MODEL_PRIMARY) {
+	if (r && r->model == TD_MODEL_PRIMARY) {
 		fputs(", ", f);
 		td_json_num(f, si ? "rigid_primary_hunting_kmh" :
 		    "rigid_primary_hunting_mph", td_to_units(r->rigid_hunting_mph,

@@ -126,6 +126,7 @@ td_tol_text(FILE *f, const struct td_design *base,
 	fprintf(f, "%ld sample%s from seed %lu (GSL mt19937)%s\n", spec->samples,
 	    spec->samples == 1 ? "" : "s", spec->seed,
 	    res->ncases > 1 ? "; every case sees the same draws" : "");
+	td_hunting_model_line(f, base);
 	for (long k = 0; k < res->ncases; k++) {
 		if (base->cases.nlines) {
 			td_case_design(base, k, &d);
@@ -148,8 +149,10 @@ td_tol_json(FILE *f, const struct td_design *base,
 	fputs("{\"name\": ", f);
 	td_json_string(f, base->name);
 	fprintf(f, ", \"units\": \"%s\", \"samples\": %ld, \"seed\": %lu, "
-	    "\"generator\": \"mt19937\",\n \"tolerances\": [", td_units_name(u),
+	    "\"generator\": \"mt19937\", \"hunting_model\": ", td_units_name(u),
 	    spec->samples, spec->seed);
+	td_hunting_model_json(f, base, NULL);
+	fputs(",\n \"tolerances\": [", f);
 	for (int t = 0; t < spec->n; t++) {
 		fprintf(f, "%s{\"key\": \"%s\", \"spread\": \"%s\", ", t ? ", " : "",
 		    td_params[spec->tol[t].id].key,

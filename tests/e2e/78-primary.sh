@@ -96,8 +96,26 @@ run --sensitivity rigid-frame
 check "--sensitivity: the lateral primary rate" 0 "O5  primary_lateral_rate         +10%     +0.00%     +0.00%     +0.38%"
 check "--sensitivity: the longitudinal primary rate, a lever" 0 "O6* primary_longitudinal_rate    -10%     +0.00%     +0.00%     -4.53%"
 check "--sensitivity: the levers" 0 "* the 5 strongest levers on the hunting speed: wheel_base, truck_weight, coning_ratio, wheel_diameter, primary_longitudinal_rate"
+check "--sensitivity: the model" 0 "Hunting model: rigid-frame truck: primary 15000 lb/in lateral, 15000 lb/in longitudinal per axle box, 59 in apart, wheelset yaw radius 29.5 in (6 DOF, all 12 roots counted)"
 run --sensitivity
-grep -q primary "$T/out" && bad "--sensitivity of the thesis's truck names the primary" || ok
+grep -q primary_ "$T/out" && bad "--sensitivity of the thesis's truck has a primary row" || ok
+check "--sensitivity of the thesis's truck: the model" 0 "Hunting model: thesis's 2-DOF truck (rigid primary)"
+# the tools that step a design name the model in text and JSON
+for mode in "--cases --case car_weight=71820,85000" "--tolerance truck_weight=+-5 --samples 10"; do
+	# shellcheck disable=SC2086
+	run $mode rigid-frame
+	grep -qF "Hunting model: rigid-frame truck: primary 15000 lb/in lateral" "$T/out" && ok ||
+	    bad "$mode: no model in the text"
+	# shellcheck disable=SC2086
+	run $mode rigid-frame --format json
+	grep -qF '"hunting_model": {"name": "rigid-frame", "dof": 6' "$T/out" && ok ||
+	    bad "$mode: no model in the JSON"
+	"$JSONCHECK" <"$T/out" >/dev/null 2>&1 && ok || bad "$mode JSON with the model does not parse"
+done
+run --sensitivity rigid-frame --format json
+grep -qF '"hunting_model": {"name": "rigid-frame", "dof": 6' "$T/out" && ok || bad "--sensitivity: no model in the JSON"
+run --sensitivity rigid-frame --format markdown
+check "--sensitivity Markdown: the model" 0 "Hunting model: rigid-frame truck: primary 15000 lb/in lateral"
 # the Markdown report names the model and the rigid-primary figure
 run --batch rigid-frame --format markdown
 check "markdown: the rigid-primary figure" 0 "| With a rigid primary, the thesis's 2-DOF truck (mph) | 63.719 | | same design |"
