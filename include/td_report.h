@@ -94,10 +94,8 @@ void td_report_json(FILE *f, const struct td_design *d,
 void td_hunting_model_words(const struct td_design *d, char *buf,
     size_t size);
 /* "Hunting model: ..." and a newline, for the text reports of the tools
- * that step a design (cases, tolerances, sensitivity); the same as a
- * Markdown paragraph. */
+ * that step a design (cases, tolerances, sensitivity). */
 void td_hunting_model_line(FILE *f, const struct td_design *d);
-void td_hunting_model_md(FILE *f, const struct td_design *d);
 /* The same as a JSON object: name ("thesis" or "rigid-frame"), dof,
  * description and, for the rigid-frame truck with its results r (r may
  * be NULL: a report of many designs), the rigid-primary hunting speed

@@ -26,6 +26,18 @@ pct_cell(char *buf, size_t size, const struct td_sens_cell *c)
 		snprintf(buf, size, "-");
 }
 
+/* The hunting model as a Markdown paragraph. */
+static void
+td_hunting_model_md(FILE *f, const struct td_design *d)
+{
+	char words[256];
+
+	td_hunting_model_words(d, words, sizeof(words));
+	fputs("Hunting model: ", f);
+	td_md_text(f, words);
+	fputs(".\n\n", f);
+}
+
 static void
 sens_text(FILE *f, const struct td_design *d, const struct td_sens_row *rows,
     int n, double step_pct, const char *source)

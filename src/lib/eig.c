@@ -19,10 +19,10 @@ td_eig_values(double *a, size_t n, double complex *ev)
 	gsl_matrix_view mv = gsl_matrix_view_array(a, n, n);
 	gsl_vector_complex *eval = gsl_vector_complex_alloc(n);
 	gsl_eigen_nonsymm_workspace *w = gsl_eigen_nonsymm_alloc(n);
-	gsl_error_handler_t *old;
 	int rc = -1;
 
 	if (eval && w) {
+		gsl_error_handler_t *old;
 		gsl_eigen_nonsymm_params(0, 1, w);
 		old = gsl_set_error_handler_off();
 		rc = gsl_eigen_nonsymm(&mv.matrix, eval, w) == 0 ? 0 : -1;
@@ -42,11 +42,10 @@ td_eig_vectors(double *a, size_t n, double complex *ev, double complex *vec)
 	gsl_vector_complex *eval = gsl_vector_complex_alloc(n);
 	gsl_matrix_complex *evec = gsl_matrix_complex_alloc(n, n);
 	gsl_eigen_nonsymmv_workspace *w = gsl_eigen_nonsymmv_alloc(n);
-	gsl_error_handler_t *old;
 	int rc = -1;
 
 	if (eval && evec && w) {
-		old = gsl_set_error_handler_off();
+		gsl_error_handler_t *old = gsl_set_error_handler_off();
 		rc = gsl_eigen_nonsymmv(&mv.matrix, eval, evec, w) == 0 ? 0 : -1;
 		gsl_set_error_handler(old);
 		for (size_t i = 0; rc == 0 && i < n; i++) {

@@ -336,18 +336,6 @@ td_primary_model(const struct td_design *d, const struct td_primary_spec *s,
 	return 0;
 }
 
-void
-td_primary_poly(const struct td_primary *m, double v, double c[13])
-{
-	double u = v / m->vscale;
-
-	for (int i = 0; i <= 12; i++) {
-		const double *q = m->q[i];
-		c[i] = (((((q[6] * u + q[5]) * u + q[4]) * u + q[3]) * u + q[2]) *
-		    u + q[1]) * u + q[0];
-	}
-}
-
 int
 td_primary_compute(const struct td_design *d, struct td_results *r)
 {

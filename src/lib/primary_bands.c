@@ -1,11 +1,24 @@
-/* The rigid-frame truck's unstable speed bands: Routh's count of the
- * roots of its characteristic polynomial (primary.c) in the right half
- * plane, and the search for every speed where it changes. */
+/* The rigid-frame truck's unstable speed bands: its characteristic
+ * polynomial at a speed (made in primary.c), Routh's count of its roots
+ * in the right half plane, and the search for every speed where that
+ * changes. */
 #include <math.h>
 #include <stdlib.h>
 
 #include "td_physics.h"
 #include "td_primary.h"
+
+void
+td_primary_poly(const struct td_primary *m, double v, double c[13])
+{
+	double u = v / m->vscale;
+
+	for (int i = 0; i <= 12; i++) {
+		const double *q = m->q[i];
+		c[i] = (((((q[6] * u + q[5]) * u + q[4]) * u + q[3]) * u + q[2]) *
+		    u + q[1]) * u + q[0];
+	}
+}
 
 /* The Routh array's first column, rows s^12 to s^0, into col[]; *aux
  * the second entry of the s^2 row.  Returns 0, or -1 at a zero in the

@@ -228,17 +228,6 @@ td_hunting_model_line(FILE *f, const struct td_design *d)
 }
 
 void
-td_hunting_model_md(FILE *f, const struct td_design *d)
-{
-	char words[256];
-
-	td_hunting_model_words(d, words, sizeof(words));
-	fputs("Hunting model: ", f);
-	td_md_text(f, words);
-	fputs(".\n\n", f);
-}
-
-void
 td_hunting_model_words(const struct td_design *d, char *buf, size_t size)
 {
 	struct td_primary_spec s;
