@@ -250,8 +250,7 @@ td_opt_check(const struct td_opt_problem *p, char *msg, size_t size)
 			varied |= p->var[i].id == o->id;
 		if (!varied) {
 			snprintf(msg, size, "the objective %s is an optional input: "
-			    "vary it (--vary %s=LO:HI) to optimise it",
-			    td_params[o->id].key, td_params[o->id].key);
+			    "vary it too, to optimise it", td_params[o->id].key);
 			return TD_ST_USAGE;
 		}
 	}

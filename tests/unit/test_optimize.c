@@ -655,6 +655,38 @@ test_hint_and_invalid(void **state)
 	assert_non_null(strstr(res.msg, "unsprung_weight"));
 }
 
+/* An optional input as the objective: taken when it is varied too (the
+ * editor's form offers the primary rates), refused with the reason when
+ * it is not; the optimum of the softest lateral primary is its bound. */
+static void
+test_optional_objective(void **state)
+{
+	static const char *const vary[] = {
+		"primary_lateral_rate=5000:50000", NULL
+	};
+	static const char *const other[] = { "truck_weight=11000:12000", NULL };
+	struct td_opt_problem p;
+	struct td_design d;
+	char msg[512];
+
+	(void)state;
+	td_design_default(&d);
+	d.v[TD_P_TRUCK_YAW_RADIUS] = 36;
+	td_design_set(&d, TD_P_PRIMARY_LATERAL_RATE, 15000);
+	td_design_set(&d, TD_P_PRIMARY_LONGITUDINAL_RATE, 15000);
+	problem(&p, "primary_lateral_rate=min", other, NULL);
+	assert_true(p.obj.kind == TD_OPT_INPUT &&
+	    p.obj.id == TD_P_PRIMARY_LATERAL_RATE && p.obj.sense == TD_OPT_MIN);
+	assert_int_equal(td_opt_check(&p, msg, sizeof(msg)), TD_ST_USAGE);
+	assert_non_null(strstr(msg, "the objective primary_lateral_rate is an "
+	    "optional input: vary it too"));
+	problem(&p, "primary_lateral_rate=min", vary, NULL);
+	assert_int_equal(td_opt_check(&p, msg, sizeof(msg)), 0);
+	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res),
+	    TD_OPT_OK);
+	assert_true(res.design.v[TD_P_PRIMARY_LATERAL_RATE] == 5000);
+}
+
 static void
 test_parse(void **state)
 {
@@ -733,6 +765,7 @@ main(void)
 		cmocka_unit_test(test_stable_at_all_speeds),
 		cmocka_unit_test(test_seventeen_inputs),
 		cmocka_unit_test(test_hint_and_invalid),
+		cmocka_unit_test(test_optional_objective),
 		cmocka_unit_test(test_parse),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
