@@ -147,7 +147,7 @@ $(BIN): $(CLI_OBJ) $(TUI_OBJ) $(LIB_A)
 run: all
 	./$(BIN)
 
-$(UNIT_BIN): $(UNIT_SRC) tests/unit/unit.h $(wildcard tests/unit/lib/*.h) $(LIB_A) | $(BUILD)
+$(UNIT_BIN): $(UNIT_SRC) tests/unit/unit.h tests/unit/opt_problem.h $(wildcard tests/unit/lib/*.h) $(LIB_A) | $(BUILD)
 	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -Itests/unit -DUNIT_NAME='"truckdyn library"' \
 		-DSRCDIR='"$(CURDIR)"' -o $@ $(UNIT_SRC) $(LIB_A) \
 		$(CMOCKA_LIBS) $(JANSSON_LIBS) $(LIB_LIBS)
@@ -180,7 +180,7 @@ $(FINITE_TESTS): tests/unit/test_finite.c tests/unit/finite_check.h $(LIB_A) | $
 		$(CMOCKA_LIBS) $(LIB_LIBS)
 
 OPT_TESTS = $(BUILD)/optimize-tests
-$(OPT_TESTS): tests/unit/test_optimize.c $(LIB_A) | $(BUILD)
+$(OPT_TESTS): tests/unit/test_optimize.c tests/unit/opt_problem.h $(LIB_A) | $(BUILD)
 	$(call say,LD,$@)$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ tests/unit/test_optimize.c $(LIB_A) \
 		$(CMOCKA_LIBS) $(LIB_LIBS)
 

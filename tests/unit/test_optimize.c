@@ -17,6 +17,7 @@
 #include "td_optimize.h"
 #include "td_report.h"
 #include "td_round.h"
+#include "opt_problem.h"
 
 static uint64_t rng = 0x2545f4914f6cdd1dULL;
 
@@ -30,29 +31,6 @@ uniform(void)
 }
 
 static struct td_opt_result res; /* large: kept off the stack */
-
-static void
-problem(struct td_opt_problem *p, const char *obj, const char *const *vary,
-    const char *const *req)
-{
-	char msg[512];
-
-	td_opt_problem_init(p);
-	if (obj)
-		assert_int_equal(td_opt_parse_objective(obj, &p->obj, msg,
-		    sizeof(msg)), 0);
-	for (; vary && *vary; vary++) {
-		struct td_opt_var v;
-		assert_int_equal(td_opt_parse_vary(*vary, TD_UNITS_US, &v, msg,
-		    sizeof(msg)), 0);
-		assert_int_equal(td_opt_add_var(p, &v, msg, sizeof(msg)), 0);
-	}
-	for (; req && *req; req++) {
-		struct td_target t;
-		assert_int_equal(td_opt_parse_require(*req, &t, msg, sizeof(msg)), 0);
-		assert_int_equal(td_opt_add_require(p, &t, msg, sizeof(msg)), 0);
-	}
-}
 
 static int
 has_active(const struct td_opt_result *r, const char *text)
@@ -103,7 +81,7 @@ test_thesis_study(void **state)
 
 	(void)state;
 	td_design_default(&d);
-	problem(&p, "hunting_mph", vary, NULL);
+	opt_problem(&p, "hunting_mph", vary, NULL);
 	assert_int_equal(p.obj.sense, TD_OPT_MAX);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res), TD_OPT_OK);
 	assert_true(res.design.v[TD_P_TRUCK_WEIGHT] == 11500);
@@ -137,7 +115,7 @@ test_lightest_change(void **state)
 
 	(void)state;
 	td_design_default(&d);
-	problem(&p, "lateral_spring_rate=min", vary, req);
+	opt_problem(&p, "lateral_spring_rate=min", vary, req);
 	assert_int_equal(p.obj.kind, TD_OPT_INPUT);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res), TD_OPT_OK);
 	assert_true(res.design.v[TD_P_TRUCK_WEIGHT] == 11500);
@@ -170,7 +148,7 @@ test_infeasible_roll(void **state)
 	(void)state;
 	td_design_default(&d);
 	assert_true(d.v[TD_P_LEVEL_VALVES] == 3);
-	problem(&p, "hunting_mph", vary, req);
+	opt_problem(&p, "hunting_mph", vary, req);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res),
 	    TD_OPT_INFEASIBLE);
 	assert_int_equal(res.nunmet, 1);
@@ -208,7 +186,7 @@ test_two_local_optima(void **state)
 	(void)state;
 	td_design_default(&d);
 	d.v[TD_P_LATERAL_SPRING_RATE] = 200000;
-	problem(&p, "roll_hz=min", vary, NULL);
+	opt_problem(&p, "roll_hz=min", vary, NULL);
 	/* the case has the two optima claimed */
 	{
 		struct td_design e = d;
@@ -453,7 +431,7 @@ test_rounding_minimal(void **state)
 
 	(void)state;
 	td_design_default(&d);
-	problem(&p, "lateral_spring_rate=min", vary, req);
+	opt_problem(&p, "lateral_spring_rate=min", vary, req);
 	nc = td_opt_constraints(&d, &p, c);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res), TD_OPT_OK);
 	assert_feasible(&d, &p, &res);
@@ -504,17 +482,17 @@ test_level_valves(void **state)
 	(void)state;
 	td_design_default(&d);
 	/* roll as high as the band allows: four valves give 0.58 Hz */
-	problem(&p, "roll_hz", vary, NULL);
+	opt_problem(&p, "roll_hz", vary, NULL);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res), TD_OPT_OK);
 	assert_true(res.design.v[TD_P_LEVEL_VALVES] == 4);
 	assert_true(has_active(&res, "level_valves at its upper bound 4"));
 	/* the count does not move the hunting speed: it stays as it was */
-	problem(&p, "hunting_mph", vary, NULL);
+	opt_problem(&p, "hunting_mph", vary, NULL);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res), TD_OPT_OK);
 	assert_true(res.design.v[TD_P_LEVEL_VALVES] == 3);
 	/* with the lateral rate: four valves and 3600 lb/in break the roll
 	 * band (0.654 Hz), so the rate stops where roll reaches 0.65 Hz */
-	problem(&p, "roll_hz", vary2, NULL);
+	opt_problem(&p, "roll_hz", vary2, NULL);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res), TD_OPT_OK);
 	assert_true(res.design.v[TD_P_LEVEL_VALVES] == 4);
 	assert_true(res.results.roll_hz <= 0.65);
@@ -547,7 +525,7 @@ test_stable_at_all_speeds(void **state)
 
 	(void)state;
 	td_design_default(&d);
-	problem(&p, "hunting_mph", vary, NULL);
+	opt_problem(&p, "hunting_mph", vary, NULL);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res), TD_OPT_OK);
 	assert_int_equal(res.results.hunting_status, TD_HUNT_STABLE);
 	assert_int_equal(res.obj_new.kind, TD_OPT_UNBOUNDED);
@@ -559,13 +537,13 @@ test_stable_at_all_speeds(void **state)
 	/* stable at all speeds meets any minimum ... */
 	d.v[TD_P_LATERAL_DAMPING] = 20000;
 	d.v[TD_P_YAW_DAMPING] = 2e7;
-	problem(&p, "yaw_damping", stiff, ge);
+	opt_problem(&p, "yaw_damping", stiff, ge);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res), TD_OPT_OK);
 	assert_int_equal(res.results.hunting_status, TD_HUNT_STABLE);
 	assert_true(res.design.v[TD_P_YAW_DAMPING] == 2e7);
 	assert_feasible(&d, &p, &res);
 	/* ... and breaks any maximum */
-	problem(&p, "yaw_damping", stiff, le);
+	opt_problem(&p, "yaw_damping", stiff, le);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res),
 	    TD_OPT_INFEASIBLE);
 	assert_int_equal(res.unmet[0].reached.kind, TD_OPT_UNBOUNDED);
@@ -573,7 +551,7 @@ test_stable_at_all_speeds(void **state)
 	/* the least yaw damping that reaches 1000 mph: the critical speed
 	 * runs away continuously, so it is a design that still hunts */
 	d.v[TD_P_YAW_DAMPING] = 761000;
-	problem(&p, "yaw_damping", vary, (const char *const[]){ "hunting_mph>=1000",
+	opt_problem(&p, "yaw_damping", vary, (const char *const[]){ "hunting_mph>=1000",
 	    NULL });
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res), TD_OPT_OK);
 	assert_int_equal(res.results.hunting_status, TD_HUNT_CRITICAL);
@@ -638,7 +616,7 @@ test_hint_and_invalid(void **state)
 
 	(void)state;
 	td_design_default(&d);
-	problem(&p, "hunting_mph", vary, NULL);
+	opt_problem(&p, "hunting_mph", vary, NULL);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &first), TD_OPT_OK);
 	/* a small change of the design, solved again from the last answer */
 	d.v[TD_P_CAR_WEIGHT] = 72000;
@@ -649,7 +627,7 @@ test_hint_and_invalid(void **state)
 	td_opt_problem_init(&p);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res), TD_OPT_INVALID);
 	assert_non_null(strstr(res.msg, "vary at least one input"));
-	problem(&p, "hunting_mph", vary, NULL);
+	opt_problem(&p, "hunting_mph", vary, NULL);
 	d.v[TD_P_UNSPRUNG_WEIGHT] = 13000;
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res), TD_OPT_INVALID);
 	assert_non_null(strstr(res.msg, "unsprung_weight"));
@@ -674,13 +652,13 @@ test_optional_objective(void **state)
 	d.v[TD_P_TRUCK_YAW_RADIUS] = 36;
 	td_design_set(&d, TD_P_PRIMARY_LATERAL_RATE, 15000);
 	td_design_set(&d, TD_P_PRIMARY_LONGITUDINAL_RATE, 15000);
-	problem(&p, "primary_lateral_rate=min", other, NULL);
+	opt_problem(&p, "primary_lateral_rate=min", other, NULL);
 	assert_true(p.obj.kind == TD_OPT_INPUT &&
 	    p.obj.id == TD_P_PRIMARY_LATERAL_RATE && p.obj.sense == TD_OPT_MIN);
 	assert_int_equal(td_opt_check(&p, msg, sizeof(msg)), TD_ST_USAGE);
 	assert_non_null(strstr(msg, "the objective primary_lateral_rate is an "
 	    "optional input: vary it too"));
-	problem(&p, "primary_lateral_rate=min", vary, NULL);
+	opt_problem(&p, "primary_lateral_rate=min", vary, NULL);
 	assert_int_equal(td_opt_check(&p, msg, sizeof(msg)), 0);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res),
 	    TD_OPT_OK);

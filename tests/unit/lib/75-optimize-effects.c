@@ -20,30 +20,9 @@
 #include "td_report.h"
 
 #include "unit.h"
+#include "../opt_problem.h"
 
 static struct td_opt_result res; /* large: kept off the stack */
-
-static void
-problem(struct td_opt_problem *p, const char *obj, const char *const *vary,
-    const char *const *req)
-{
-	char msg[512];
-
-	td_opt_problem_init(p);
-	assert_int_equal(td_opt_parse_objective(obj, &p->obj, msg, sizeof(msg)),
-	    0);
-	for (; vary && *vary; vary++) {
-		struct td_opt_var v;
-		assert_int_equal(td_opt_parse_vary(*vary, TD_UNITS_US, &v, msg,
-		    sizeof(msg)), 0);
-		assert_int_equal(td_opt_add_var(p, &v, msg, sizeof(msg)), 0);
-	}
-	for (; req && *req; req++) {
-		struct td_target t;
-		assert_int_equal(td_opt_parse_require(*req, &t, msg, sizeof(msg)), 0);
-		assert_int_equal(td_opt_add_require(p, &t, msg, sizeof(msg)), 0);
-	}
-}
 
 /* The value of result field f of design d, or NAN where it is none. */
 static double
@@ -89,7 +68,7 @@ test_unaffected_kept(void **state)
 
 	(void)state;
 	td_design_default(&d);
-	problem(&p, "vertical_hz=min", vary, NULL);
+	opt_problem(&p, "vertical_hz=min", vary, NULL);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res), TD_OPT_OK);
 	assert_true(res.design.v[TD_P_VERTICAL_SPRING_RATE] == 2000);
 	assert_true(res.design.v[TD_P_LATERAL_SPRING_RATE] == 2066);
@@ -125,7 +104,7 @@ test_unchanged_not_on_bound(void **state)
 
 	(void)state;
 	td_design_default(&d);
-	problem(&p, "vertical_hz=min", vary, NULL);
+	opt_problem(&p, "vertical_hz=min", vary, NULL);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res), TD_OPT_OK);
 	assert_true(res.design.v[TD_P_TRUCK_WEIGHT] == 12000);
 	for (int i = 0; i < res.nactive; i++)
@@ -255,7 +234,7 @@ test_cases_worst(void **state)
 
 	(void)state;
 	cases_design(&d);
-	problem(&p, "hunting_mph", vary, req);
+	opt_problem(&p, "hunting_mph", vary, req);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res), TD_OPT_OK);
 	assert_int_equal(res.ncases, 6);
 	lat = res.design.v[TD_P_LATERAL_SPRING_RATE];
@@ -287,7 +266,7 @@ test_cases_worst(void **state)
 	assert_int_equal(res.ncases, 0);
 	assert_true(lat < res.design.v[TD_P_LATERAL_SPRING_RATE]);
 	/* a case line's input cannot vary too */
-	problem(&p, "hunting_mph", (const char *const[]){
+	opt_problem(&p, "hunting_mph", (const char *const[]){
 	    "car_weight=70000:80000", NULL }, NULL);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res),
 	    TD_OPT_INVALID);
@@ -306,7 +285,7 @@ test_cases_infeasible(void **state)
 
 	(void)state;
 	cases_design(&d);
-	problem(&p, "hunting_mph", vary, req);
+	opt_problem(&p, "hunting_mph", vary, req);
 	assert_int_equal(td_optimize(&d, &p, NULL, TD_UNITS_US, &res),
 	    TD_OPT_INFEASIBLE);
 	assert_int_equal(res.nunmet, 1);
