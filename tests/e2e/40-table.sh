@@ -29,7 +29,11 @@ check "--table line over 64 KiB" 65 "$T/long.csv:3: line longer than 65536 bytes
 [ "$(lines "$T/out")" = 2 ] && ok || bad "--table rows before the long line: $(lines "$T/out")"
 (cd "$W" && timeout 20 /usr/bin/time -f %M -o "$T/rss0" "$BIN" --table - </dev/zero) >"$T/out" 2>"$T/err"; rc=$?
 check "--table - </dev/zero" 65 "<stdin>:1: line longer than 65536 bytes" "$T/err"
-[ "$(tail -n 1 "$T/rss0")" -lt 20000 ] && ok || bad "--table - </dev/zero peak RSS $(tail -n 1 "$T/rss0") KiB"
+# against the same binary on a one-row table: the sanitizer build's own
+# baseline is 20 MiB, so the bound is the growth, at most 2 MiB
+printf 'car_weight\n70000\n' | (cd "$W" && /usr/bin/time -f %M -o "$T/rss1" "$BIN" --table -) >/dev/null 2>&1
+[ "$(tail -n 1 "$T/rss0")" -le $(($(tail -n 1 "$T/rss1") + 2048)) ] && ok ||
+    bad "--table - </dev/zero peak RSS $(tail -n 1 "$T/rss0") KiB, one row $(tail -n 1 "$T/rss1") KiB"
 
 # The held-in designs (tests/data/gen-designs.sh): today's output, byte for
 # byte, messages included, in both units; and the same for --sweep.  These
