@@ -93,7 +93,8 @@ fuzz_sweep(const char *arg, size_t msize, const uint8_t *extra,
 		msg_check(&b, 1);
 		return;
 	}
-	if (sw.id < 0 || sw.id >= TD_NPARAM || !isfinite(sw.from) ||
+	/* any input, the optional ones too (a rigid-frame truck's primary) */
+	if (sw.id < 0 || sw.id >= TD_NINPUT || !isfinite(sw.from) ||
 	    !isfinite(sw.to) || sw.n < 1)
 		abort();
 	if (sw.n == 1 && sw.from != sw.to)
